@@ -1,0 +1,6 @@
+#include <iostream>
+
+int main() {
+  std::cerr << "ecgc: under construction\n";
+  return 2;
+}

@@ -1,0 +1,60 @@
+// Source files and locations shared by every stage of the compiler.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace ecgc {
+
+// Index of a file inside a SourceManager.
+struct FileId {
+  std::uint32_t value = kNone;
+  static constexpr std::uint32_t kNone = 0xffffffffu;
+  bool valid() const { return value != kNone; }
+  friend bool operator==(FileId, FileId) = default;
+};
+
+// Half-open byte range [begin, end) inside one file.
+struct Span {
+  FileId file;
+  std::uint32_t begin = 0;
+  std::uint32_t end = 0;
+  friend bool operator==(const Span&, const Span&) = default;
+};
+
+// 1-based line and column; the column counts Unicode code points, tabs as one.
+struct LineCol {
+  std::uint32_t line = 0;
+  std::uint32_t column = 0;
+};
+
+// Owns the text of every file read in one compilation, so that spans can be turned back
+// into paths, lines and columns for diagnostics. Files are never removed.
+class SourceManager {
+ public:
+  FileId add(std::string path, std::string text);
+  std::string_view path(FileId id) const;
+  std::string_view text(FileId id) const;
+  LineCol line_col(FileId id, std::uint32_t offset) const;
+  LineCol line_col(const Span& span) const { return line_col(span.file, span.begin); }
+  // The text of a 1-based line without its terminator.
+  std::string_view line_text(FileId id, std::uint32_t line) const;
+  std::size_t size() const { return files_.size(); }
+
+ private:
+  struct File {
+    std::string path;
+    std::string text;
+    std::vector<std::uint32_t> line_starts;  // byte offset of each line's first byte
+  };
+  const File* find(FileId id) const;
+  std::deque<File> files_;
+};
+
+// Reads a whole file; returns false (and leaves `out` empty) when it cannot be read.
+bool read_file(const std::string& path, std::string& out);
+
+}  // namespace ecgc

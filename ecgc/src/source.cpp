@@ -1,0 +1,91 @@
+#include "ecgc/source.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+namespace ecgc {
+namespace {
+
+std::vector<std::uint32_t> compute_line_starts(std::string_view text) {
+  std::vector<std::uint32_t> starts{0};
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    char c = text[i];
+    if (c == '\r') {
+      if (i + 1 < text.size() && text[i + 1] == '\n') ++i;
+      starts.push_back(static_cast<std::uint32_t>(i + 1));
+    } else if (c == '\n') {
+      starts.push_back(static_cast<std::uint32_t>(i + 1));
+    }
+  }
+  return starts;
+}
+
+bool is_utf8_continuation(unsigned char c) { return (c & 0xC0u) == 0x80u; }
+
+}  // namespace
+
+FileId SourceManager::add(std::string path, std::string text) {
+  File f;
+  f.path = std::move(path);
+  f.text = std::move(text);
+  f.line_starts = compute_line_starts(f.text);
+  files_.push_back(std::move(f));
+  return FileId{static_cast<std::uint32_t>(files_.size() - 1)};
+}
+
+const SourceManager::File* SourceManager::find(FileId id) const {
+  if (!id.valid() || id.value >= files_.size()) return nullptr;
+  return &files_[id.value];
+}
+
+std::string_view SourceManager::path(FileId id) const {
+  const File* f = find(id);
+  return f ? std::string_view(f->path) : std::string_view("<unknown>");
+}
+
+std::string_view SourceManager::text(FileId id) const {
+  const File* f = find(id);
+  return f ? std::string_view(f->text) : std::string_view();
+}
+
+LineCol SourceManager::line_col(FileId id, std::uint32_t offset) const {
+  const File* f = find(id);
+  if (!f) return {0, 0};
+  offset = std::min<std::uint32_t>(offset, static_cast<std::uint32_t>(f->text.size()));
+  auto it = std::upper_bound(f->line_starts.begin(), f->line_starts.end(), offset);
+  auto line_index = static_cast<std::uint32_t>(it - f->line_starts.begin() - 1);
+  std::uint32_t column = 1;
+  for (std::uint32_t i = f->line_starts[line_index]; i < offset; ++i) {
+    if (!is_utf8_continuation(static_cast<unsigned char>(f->text[i]))) ++column;
+  }
+  return {line_index + 1, column};
+}
+
+std::string_view SourceManager::line_text(FileId id, std::uint32_t line) const {
+  const File* f = find(id);
+  if (!f || line == 0 || line > f->line_starts.size()) return {};
+  std::uint32_t begin = f->line_starts[line - 1];
+  std::uint32_t end = line < f->line_starts.size() ? f->line_starts[line]
+                                                   : static_cast<std::uint32_t>(f->text.size());
+  std::string_view s(f->text.data() + begin, end - begin);
+  while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.remove_suffix(1);
+  return s;
+}
+
+bool read_file(const std::string& path, std::string& out) {
+  out.clear();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return false;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) return false;
+  out = std::move(buffer).str();
+  return true;
+}
+
+}  // namespace ecgc

@@ -1,0 +1,21 @@
+#include "cli/commands.hpp"
+
+#include <array>
+#include <iostream>
+
+namespace construe::cli {
+
+// Declared here, defined in the cmd_*.cpp files.
+int run_version(Args args);
+
+namespace {
+
+constexpr std::array kCommands{
+    Command{"version", "print the version of ecg and of the table format", run_version},
+};
+
+}  // namespace
+
+std::span<const Command> commands() { return kCommands; }
+
+}  // namespace construe::cli

@@ -1,0 +1,25 @@
+# Catch2 (v2, Debian's catch2 package) through CTest: `ctest` runs everything.
+# Each module registers its test executables in tests/cmake/<module>.cmake with
+# construe_add_test(); test sources are tests/test_<module>*.cpp.
+
+# Tests find the ICSI grammars here and skip with a message where the folder is absent.
+set(CONSTRUE_TEST_DEFINES
+    CONSTRUE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    CONSTRUE_SHARED_DIR="${CONSTRUE_SHARED_DIR}"
+    CONSTRUE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+
+function(construe_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/runtime)
+  target_compile_definitions(${name} PRIVATE ${CONSTRUE_TEST_DEFINES})
+  target_link_libraries(${name} PRIVATE Catch2::Catch2WithMain construe_warnings ${T_LIBS})
+  catch_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+                       PROPERTIES ENVIRONMENT "CONSTRUE_BUILD_DIR=${CMAKE_BINARY_DIR}")
+endfunction()
+
+file(GLOB CONSTRUE_TEST_MODULES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/*.cmake)
+list(SORT CONSTRUE_TEST_MODULES)
+foreach(module ${CONSTRUE_TEST_MODULES})
+  include(${module})
+endforeach()
