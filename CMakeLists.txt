@@ -27,7 +27,9 @@ file(MAKE_DIRECTORY ${CONSTRUE_SHARE_DIR})
 add_library(construe_warnings INTERFACE)
 target_compile_options(construe_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
-  -Woverloaded-virtual -Wconversion -Wsign-conversion -Wno-sign-conversion -Wimplicit-fallthrough)
+  -Woverloaded-virtual -Wconversion -Wno-sign-conversion -Wimplicit-fallthrough
+  # GCC 12 reports false -Wrestrict positives inside std::string at -O2 (GCC bug 105329).
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 if(CONSTRUE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer

@@ -17,6 +17,7 @@ constexpr std::array kChecks{
     CheckInfo{"assign-type-mismatch", W, "an assigned type is incompatible with the role's type"},
     CheckInfo{"bad-annotation", E, "a constituent annotation is not one or two probabilities"},
     CheckInfo{"bad-filler", E, "`#`/`<=` with a string, or a bare filler that names no schema"},
+    CheckInfo{"bad-number", E, "a number where ECG allows none, or not a probability"},
     CheckInfo{"bad-slot-chain", E, "a malformed slot chain (blanks around '.', empty step)"},
     CheckInfo{"block-order", E, "blocks out of order (constructional, form, meaning)"},
     CheckInfo{"competing-meets", E, "a constituent on the same side of two `meets`"},
@@ -73,6 +74,7 @@ constexpr std::array kChecks{
     CheckInfo{"unknown-role", E, "a slot chain step that names no role"},
     CheckInfo{"unreachable-declaration", W, "a declaration the language accepts but ignores"},
     CheckInfo{"unterminated-comment", E, "a block comment that swallows the rest of the file"},
+    CheckInfo{"unterminated-comment-at-eof", W, "a block comment left open at the end of a file"},
     CheckInfo{"unterminated-string", E, "a string literal not closed on its line"},
     CheckInfo{"unused-construction", W, "a construction no parse can ever use"},
 };

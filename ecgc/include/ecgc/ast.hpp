@@ -108,7 +108,8 @@ struct Definition {
   Block constructional;
   Block form;
   Block meaning;
-  Span span;  // from the first keyword to the end of the last token
+  bool damaged = false;  // a syntax error inside: later checks skip it to avoid cascades
+  Span span;             // from the first keyword to the end of the last token
 };
 
 struct PackageDecl {

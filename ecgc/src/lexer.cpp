@@ -1,0 +1,454 @@
+#include "lexer.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cstdio>
+#include <string>
+
+#include "ecgc/parse.hpp"
+
+namespace ecgc {
+namespace {
+
+struct Keyword {
+  std::string_view text;
+  Tok kind;
+};
+
+constexpr std::array kKeywords{
+    Keyword{"schema", Tok::KwSchema},
+    Keyword{"feature", Tok::KwFeature},
+    Keyword{"semantic", Tok::KwSemantic},
+    Keyword{"construction", Tok::KwConstruction},
+    Keyword{"general", Tok::KwGeneral},
+    Keyword{"abstract", Tok::KwGeneral},
+    Keyword{"map", Tok::KwMap},
+    Keyword{"situation", Tok::KwSituation},
+    Keyword{"subcase", Tok::KwSubcase},
+    Keyword{"of", Tok::KwOf},
+    Keyword{"roles", Tok::KwRoles},
+    Keyword{"evokes", Tok::KwEvokes},
+    Keyword{"as", Tok::KwAs},
+    Keyword{"constructional", Tok::KwConstructional},
+    Keyword{"constituents", Tok::KwConstituents},
+    Keyword{"optional", Tok::KwOptional},
+    Keyword{"extraposed", Tok::KwExtraposed},
+    Keyword{"form", Tok::KwForm},
+    Keyword{"meaning", Tok::KwMeaning},
+    Keyword{"constraints", Tok::KwConstraints},
+    Keyword{"ignore", Tok::KwIgnore},
+    Keyword{"before", Tok::KwBefore},
+    Keyword{"meets", Tok::KwMeets},
+    Keyword{"package", Tok::KwPackage},
+    Keyword{"import", Tok::KwImport},
+};
+
+bool iequals(std::string_view a, std::string_view b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+           return std::tolower(static_cast<unsigned char>(x)) ==
+                  std::tolower(static_cast<unsigned char>(y));
+         });
+}
+
+Tok keyword_kind(std::string_view word) {
+  for (const Keyword& k : kKeywords) {
+    if (iequals(k.text, word)) return k.kind;
+  }
+  return Tok::Ident;
+}
+
+// Non-letters among the non-ASCII code points that turn up in text: punctuation, spaces,
+// symbols, the byte-order mark. Everything else above U+00BF is taken as a letter, which
+// matches Java's Character.isLetter on every character seen in real grammars.
+bool is_non_ascii_letter(char32_t cp) {
+  if (cp < 0xC0) return cp == 0xAA || cp == 0xB5 || cp == 0xBA;
+  if (cp == 0xD7 || cp == 0xF7) return false;                 // multiplication, division
+  if (cp >= 0x2000 && cp <= 0x2BFF) return false;             // punctuation and symbols
+  if (cp >= 0x3000 && cp <= 0x303F) return false;             // CJK punctuation
+  if (cp >= 0xFE00 && cp <= 0xFE0F) return false;             // variation selectors
+  if (cp == 0xFEFF || (cp >= 0xFFF0 && cp <= 0xFFFF)) return false;
+  return true;
+}
+
+constexpr std::size_t kMaxLexErrorsPerFile = 50;
+
+class Lexer {
+ public:
+  Lexer(FileId file, std::string_view text, Diagnostics& diags)
+      : file_(file), text_(text), diags_(diags) {}
+
+  std::vector<Token> run() {
+    std::vector<Token> out;
+    while (true) {
+      skip_blanks_and_comments();
+      if (pos_ >= text_.size()) break;
+      Token t;
+      if (lex_token(t)) out.push_back(t);
+    }
+    Token end;
+    end.kind = Tok::End;
+    end.span = Span{file_, static_cast<std::uint32_t>(text_.size()),
+                    static_cast<std::uint32_t>(text_.size())};
+    out.push_back(end);
+    return out;
+  }
+
+ private:
+  Span span(std::size_t b, std::size_t e) const {
+    return Span{file_, static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(e)};
+  }
+
+  void error(std::string_view check, std::size_t b, std::size_t e, std::string message) {
+    if (++errors_ > kMaxLexErrorsPerFile) {
+      if (errors_ == kMaxLexErrorsPerFile + 1) {
+        diags_.report(check, span(b, e), "too many lexical errors in this file; stopping here");
+      }
+      return;
+    }
+    diags_.report(check, span(b, e), std::move(message));
+  }
+
+  bool at(std::string_view s) const { return text_.substr(pos_, s.size()) == s; }
+
+  void skip_blanks_and_comments() {
+    while (pos_ < text_.size()) {
+      char c = text_[pos_];
+      if (c == ' ' || c == '\t' || c == '\n' || c == '\r') {
+        ++pos_;
+      } else if (at("//")) {
+        while (pos_ < text_.size() && text_[pos_] != '\n' && text_[pos_] != '\r') ++pos_;
+      } else if (at("/*")) {
+        skip_block_comment();
+      } else {
+        return;
+      }
+    }
+  }
+
+  void skip_block_comment() {
+    std::size_t start = pos_;
+    pos_ += 2;
+    while (pos_ < text_.size()) {
+      if (at("*/")) {
+        pos_ += 2;
+        return;
+      }
+      if (at("/*")) {
+        error("nested-comment", pos_, pos_ + 2,
+              "'/*' inside a block comment: comments do not nest, the first '*/' ends it");
+      }
+      ++pos_;
+    }
+    report_unterminated_comment(start);
+  }
+
+  // An open comment hides everything after it; say how much, and whether definitions hide
+  // there (then the grammar silently loses them, which the ICSI reader does not report).
+  void report_unterminated_comment(std::size_t start) {
+    std::string_view rest = text_.substr(start);
+    std::size_t lines = static_cast<std::size_t>(std::count(rest.begin(), rest.end(), '\n'));
+    std::vector<Token> hidden;
+    {
+      Diagnostics scratch;
+      Lexer inner(file_, rest.substr(2), scratch);
+      hidden = inner.run();
+    }
+    std::size_t definitions = 0;
+    for (const Token& t : hidden) {
+      if (t.kind == Tok::KwSchema || t.kind == Tok::KwConstruction) ++definitions;
+    }
+    if (definitions > 0) {
+      error("unterminated-comment", start, start + 2,
+            "unterminated block comment swallows the rest of the file (" + std::to_string(lines) +
+                " lines, " + std::to_string(definitions) +
+                " definitions would be lost); close it with '*/'");
+    } else {
+      error("unterminated-comment-at-eof", start, start + 2,
+            "block comment is never closed; it runs to the end of the file");
+    }
+  }
+
+  bool lex_token(Token& t) {
+    std::size_t b = pos_;
+    auto c = static_cast<unsigned char>(text_[pos_]);
+    t.kind = Tok::End;
+    if (c == '"') return lex_string(t);
+    if (c == '@') return lex_ext_ident(t);
+    if (std::isdigit(c) || (c == '.' && pos_ + 1 < text_.size() &&
+                            std::isdigit(static_cast<unsigned char>(text_[pos_ + 1])))) {
+      while (pos_ < text_.size() && (std::isdigit(static_cast<unsigned char>(text_[pos_])) ||
+                                     text_[pos_] == '.')) {
+        ++pos_;
+      }
+      // A number glued to letters (`1st`) is one bad token, not a number and a name.
+      while (pos_ < text_.size() && ident_continue_at(pos_)) advance_code_point();
+      return finish(t, Tok::Number, b);
+    }
+    if (ident_start_at(pos_)) return lex_word(t);
+    if (at("<-->")) return fixed(t, Tok::Identify, 4);
+    if (at("<->")) return fixed(t, Tok::Identify, 3);
+    if (at("<--")) return fixed(t, Tok::Assign, 3);
+    if (at("<=")) return fixed(t, Tok::UniAssign, 2);
+    switch (c) {
+      case '#': return fixed(t, Tok::Negate, 1);
+      case ':': return fixed(t, Tok::Colon, 1);
+      case ',': return fixed(t, Tok::Comma, 1);
+      case '[': return fixed(t, Tok::LBracket, 1);
+      case ']': return fixed(t, Tok::RBracket, 1);
+      case '.': return fixed(t, Tok::Dot, 1);
+      default: break;
+    }
+    unknown_character();
+    return false;
+  }
+
+  void unknown_character() {
+    std::size_t b = pos_;
+    char32_t cp = 0;
+    std::size_t n = decode_utf8(text_, pos_, cp);
+    if (n == 0) {
+      while (pos_ < text_.size() && decode_utf8(text_, pos_, cp) == 0) ++pos_;
+      error("invalid-utf8", b, pos_, "bytes that are not valid UTF-8");
+      return;
+    }
+    pos_ += n;
+    std::string what;
+    if (cp == 0xFEFF) {
+      what = "a byte-order mark (U+FEFF); save the file as UTF-8 without BOM";
+    } else if (cp == 0xA0) {
+      what = "a non-breaking space (U+00A0)";
+    } else if (cp < 0x20 || cp == 0x7F) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "%02X", static_cast<unsigned>(cp));
+      what = std::string("control character U+00") + buf;
+    } else {
+      what = "'" + std::string(text_.substr(b, n)) + "'";
+    }
+    error("unknown-character", b, pos_, "unknown character " + what);
+  }
+
+  bool fixed(Token& t, Tok kind, std::size_t n) {
+    std::size_t b = pos_;
+    pos_ += n;
+    return finish(t, kind, b);
+  }
+
+  bool finish(Token& t, Tok kind, std::size_t b) {
+    t.kind = kind;
+    t.text = text_.substr(b, pos_ - b);
+    t.span = span(b, pos_);
+    return true;
+  }
+
+  bool ident_start_at(std::size_t p) const {
+    char32_t cp = 0;
+    return decode_utf8(text_, p, cp) > 0 && is_identifier_start(cp);
+  }
+  bool ident_continue_at(std::size_t p) const {
+    char32_t cp = 0;
+    return decode_utf8(text_, p, cp) > 0 && is_identifier_continue(cp);
+  }
+  void advance_code_point() {
+    char32_t cp = 0;
+    std::size_t n = decode_utf8(text_, pos_, cp);
+    pos_ += n == 0 ? 1 : n;
+  }
+
+  void scan_identifier() {
+    advance_code_point();
+    while (pos_ < text_.size() && ident_continue_at(pos_)) advance_code_point();
+  }
+
+  // An identifier, a keyword, or a slot chain `a.b.c` (no blanks around the dots).
+  bool lex_word(Token& t) {
+    std::size_t b = pos_;
+    scan_identifier();
+    std::size_t parts = 1;
+    while (pos_ + 1 < text_.size() && text_[pos_] == '.' && ident_start_at(pos_ + 1)) {
+      ++pos_;
+      scan_identifier();
+      ++parts;
+    }
+    if (parts > 1) return finish(t, Tok::Chain, b);
+    finish(t, Tok::Ident, b);
+    t.kind = keyword_kind(t.text);
+    return true;
+  }
+
+  bool lex_ext_ident(Token& t) {
+    std::size_t b = pos_;
+    ++pos_;
+    if (!ident_start_at(pos_)) {
+      error("unexpected-token", b, b + 1,
+            "'@' must be followed immediately by an ontology type name");
+      return false;
+    }
+    scan_identifier();
+    t.kind = Tok::ExtIdent;
+    t.text = text_.substr(b + 1, pos_ - b - 1);
+    t.span = span(b, pos_);
+    return true;
+  }
+
+  // Strings keep their quotes; `\"` does not close; `\` blanks/line breaks `\` continues.
+  bool lex_string(Token& t) {
+    std::size_t b = pos_;
+    ++pos_;
+    while (pos_ < text_.size()) {
+      char c = text_[pos_];
+      if (c == '"') {
+        ++pos_;
+        return finish(t, Tok::String, b);
+      }
+      if (c == '\\' && pos_ + 1 < text_.size() && text_[pos_ + 1] == '"') {
+        pos_ += 2;
+        continue;
+      }
+      if (c == '\\' && continuation_at(pos_)) continue;
+      if (c == '\n' || c == '\r') break;
+      ++pos_;
+    }
+    error("unterminated-string", b, pos_, "string literal is not closed on its line");
+    return false;
+  }
+
+  // `\`, then blanks or line breaks, then `\`: consumed, and stays part of the string.
+  bool continuation_at(std::size_t p) {
+    std::size_t q = p + 1;
+    bool any = false;
+    while (q < text_.size() && (text_[q] == ' ' || text_[q] == '\t' || text_[q] == '\n' ||
+                                text_[q] == '\r')) {
+      ++q;
+      any = true;
+    }
+    if (!any || q >= text_.size() || text_[q] != '\\') return false;
+    pos_ = q + 1;
+    return true;
+  }
+
+  FileId file_;
+  std::string_view text_;
+  Diagnostics& diags_;
+  std::size_t pos_ = 0;
+  std::size_t errors_ = 0;
+};
+
+}  // namespace
+
+std::size_t decode_utf8(std::string_view s, std::size_t pos, char32_t& cp) {
+  if (pos >= s.size()) return 0;
+  auto b0 = static_cast<unsigned char>(s[pos]);
+  if (b0 < 0x80) {
+    cp = b0;
+    return 1;
+  }
+  std::size_t n = 0;
+  char32_t min = 0;
+  if ((b0 & 0xE0u) == 0xC0u) {
+    n = 2, cp = b0 & 0x1Fu, min = 0x80;
+  } else if ((b0 & 0xF0u) == 0xE0u) {
+    n = 3, cp = b0 & 0x0Fu, min = 0x800;
+  } else if ((b0 & 0xF8u) == 0xF0u) {
+    n = 4, cp = b0 & 0x07u, min = 0x10000;
+  } else {
+    return 0;
+  }
+  if (pos + n > s.size()) return 0;
+  for (std::size_t i = 1; i < n; ++i) {
+    auto b = static_cast<unsigned char>(s[pos + i]);
+    if ((b & 0xC0u) != 0x80u) return 0;
+    cp = (cp << 6) | (b & 0x3Fu);
+  }
+  if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return 0;
+  return n;
+}
+
+bool is_identifier_start(char32_t cp) {
+  if (cp < 0x80) return std::isalpha(static_cast<int>(cp)) || cp == '_';
+  return is_non_ascii_letter(cp);
+}
+
+bool is_identifier_continue(char32_t cp) {
+  if (cp < 0x80) return std::isalnum(static_cast<int>(cp)) || cp == '_' || cp == '-';
+  return is_non_ascii_letter(cp);
+}
+
+bool is_identifier(std::string_view text) {
+  if (text.empty()) return false;
+  std::size_t pos = 0;
+  bool first = true;
+  while (pos < text.size()) {
+    char32_t cp = 0;
+    std::size_t n = decode_utf8(text, pos, cp);
+    if (n == 0) return false;
+    if (first ? !is_identifier_start(cp) : !is_identifier_continue(cp)) return false;
+    first = false;
+    pos += n;
+  }
+  return true;
+}
+
+std::vector<Token> lex_grammar(FileId file, const SourceManager& sources, Diagnostics& diags) {
+  return Lexer(file, sources.text(file), diags).run();
+}
+
+bool is_keyword(Tok t) { return t >= Tok::KwSchema; }
+
+std::string_view token_description(Tok t) {
+  switch (t) {
+    case Tok::End: return "end of file";
+    case Tok::Ident: return "identifier";
+    case Tok::Chain: return "slot chain";
+    case Tok::ExtIdent: return "@type";
+    case Tok::String: return "string";
+    case Tok::Number: return "number";
+    case Tok::Identify: return "'<-->'";
+    case Tok::Assign: return "'<--'";
+    case Tok::UniAssign: return "'<='";
+    case Tok::Negate: return "'#'";
+    case Tok::Colon: return "':'";
+    case Tok::Comma: return "','";
+    case Tok::LBracket: return "'['";
+    case Tok::RBracket: return "']'";
+    case Tok::Dot: return "'.'";
+    default: return "keyword";
+  }
+}
+
+bool parse_chain_text(std::string_view text, std::vector<std::string>& parts) {
+  parts.clear();
+  std::size_t start = 0;
+  while (true) {
+    std::size_t dot = text.find('.', start);
+    std::string_view part = text.substr(start, dot == std::string_view::npos ? dot : dot - start);
+    if (!is_identifier(part)) return false;
+    parts.emplace_back(part);
+    if (dot == std::string_view::npos) return true;
+    start = dot + 1;
+  }
+}
+
+bool parse_value_text(std::string_view text, ast::Value& out) {
+  out.text.clear();
+  if (text.empty()) return false;
+  if (text.front() == '@') {
+    if (!is_identifier(text.substr(1))) return false;
+    out.kind = ast::Value::Kind::Ontology;
+    out.text = std::string(text.substr(1));
+    return true;
+  }
+  if (text.front() == '"') {
+    if (text.size() < 2 || text.back() != '"') return false;
+    out.kind = ast::Value::Kind::String;
+    out.text = std::string(text);
+    return true;
+  }
+  std::vector<std::string> parts;
+  if (!parse_chain_text(text, parts)) return false;
+  out.kind = parts.size() == 1 ? ast::Value::Kind::Name : ast::Value::Kind::Chain;
+  out.text = std::string(text);
+  return true;
+}
+
+}  // namespace ecgc
