@@ -140,7 +140,8 @@ struct OntologyType {
 
 struct OntologyFile {
   FileId file;
-  std::vector<OntologyType> types;
+  bool combined = false;  // read as one part of several files (section 5.4)
+  std::vector<OntologyType> types;  // in file order; a repeated name replaces the earlier
   std::uint32_t relations = 0;  // rel/fun/eq statements: parsed, not used
   std::uint32_t instances = 0;  // INSTS: statements: parsed, not used
 };

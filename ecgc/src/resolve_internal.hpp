@@ -1,0 +1,59 @@
+// Shared state of the resolution passes (resolve*.cpp). Private to ecgc.
+#pragma once
+
+#include <set>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "ecgc/grammar.hpp"
+
+namespace ecgc::detail {
+
+// A definition of any lattice, selected or not, with where it came from; used for the
+// precise notes ("X is defined in package P, which the prefs file does not select").
+struct DefinitionRef {
+  const ast::Definition* def = nullptr;
+  std::size_t group = 0;
+  bool selected = false;
+};
+
+struct ResolveContext {
+  const Project& project;
+  Diagnostics& diags;
+  Grammar& grammar;
+  // Every definition read, selected or not, by name (all lattices).
+  std::unordered_multimap<std::string, DefinitionRef> all_definitions;
+  std::set<std::string, std::less<>> unselected_packages;  // defined but not wanted
+
+  Diagnostic& report(std::string_view check, Span span, std::string message) {
+    return diags.report(check, span, std::move(message));
+  }
+};
+
+// resolve_packages.cpp: chooses the definitions to keep and fills the lattices' members.
+void select_definitions(ResolveContext& ctx);
+// resolve_ontology.cpp
+void resolve_ontology(ResolveContext& ctx);
+// resolve_lattice.cpp: parents, cycles, closure; returns a topological order per lattice.
+std::vector<std::uint32_t> close_lattice(ResolveContext& ctx, Lattice lattice);
+// resolve_inherit.cpp
+void inherit_schemas(ResolveContext& ctx, Lattice lattice, const std::vector<std::uint32_t>& order);
+void inherit_constructions(ResolveContext& ctx, const std::vector<std::uint32_t>& order);
+// resolve_chains.cpp
+void check_constraints(ResolveContext& ctx);
+// resolve_lexicon.cpp
+void resolve_lexicon(ResolveContext& ctx);
+
+// Looks `name` up as a type written in a grammar (section 4.2): `@name` in the ontology,
+// otherwise in `home` first, then in the schema, map and situation lattices. Reports
+// undefined or ambiguous names at `span` (with a note when the name exists elsewhere).
+std::optional<Type> resolve_type_name(ResolveContext& ctx, const ast::TypeRef& ref, Lattice home,
+                                      std::string_view what);
+// A note saying where an unresolved `name` does exist (another lattice, an unselected
+// package), or nothing.
+void add_where_defined_note(ResolveContext& ctx, Diagnostic& d, std::string_view name);
+
+std::vector<std::string> strip_self(const std::vector<std::string>& parts);
+
+}  // namespace ecgc::detail
