@@ -1,0 +1,28 @@
+# construe_world: the box world behind the Robot API (world.hpp). Simbody is used only in
+# sim_world.cpp; every other file, and every header, is free of it.
+add_library(construe_world STATIC
+  geometry.cpp
+  located_json.cpp
+  physics.cpp
+  sim_world.cpp
+  spec.cpp
+  world_file.cpp)
+target_include_directories(construe_world PUBLIC ${CMAKE_SOURCE_DIR}/runtime)
+target_link_libraries(construe_world
+  PUBLIC nlohmann_json::nlohmann_json Boost::headers
+  PRIVATE construe_warnings SimTKsimbody SimTKmath SimTKcommon)
+# Debian's Simbody is built without NDEBUG and its headers change class layouts with it:
+# a Simbody unit compiled with the Release flags' -DNDEBUG crashes (see
+# ../shared/docs/simbody-notes.md). -UNDEBUG comes after those flags on the command line;
+# tests/test_world_build.cpp fails if it ever stops working.
+target_compile_options(construe_world PRIVATE -UNDEBUG)
+# Simbody 3.7's headers do not compile as C++20 (its index types' operator== becomes
+# ambiguous with C++20's rewritten comparisons), so its one unit is C++17; the world
+# headers it includes (geometry, spec, world, physics, result) stay C++17-clean.
+set_source_files_properties(sim_world.cpp PROPERTIES COMPILE_OPTIONS -std=c++17)
+target_compile_definitions(construe_world PRIVATE
+  CONSTRUE_SOURCE_WORLDS_DIR="${CMAKE_SOURCE_DIR}/corpora/worlds")
+
+# The default world, beside the binaries: build/bin/ecg finds it at ../share/worlds/.
+configure_file(${CMAKE_SOURCE_DIR}/corpora/worlds/default.json
+               ${CONSTRUE_SHARE_DIR}/worlds/default.json COPYONLY)
