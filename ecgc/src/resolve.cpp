@@ -104,7 +104,7 @@ Grammar resolve(const Project& project, Diagnostics& diags) {
       g.mappings.emplace_back(m.ontology_name, m.application_name);
     }
   }
-  detail::ResolveContext ctx{project, diags, g, {}, {}};
+  detail::ResolveContext ctx{project, diags, g, {}, {}, {}};
   detail::select_definitions(ctx);
   detail::resolve_ontology(ctx);
   detail::close_lattice(ctx, Lattice::Ontology);
@@ -119,6 +119,8 @@ Grammar resolve(const Project& project, Diagnostics& diags) {
   find_unknown_word(g);
   detail::check_constraints(ctx);
   detail::resolve_lexicon(ctx);
+  detail::check_grammar(ctx);
+  detail::finish_missing_reports(ctx);
   return g;
 }
 

@@ -209,13 +209,15 @@ void check_value(ResolveContext& ctx, const Site& site, const ConstraintInfo& k,
       } else if (v.kind == ast::Value::Kind::Name && g.find(Lattice::Ontology, v.text)) {
         ctx.report("bad-filler", v.span,
                    "'" + v.text + "' is an ontology type; write '@" + v.text + "'");
+      } else if (v.kind == ast::Value::Kind::Name && ctx.all_definitions.contains(v.text)) {
+        report_missing(ctx, "bad-filler", v.span,
+                       "'" + v.text + "' names no schema of the selected packages", v.text);
       } else {
-        auto& d = ctx.report(
-            "assign-from-chain", v.span,
-            "the right side of '<--' must be a value (@type, \"string\" or a schema name); '" +
-                v.text + "' is " + (v.kind == ast::Value::Kind::Chain ? "a slot chain" : "no type") +
-                ", which the ICSI analyzer crashes on; to bind two slots write '<-->'");
-        if (v.kind == ast::Value::Kind::Name) add_where_defined_note(ctx, d, v.text);
+        ctx.report("assign-from-chain", v.span,
+                   "the right side of '<--' must be a value (@type, \"string\" or a schema "
+                   "name); '" + v.text + "' is " +
+                       (v.kind == ast::Value::Kind::Chain ? "a slot chain" : "no type") +
+                       ", which the ICSI analyzer crashes on; to bind two slots write '<-->'");
       }
       return;
     }
@@ -322,14 +324,13 @@ std::optional<Type> resolve_type_name(ResolveContext& ctx, const ast::TypeRef& r
                    "' names types in several lattices (schema, map, situation)");
     return std::nullopt;
   }
-  auto& d = ctx.report("undefined-type", ref.span,
-                       std::string(what) + " '" + ref.name + "' is not a defined " +
-                           (home == Lattice::Construction ? "construction" : "schema") +
-                           (g.find(Lattice::Ontology, ref.name)
-                                ? " (an ontology type of that name exists: write '@" + ref.name +
-                                      "')"
-                                : ""));
-  add_where_defined_note(ctx, d, ref.name);
+  report_missing(ctx, "undefined-type", ref.span,
+                 std::string(what) + " '" + ref.name + "' is not a defined " +
+                     (home == Lattice::Construction ? "construction" : "schema") +
+                     (g.find(Lattice::Ontology, ref.name)
+                          ? " (an ontology type of that name exists: write '@" + ref.name + "')"
+                          : ""),
+                 ref.name);
   return std::nullopt;
 }
 

@@ -296,9 +296,9 @@ std::vector<ConstituentInfo> own_constituents(ResolveContext& ctx, const ast::Bl
                    "constituent '" + k.name.text + "' is typed by '" + k.type.text +
                        "', which is not a construction: no analysis could ever fill it");
       } else {
-        auto& d = ctx.report("undefined-type", k.type.span,
-                             "constituent type '" + k.type.text + "' is not a defined construction");
-        add_where_defined_note(ctx, d, k.type.text);
+        report_missing(ctx, "undefined-type", k.type.span,
+                       "constituent type '" + k.type.text + "' is not a defined construction",
+                       k.type.text);
       }
     }
     out.push_back(std::move(info));

@@ -25,6 +25,13 @@ struct ResolveContext {
   // Every definition read, selected or not, by name (all lattices).
   std::unordered_multimap<std::string, DefinitionRef> all_definitions;
   std::set<std::string, std::less<>> unselected_packages;  // defined but not wanted
+  // Undefined names reported so far: the first use is an error, later uses become notes
+  // on it, so that one missing package does not bury the output under its consequences.
+  struct MissingName {
+    std::size_t diagnostic = 0;
+    std::size_t more = 0;
+  };
+  std::unordered_map<std::string, MissingName> missing_names;
 
   Diagnostic& report(std::string_view check, Span span, std::string message) {
     return diags.report(check, span, std::move(message));
@@ -44,6 +51,8 @@ void inherit_constructions(ResolveContext& ctx, const std::vector<std::uint32_t>
 void check_constraints(ResolveContext& ctx);
 // resolve_lexicon.cpp
 void resolve_lexicon(ResolveContext& ctx);
+// resolve_checks.cpp
+void check_grammar(ResolveContext& ctx);
 
 // Looks `name` up as a type written in a grammar (section 4.2): `@name` in the ontology,
 // otherwise in `home` first, then in the schema, map and situation lattices. Reports
@@ -53,6 +62,12 @@ std::optional<Type> resolve_type_name(ResolveContext& ctx, const ast::TypeRef& r
 // A note saying where an unresolved `name` does exist (another lattice, an unselected
 // package), or nothing.
 void add_where_defined_note(ResolveContext& ctx, Diagnostic& d, std::string_view name);
+// Reports a use of the undefined `name`: an error with a where-defined note the first time,
+// a note on that error for the next few uses, a count for the rest.
+void report_missing(ResolveContext& ctx, std::string_view check, Span span, std::string message,
+                    const std::string& name);
+// Adds the "N more uses" notes; called once at the end of resolution.
+void finish_missing_reports(ResolveContext& ctx);
 
 std::vector<std::string> strip_self(const std::vector<std::string>& parts);
 

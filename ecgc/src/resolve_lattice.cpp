@@ -43,11 +43,10 @@ void resolve_parents(ResolveContext& ctx, Lattice l) {
     for (const ast::Name& p : def->parents) {
       std::optional<Type> t = g.find(l, p.text);
       if (!t) {
-        auto& d = ctx.report("undefined-type", p.span,
-                             "parent '" + p.text + "' of " + std::string(lattice_name(l)) +
-                                 " '" + def->name.text + "' is not a defined " +
-                                 std::string(lattice_name(l)));
-        add_where_defined_note(ctx, d, p.text);
+        report_missing(ctx, "undefined-type", p.span,
+                       "parent '" + p.text + "' of " + std::string(lattice_name(l)) + " '" +
+                           def->name.text + "' is not a defined " + std::string(lattice_name(l)),
+                       p.text);
         continue;
       }
       if (t->index == i) {

@@ -29,8 +29,9 @@ ConstraintInfo token_constraint(ResolveContext& ctx, const ast::TokenConstraint&
     case ast::Value::Kind::Name:
       info.value_type = g.find(Lattice::Schema, t.value.text);
       if (!info.value_type) {
-        ctx.report("bad-filler", t.value.span,
-                   "'" + t.value.text + "' names no schema; a bare filler must be a schema");
+        report_missing(ctx, "bad-filler", t.value.span,
+                       "'" + t.value.text + "' names no schema; a bare filler must be a schema",
+                       t.value.text);
       }
       break;
     case ast::Value::Kind::Chain:
@@ -110,10 +111,10 @@ void resolve_tokens(ResolveContext& ctx) {
       }
       std::optional<Type> parent = g.find(Lattice::Construction, e.parent.text);
       if (!parent) {
-        auto& d = ctx.report("token-type-missing", e.parent.span,
-                             "token '" + e.lemma.text + "': parent construction '" +
-                                 e.parent.text + "' is not defined");
-        add_where_defined_note(ctx, d, e.parent.text);
+        report_missing(ctx, "token-type-missing", e.parent.span,
+                       "token '" + e.lemma.text + "': parent construction '" + e.parent.text +
+                           "' is not defined",
+                       e.parent.text);
         continue;
       }
       TokenInfo info;
@@ -157,10 +158,10 @@ void resolve_inflections(ResolveContext& ctx) {
       if (auto c = g.find(Lattice::Construction, n.text)) {
         info.constructions.push_back(c->index);
       } else {
-        auto& d = ctx.report("undefined-type", n.span,
-                             "inflection '" + e.key + "' admits '" + n.text +
-                                 "', which is not a defined construction");
-        add_where_defined_note(ctx, d, n.text);
+        report_missing(ctx, "undefined-type", n.span,
+                       "inflection '" + e.key + "' admits '" + n.text +
+                           "', which is not a defined construction",
+                       n.text);
       }
     }
   }

@@ -232,4 +232,30 @@ void add_where_defined_note(ResolveContext& ctx, Diagnostic& d, std::string_view
   }
 }
 
+void report_missing(ResolveContext& ctx, std::string_view check, Span span, std::string message,
+                    const std::string& name) {
+  constexpr std::size_t kListedUses = 3;
+  auto it = ctx.missing_names.find(name);
+  if (it == ctx.missing_names.end()) {
+    auto& d = ctx.report(check, span, std::move(message));
+    add_where_defined_note(ctx, d, name);
+    ctx.missing_names.emplace(name, ResolveContext::MissingName{ctx.diags.items().size() - 1, 0});
+    return;
+  }
+  ResolveContext::MissingName& m = it->second;
+  if (++m.more <= kListedUses) {
+    ctx.diags.items()[m.diagnostic].notes.push_back({span, "'" + name + "' is also used here"});
+  }
+}
+
+void finish_missing_reports(ResolveContext& ctx) {
+  constexpr std::size_t kListedUses = 3;
+  for (auto& [name, m] : ctx.missing_names) {
+    if (m.more <= kListedUses) continue;
+    ctx.diags.items()[m.diagnostic].notes.push_back(
+        {Span{}, std::to_string(m.more - kListedUses) + " more uses of '" + name +
+                     "' are not listed"});
+  }
+}
+
 }  // namespace ecgc::detail

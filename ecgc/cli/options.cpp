@@ -1,0 +1,80 @@
+#include "options.hpp"
+
+#include <algorithm>
+#include <iostream>
+
+#include "ecgc/checks.hpp"
+
+namespace ecgc::cli {
+namespace po = boost::program_options;
+
+void add_output_options(po::options_description& opts, OutputOptions& out) {
+  opts.add_options()("help,h", "show this help")(
+      "format", po::value<std::string>()->default_value("text")->notifier([&](const std::string& f) {
+        if (f != "text" && f != "json") {
+          throw po::validation_error(po::validation_error::invalid_option_value, "format", f);
+        }
+        out.json = f == "json";
+      }),
+      "diagnostics as text (on stderr) or json (on stdout)")(
+      "Werror", po::bool_switch(&out.warnings_as_errors), "treat warnings as errors")(
+      "no-warnings,w", po::bool_switch(&out.no_warnings), "do not report warnings")(
+      "disable", po::value<std::vector<std::string>>(&out.disabled)->composing(),
+      "do not report this check id (repeatable; see `ecgc checks`)")(
+      "summary", po::bool_switch(&out.summary), "always print the error/warning counts");
+}
+
+int parse_command(Args args, po::options_description& opts, const char* positional_name,
+                  std::string& positional) {
+  po::options_description all;
+  all.add(opts);
+  all.add_options()(positional_name, po::value<std::string>(&positional));
+  po::positional_options_description pos;
+  pos.add(positional_name, 1);
+  po::variables_map vm;
+  try {
+    std::vector<std::string> words(args.begin(), args.end());
+    po::store(po::command_line_parser(words)
+                  .options(all)
+                  .positional(pos)
+                  .run(),
+              vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    std::cerr << "ecgc: " << e.what() << "\n" << opts;
+    return 2;
+  }
+  if (vm.count("help")) {
+    std::cout << opts;
+    return 0;
+  }
+  if (positional.empty()) {
+    std::cerr << "ecgc: missing " << positional_name << " argument\n" << opts;
+    return 2;
+  }
+  if (vm.count("disable")) {
+    for (const auto& id : vm["disable"].as<std::vector<std::string>>()) {
+      if (!find_check(id)) {
+        std::cerr << "ecgc: unknown check id '" << id << "' (see `ecgc checks`)\n";
+        return 2;
+      }
+    }
+  }
+  return -1;
+}
+
+void apply_severity_options(Diagnostics& diags, const OutputOptions& out) {
+  auto& items = diags.items();
+  items.erase(std::remove_if(items.begin(), items.end(),
+                             [&](const Diagnostic& d) {
+                               if (out.no_warnings && d.severity == Severity::Warning) return true;
+                               return std::find(out.disabled.begin(), out.disabled.end(),
+                                                d.check) != out.disabled.end();
+                             }),
+              items.end());
+  if (out.warnings_as_errors) {
+    for (Diagnostic& d : items) d.severity = Severity::Error;
+  }
+}
+
+}  // namespace ecgc::cli
