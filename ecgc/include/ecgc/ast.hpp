@@ -223,8 +223,10 @@ struct PrefsItem {
 
 struct PrefsSetting {
   std::string key;
-  std::string value;
-  Span span;
+  std::string value;  // `"` deleted, trimmed; ends at a second '=' as in the ICSI reader
+  Span span;          // the whole line
+  Span key_span;
+  Span value_span;    // as written (quotes included); empty at the '=' when there is no value
 };
 
 struct Prefs {
@@ -233,6 +235,7 @@ struct Prefs {
   std::vector<PrefsSetting> settings;  // in file order; repeated keys kept
   std::vector<std::pair<std::string, std::vector<PrefsItem>>> lists;  // recognised lists
   std::vector<PrefsItem> ignored_blocks;  // keys of unrecognised `KEY ::==` blocks
+  std::vector<FileId> included_files;     // every file read through `include`, in order
 
   const PrefsSetting* setting(std::string_view key) const;  // the last one wins
   const std::vector<PrefsItem>* list(std::string_view key) const;

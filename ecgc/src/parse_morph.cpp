@@ -1,0 +1,336 @@
+// Morphology (ecg-language.md section 7): the `.ecgmorph` word-form dictionary and the `.morph`
+// inflection table. The dictionary can be large (the CELEX one has 72k lines), so its reader
+// works on views into the file text and allocates only what the result keeps.
+#include <algorithm>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "ecgc/parse.hpp"
+#include "parse_text_files.hpp"
+
+namespace ecgc {
+namespace {
+
+using text_files::FileReporter;
+using text_files::in_quotes;
+
+// ---- .ecgmorph ---------------------------------------------------------------------------
+
+class MorphDictionaryReader {
+ public:
+  explicit MorphDictionaryReader(FileReporter& out) : out_(out) {}
+
+  void read_line(const text_files::Line& raw, std::vector<ast::MorphForm>& forms) {
+    std::string_view line = text_files::trim(raw.text);
+    if (line.empty() || line.front() == '#') return;
+    if (!out_.check_utf8(line)) return;
+    text_files::split_words(line, words_);
+    if (words_.size() < 3) {
+      out_.report("morph-bad-format", line,
+                  "a word-form line needs at least three fields: form lemma Inflection");
+      return;
+    }
+    if (words_.size() % 2 == 0) {
+      out_.report("morph-bad-format", words_.back(),
+                  "the lemma " + in_quotes(words_.back()) + " has no inflection after it");
+      return;
+    }
+    ast::MorphForm form;
+    form.form = std::string(words_[0]);
+    form.line = raw.number;
+    form.span = out_.span(line);
+    form.analyses.reserve((words_.size() - 1) / 2);
+    for (std::size_t i = 1; i + 1 < words_.size(); i += 2) {
+      ast::MorphAnalysis analysis;
+      if (!read_inflections(words_[i + 1], analysis.inflections)) return;
+      analysis.lemma = std::string(words_[i]);
+      form.analyses.push_back(std::move(analysis));
+    }
+    forms.push_back(std::move(form));
+  }
+
+ private:
+  // `Singular/PresentTense/ThirdPerson` (or with ','): a set, stored sorted.
+  bool read_inflections(std::string_view field, std::vector<std::string>& out) {
+    out.reserve(1 + static_cast<std::size_t>(std::count_if(
+                        field.begin(), field.end(), [](char c) { return c == '/' || c == ','; })));
+    std::size_t start = 0;
+    while (start <= field.size()) {
+      std::size_t end = field.find_first_of("/,", start);
+      if (end == std::string_view::npos) end = field.size();
+      std::string_view name = field.substr(start, end - start);
+      if (!is_identifier(name)) {
+        out_.report("morph-bad-format", name.empty() ? field : name,
+                    name.empty() ? "an empty inflection name in " + in_quotes(field)
+                                 : "the inflection name " + in_quotes(name) + " is not a name");
+        return false;
+      }
+      out.emplace_back(name);
+      start = end + 1;
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return true;
+  }
+
+  FileReporter& out_;
+  std::vector<std::string_view> words_;  // reused from line to line
+};
+
+// ---- .morph ------------------------------------------------------------------------------
+
+// Where an inflection key was first seen in one section, to report repeats.
+struct KeyUse {
+  Span span;
+  std::string constraints_text;
+};
+
+class InflectionTableReader {
+ public:
+  InflectionTableReader(FileReporter& out, ast::InflectionTable& table)
+      : out_(out), table_(table) {}
+
+  void read_line(std::string_view raw) {
+    std::string_view line = text_files::trim(raw);
+    if (line.empty() || line.front() == '#') return;
+    if (!out_.check_utf8(line)) return;
+    if (line == "Constructional" || line == "Meaning") {
+      open_section(line);
+      return;
+    }
+    if (!in_section_) {
+      out_.report("inflection-bad-format", line,
+                  "an entry before the first section: the table starts with a line "
+                  "'Constructional' or 'Meaning'");
+      return;
+    }
+    ast::InflectionEntry entry;
+    if (read_entry(line, entry)) {
+      remember_key(entry, fields_[1]);
+      table_.entries.push_back(std::move(entry));
+    }
+  }
+
+  void finish() {
+    Span at_end = out_.end_of_text();
+    if (!seen_constructional_) {
+      out_.report("inflection-bad-format", at_end,
+                  "the table has no 'Constructional' section; the analyzer needs both "
+                  "sections");
+    }
+    if (!seen_meaning_) {
+      out_.report("inflection-bad-format", at_end,
+                  "the table has no 'Meaning' section; the analyzer needs both sections");
+    }
+    if (seen_constructional_ && seen_meaning_) report_unpaired_keys();
+  }
+
+ private:
+  void open_section(std::string_view name) {
+    bool meaning = name == "Meaning";
+    bool& seen = meaning ? seen_meaning_ : seen_constructional_;
+    if (seen) {
+      out_.report("inflection-bad-format", name,
+                  "a second '" + std::string(name) + "' section line");
+    }
+    seen = true;
+    in_section_ = true;
+    meaning_ = meaning;
+  }
+
+  bool read_entry(std::string_view line, ast::InflectionEntry& entry) {
+    text_files::split_trimmed(line, "::", fields_);
+    if (fields_.size() != 3) {
+      out_.report("inflection-bad-format", line,
+                  fields_.size() < 3
+                      ? "an inflection entry needs three '::'-separated fields: "
+                        "Key :: chain, value, ... :: Construction, ..."
+                      : "an inflection entry has exactly three '::'-separated fields; the "
+                        "ICSI reader ignores everything after the third");
+      return false;
+    }
+    entry.meaning_section = meaning_;
+    entry.span = out_.span(line);
+    return read_key(fields_[0], line, entry) && read_constraints(fields_[1], line, entry) &&
+           read_constructions(fields_[2], line, entry);
+  }
+
+  // The key must already be canonical (names sorted by code unit, joined by ',' without
+  // blanks): the analyzer looks keys up in that form, so any other spelling never matches.
+  bool read_key(std::string_view field, std::string_view line, ast::InflectionEntry& entry) {
+    if (field.empty()) {
+      out_.report("inflection-bad-format", out_.span(line.substr(0, 0)),
+                  "the inflection key is missing");
+      return false;
+    }
+    std::vector<std::string_view> names;
+    text_files::split_trimmed(field, ",", names);
+    for (std::string_view name : names) {
+      if (!is_identifier(name)) {
+        out_.report(
+            "inflection-bad-format", name.empty() ? field : name,
+            "the inflection key " + in_quotes(field) + " holds " +
+                (name.empty() ? std::string("an empty name") : "the non-name " + in_quotes(name)));
+        return false;
+      }
+    }
+    std::sort(names.begin(), names.end());
+    std::string canonical;
+    for (std::string_view name : names) {
+      if (!canonical.empty()) canonical += ',';
+      canonical += name;
+    }
+    entry.key = canonical;
+    entry.key_span = out_.span(field);
+    if (canonical != field) {
+      out_.report("inflection-bad-format", field,
+                  "the inflection key " + in_quotes(field) + " is not in canonical form; write " +
+                      in_quotes(canonical) +
+                      " (names sorted, ',' without blanks) or no word "
+                      "form will ever match it");
+    }
+    return true;
+  }
+
+  // `chain, value, chain, value ...` split at ", "; a lone "," means no constraints.
+  bool read_constraints(std::string_view field, std::string_view line,
+                        ast::InflectionEntry& entry) {
+    if (field == ",") return true;
+    if (field.empty()) {
+      out_.report("inflection-bad-format", out_.span(line),
+                  "the constraint field is empty; write ',' for an entry without constraints");
+      return false;
+    }
+    std::vector<std::string_view> parts;
+    text_files::split_trimmed(field, ", ", parts);
+    if (parts.size() % 2 != 0) {
+      out_.report("inflection-bad-format", field,
+                  "the constraints are not chain, value pairs (" + std::to_string(parts.size()) +
+                      " items split at ', '); items are separated by a comma and one blank");
+      return false;
+    }
+    for (std::size_t i = 0; i < parts.size(); i += 2) {
+      ast::TokenConstraint c;
+      if (!text_files::read_chain(parts[i], out_, c.chain)) {
+        out_.report("inflection-bad-format", parts[i].empty() ? field : parts[i],
+                    "expected a slot chain, found " + in_quotes(parts[i]));
+        return false;
+      }
+      auto problem = text_files::read_value(parts[i + 1], out_, c.value);
+      if (problem != text_files::ValueProblem::None) {
+        out_.report("inflection-bad-format", parts[i + 1].empty() ? field : parts[i + 1],
+                    text_files::value_problem_text(problem, parts[i + 1]));
+        return false;
+      }
+      auto begin = static_cast<std::size_t>(parts[i].data() - out_.text().data());
+      auto end =
+          static_cast<std::size_t>(parts[i + 1].data() + parts[i + 1].size() - out_.text().data());
+      c.span = out_.span(begin, end);
+      entry.constraints.push_back(std::move(c));
+    }
+    return true;
+  }
+
+  bool read_constructions(std::string_view field, std::string_view line,
+                          ast::InflectionEntry& entry) {
+    if (field.empty()) {
+      out_.report("inflection-bad-format", out_.span_at_end(line),
+                  "the construction list (third field) is empty");
+      return false;
+    }
+    std::vector<std::string_view> names;
+    text_files::split_trimmed(field, ", ", names);
+    for (std::string_view name : names) {
+      if (!is_identifier(name)) {
+        out_.report("inflection-bad-format", name.empty() ? field : name,
+                    "expected a construction name, found " + in_quotes(name) +
+                        " (names are separated by a comma and one blank)");
+        return false;
+      }
+      entry.constructions.push_back(ast::Name{std::string(name), out_.span(name)});
+    }
+    return true;
+  }
+
+  // A key twice in one section: only one of the entries can take effect.
+  void remember_key(const ast::InflectionEntry& entry, std::string_view constraints) {
+    auto& seen = entry.meaning_section ? meaning_keys_ : constructional_keys_;
+    auto [it, inserted] =
+        seen.try_emplace(entry.key, KeyUse{entry.key_span, std::string(constraints)});
+    if (inserted) return;
+    bool same = it->second.constraints_text == constraints;
+    std::string section = entry.meaning_section ? "Meaning" : "Constructional";
+    Diagnostic* d = out_.report(
+        "inflection-repeated-key", entry.key_span,
+        "the inflection " + in_quotes(entry.key) + " appears again in the " + section + " section" +
+            (same ? std::string(" with the same constraints")
+                  : std::string(" with other constraints; only one entry can take effect")));
+    if (d) d->notes.push_back(Note{it->second.span, "first entry for this inflection"});
+  }
+
+  // The analyzer needs an inflection in both sections (A13): one in a single section fails
+  // at the first word that has it.
+  void report_unpaired_keys() {
+    auto report_missing = [&](const std::map<std::string, KeyUse>& have,
+                              const std::map<std::string, KeyUse>& other,
+                              std::string_view missing_section) {
+      for (const auto& [key, use] : have) {
+        if (other.count(key) != 0) continue;
+        out_.report("inflection-in-one-section", use.span,
+                    "the inflection " + in_quotes(key) + " has no entry in the " +
+                        std::string(missing_section) +
+                        " section; a word with it stops the analyzer");
+      }
+    };
+    report_missing(constructional_keys_, meaning_keys_, "Meaning");
+    report_missing(meaning_keys_, constructional_keys_, "Constructional");
+  }
+
+  FileReporter& out_;
+  ast::InflectionTable& table_;
+  std::vector<std::string_view> fields_;
+  bool in_section_ = false;
+  bool meaning_ = false;
+  bool seen_constructional_ = false;
+  bool seen_meaning_ = false;
+  std::map<std::string, KeyUse> constructional_keys_;
+  std::map<std::string, KeyUse> meaning_keys_;
+};
+
+}  // namespace
+
+ast::MorphDictionary parse_morph_dictionary(FileId file, const SourceManager& sources,
+                                            Diagnostics& diags) {
+  ast::MorphDictionary result;
+  result.file = file;
+  FileReporter out(file, sources.text(file), diags);
+  if (!out.check_not_binary()) return result;
+  std::string_view text = out.text();
+  // Real dictionaries average about 55 bytes a line; garbage with many empty lines must not
+  // make us reserve a form per byte.
+  result.forms.reserve(text.size() / 48 + 1);
+  MorphDictionaryReader reader(out);
+  text_files::LineReader lines(text);
+  text_files::Line line;
+  while (lines.next(line))
+    reader.read_line(line, result.forms);
+  return result;
+}
+
+ast::InflectionTable parse_inflection_table(FileId file, const SourceManager& sources,
+                                            Diagnostics& diags) {
+  ast::InflectionTable result;
+  result.file = file;
+  FileReporter out(file, sources.text(file), diags);
+  if (!out.check_not_binary()) return result;
+  InflectionTableReader reader(out, result);
+  text_files::LineReader lines(out.text());
+  text_files::Line line;
+  while (lines.next(line))
+    reader.read_line(line.text);
+  reader.finish();
+  return result;
+}
+
+}  // namespace ecgc

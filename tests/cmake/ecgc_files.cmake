@@ -1,0 +1,5 @@
+# The readers of every non-.grm ECG file kind and the project loader (ecgc/src/parse_*.cpp,
+# ecgc/src/load.cpp). Tests against the ICSI grammars skip when ../shared is absent.
+construe_add_test(test_ecgc_files
+  SOURCES test_ecgc_files.cpp test_ecgc_files_morph.cpp
+  LIBS ecgc_lib)
