@@ -26,8 +26,15 @@ struct Parameters {
   bool analyze_in_context = false;
 };
 
-// The grammar files read for one IMPORT_PATHS entry, in a deterministic order (paths
-// sorted, files before subfolders at each level, by name).
+// The grammar files read for one IMPORT_PATHS entry. The ICSI loader takes them in
+// directory-listing order, which the file system decides; ecgc uses a fixed order instead:
+// at each folder level first the files, sorted by name, then the subfolders, sorted by name,
+// each walked the same way (depth first). Names compare byte by byte (so `B.grm` comes
+// before `a.grm`). A file is a grammar file when its name ends with one of
+// GRAMMAR_EXTENSIONS (plain suffix, no dot needed); an entry naming a file is read when its
+// name matches. Folders reached twice through links are walked once. The same order is used
+// for ONTOLOGY_PATHS folders. Within a group, the package in force carries over from one file
+// to the next in this order, starting as "global".
 struct ImportGroup {
   std::string path;  // as resolved on disk
   Span prefs_span;   // the IMPORT_PATHS item naming it
@@ -51,11 +58,22 @@ struct Project {
 };
 
 // Reads everything the prefs file names. Problems (a missing file, a malformed line) are
-// reported to `diags`; the project holds whatever could be read. Returns nullopt only when
-// the prefs file itself cannot be read.
+// reported to `diags`; the project holds whatever could be read. Returns nullopt, without a
+// diagnostic, only when the prefs file itself cannot be read (the caller says so).
+//
+// Paths: items of IMPORT_PATHS, ONTOLOGY_PATHS, TOKEN_PATH and MORPHOLOGY_PATH are relative to
+// the base folder (the prefs file's folder, or BASE, itself relative to that folder), except
+// items written in an included prefs file, which are relative to that file's folder; the
+// scalar paths TABLE_PATH and MAPPING_PATH are relative to the base folder. TOKEN_PATH and
+// MORPHOLOGY_PATH name files (a folder is an error). With one ontology file it is read as it
+// is; with several, only those ending in '.' + the third ONTOLOGY_EXTENSIONS entry, each as
+// part of one concatenation (parse_ontology's `combined`). A missing TABLE_PATH is an error
+// (the ICSI analyzer needs it). Parameters come from the last setting of each key; a value
+// that is not of the key's type is reported and the default kept.
 std::optional<Project> load_project(const std::string& prefs_path, Diagnostics& diags);
 
 // One grammar file on its own (`ecgc check-file`): parsed as its own group, no prefs.
+// Returns nullopt, without a diagnostic, when the file cannot be read.
 std::optional<Project> load_single_file(const std::string& grm_path, Diagnostics& diags);
 
 }  // namespace ecgc
