@@ -138,12 +138,12 @@ TEST_CASE("inflection table: malformed entries", "[files][table]") {
                  "Plural :: , ::\n"            // 12: no constructions
                  "Meaning\n"
                  "Plural :: , :: Noun\n");
-  CHECK(summary(p) ==
-        Strings{"inflection-bad-format 1", "inflection-bad-format 3", "inflection-bad-format 4",
-                "inflection-bad-format 5", "inflection-in-one-section 5", "inflection-bad-format 6",
-                "inflection-bad-format 7", "inflection-bad-format 8", "inflection-bad-format 9",
-                "inflection-bad-format 10", "inflection-bad-format 11", "inflection-bad-format 12",
-                "inflection-in-one-section 14"});
+  CHECK(summary(p) == Strings{"inflection-bad-format 1", "inflection-bad-format 3",
+                              "inflection-bad-format 4", "inflection-bad-format 5",
+                              "inflection-in-one-section 5", "inflection-bad-format 6",
+                              "inflection-bad-format 7", "inflection-bad-format 8",
+                              "inflection-bad-format 9", "inflection-bad-format 10",
+                              "inflection-bad-format 11", "inflection-bad-format 12"});
   // The non-canonical key is kept in canonical form (and reported).
   REQUIRE(t.entries.size() == 2);
   CHECK(t.entries[0].key == "Plural,Singular");

@@ -80,7 +80,7 @@ class MorphDictionaryReader {
 
 // ---- .morph ------------------------------------------------------------------------------
 
-// Where an inflection key was first seen in one section, to report repeats.
+// The first complete entry of an inflection key in one section, to report repeats.
 struct KeyUse {
   Span span;
   std::string constraints_text;
@@ -106,10 +106,16 @@ class InflectionTableReader {
       return;
     }
     ast::InflectionEntry entry;
-    if (read_entry(line, entry)) {
-      remember_key(entry, fields_[1]);
-      table_.entries.push_back(std::move(entry));
+    bool ok = read_entry(line, entry);
+    // A malformed entry whose key could be read still counts for pairing the sections, so
+    // that its error is not followed by a misleading "missing in the other section".
+    if (!entry.key.empty()) {
+      auto& keys = entry.meaning_section ? meaning_keys_ : constructional_keys_;
+      keys.try_emplace(entry.key, entry.key_span);
     }
+    if (!ok) return;
+    report_repeat(entry, fields_[1]);
+    table_.entries.push_back(std::move(entry));
   }
 
   void finish() {
@@ -152,7 +158,7 @@ class InflectionTableReader {
     }
     entry.meaning_section = meaning_;
     entry.span = out_.span(line);
-    return read_key(fields_[0], line, entry) && read_constraints(fields_[1], line, entry) &&
+    return read_key(fields_[0], line, entry) && read_constraints(fields_[1], entry) &&
            read_constructions(fields_[2], line, entry);
   }
 
@@ -194,11 +200,10 @@ class InflectionTableReader {
   }
 
   // `chain, value, chain, value ...` split at ", "; a lone "," means no constraints.
-  bool read_constraints(std::string_view field, std::string_view line,
-                        ast::InflectionEntry& entry) {
+  bool read_constraints(std::string_view field, ast::InflectionEntry& entry) {
     if (field == ",") return true;
     if (field.empty()) {
-      out_.report("inflection-bad-format", out_.span(line),
+      out_.report("inflection-bad-format", field,
                   "the constraint field is empty; write ',' for an entry without constraints");
       return false;
     }
@@ -254,8 +259,8 @@ class InflectionTableReader {
   }
 
   // A key twice in one section: only one of the entries can take effect.
-  void remember_key(const ast::InflectionEntry& entry, std::string_view constraints) {
-    auto& seen = entry.meaning_section ? meaning_keys_ : constructional_keys_;
+  void report_repeat(const ast::InflectionEntry& entry, std::string_view constraints) {
+    auto& seen = entry.meaning_section ? meaning_entries_ : constructional_entries_;
     auto [it, inserted] =
         seen.try_emplace(entry.key, KeyUse{entry.key_span, std::string(constraints)});
     if (inserted) return;
@@ -272,12 +277,12 @@ class InflectionTableReader {
   // The analyzer needs an inflection in both sections (A13): one in a single section fails
   // at the first word that has it.
   void report_unpaired_keys() {
-    auto report_missing = [&](const std::map<std::string, KeyUse>& have,
-                              const std::map<std::string, KeyUse>& other,
+    auto report_missing = [&](const std::map<std::string, Span>& have,
+                              const std::map<std::string, Span>& other,
                               std::string_view missing_section) {
-      for (const auto& [key, use] : have) {
+      for (const auto& [key, span] : have) {
         if (other.count(key) != 0) continue;
-        out_.report("inflection-in-one-section", use.span,
+        out_.report("inflection-in-one-section", span,
                     "the inflection " + in_quotes(key) + " has no entry in the " +
                         std::string(missing_section) +
                         " section; a word with it stops the analyzer");
@@ -294,8 +299,11 @@ class InflectionTableReader {
   bool meaning_ = false;
   bool seen_constructional_ = false;
   bool seen_meaning_ = false;
-  std::map<std::string, KeyUse> constructional_keys_;
-  std::map<std::string, KeyUse> meaning_keys_;
+  // Per section: every key read (first span), and the first complete entry of each key.
+  std::map<std::string, Span> constructional_keys_;
+  std::map<std::string, Span> meaning_keys_;
+  std::map<std::string, KeyUse> constructional_entries_;
+  std::map<std::string, KeyUse> meaning_entries_;
 };
 
 }  // namespace

@@ -36,7 +36,7 @@ class TokenReader {
       return false;
     }
     entry.span = out_.span(line);
-    return read_lemma(fields_[0], line, entry) && read_parent(fields_[1], line, entry) &&
+    return read_lemma(fields_[0], line, entry) && read_parent(fields_[1], entry) &&
            read_constraints(entry);
   }
 
@@ -58,10 +58,9 @@ class TokenReader {
     return true;
   }
 
-  bool read_parent(std::string_view field, std::string_view line, ast::TokenEntry& entry) {
+  bool read_parent(std::string_view field, ast::TokenEntry& entry) {
     if (field.empty()) {
-      out_.report("token-bad-format", out_.span(line),
-                  "the parent construction (second field) is missing");
+      out_.report("token-bad-format", field, "the parent construction (second field) is missing");
       return false;
     }
     if (!is_identifier(field)) {
