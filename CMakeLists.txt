@@ -43,6 +43,8 @@ find_package(SQLite3 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Simbody 3.7 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 
 # Where the public ICSI grammars live for compatibility tests (never copied here).
 set(CONSTRUE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH

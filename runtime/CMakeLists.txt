@@ -4,6 +4,7 @@
 
 add_library(construe_format INTERFACE)
 target_include_directories(construe_format INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(construe_format INTERFACE PkgConfig::XXHASH)
 
 foreach(stage support table lexicon analyzer semspec specializer world solver dialog)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
