@@ -266,7 +266,8 @@ std::vector<ObjectInfo> SimWorld::objects() const {
   for (std::size_t i = 0; i < impl_->spec.objects.size(); ++i) {
     const ObjectSpec& o = impl_->spec.objects[i];
     const physics::State b = impl_->body(i);
-    out.push_back({o.name, o.type, o.color, o.body, o.size, o.mass, Pose{b.x, b.y, b.yaw}});
+    out.push_back(
+        {o.name, o.type, o.color, o.body, o.size, o.mass, Pose{b.x, b.y, wrap_angle(b.yaw)}});
   }
   return out;
 }
@@ -281,7 +282,7 @@ std::optional<Pose> SimWorld::pose(std::string_view name) const {
   auto i = impl_->index_of(name);
   if (!i) return std::nullopt;
   const physics::State b = impl_->body(*i);
-  return Pose{b.x, b.y, b.yaw};
+  return Pose{b.x, b.y, wrap_angle(b.yaw)};  // the coordinate itself winds on
 }
 
 MotionResult SimWorld::move_to(std::string_view robot, Pose goal, double speed) {

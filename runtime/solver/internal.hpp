@@ -1,0 +1,79 @@
+// Shared by the solver's own files only (not part of its interface).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <random>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "solver/ntuple.hpp"
+#include "solver/resolve.hpp"
+#include "solver/solver.hpp"
+#include "world/world.hpp"
+
+namespace construe::solver::detail {
+
+// What one part of a request came to. For a command step that worked, `reply` is a
+// clause ("pushed box4 1.0 m south") that the caller puts into a sentence; otherwise it
+// is the whole reply.
+struct Verdict {
+  Status status = Status::done;
+  std::string reply;
+  nlohmann::json answer;
+  std::optional<Ambiguous> ambiguous;  // status clarify
+};
+
+struct Context {
+  world::RobotApi& world;
+  const TypeOracle& isa;
+  std::mt19937_64& rng;
+  std::vector<Action> actions;
+  std::string robot;  // who acts now (and whose view behind/in front/left/right take)
+
+  Scene scene() const;
+  world::ObjectInfo robot_info() const;
+};
+
+// The verdict for a descriptor that did not resolve (Ambiguous or Unknown).
+Verdict unresolved(const Found& found);
+// Resolves a descriptor; the objects, or the verdict to give instead.
+std::variant<std::vector<world::ObjectInfo>, Verdict> objects_meant(const ObjectDescriptor& d,
+                                                                    Context& ctx);
+
+Verdict refused(std::string reply);
+Verdict failed(std::string reply);  // status error: the n-tuple is unusable
+
+// commands.cpp
+Verdict run_process(const Process& p, Context& ctx);
+// motion.cpp
+Verdict move_to_goal(const LocationDescriptor& goal, double speed, Context& ctx);
+Verdict move_by(world::Vec2 direction, const std::string& words, double distance, double speed,
+                Context& ctx);
+// Drives the robot around obstacles to `goal`, facing `yaw` at the end (else the way it
+// went). `skip` names objects not to avoid.
+Verdict travel(Context& ctx, world::Vec2 goal, std::optional<double> yaw, double speed);
+double robot_radius(const world::ObjectInfo& robot);
+std::vector<world::Footprint> obstacles(const Scene& scene, const std::vector<std::string>& skip);
+double travel_speed(double speed);
+double push_speed(double speed);
+// push.cpp
+Verdict push_toward(const world::ObjectInfo& box, const std::string& mention, Heading h,
+                    double distance, double speed, Context& ctx);
+Verdict push_to_goal(const world::ObjectInfo& box, const std::string& mention,
+                     const LocationDescriptor& goal, double speed, Context& ctx);
+
+// A point at `gap` from the footprint of `f`, on the ray from its centre along `dir`.
+world::Vec2 point_beside(const world::Footprint& f, world::Vec2 dir, double gap);
+
+// questions.cpp
+struct Truth {
+  bool value = false;
+  std::string statement;  // what is the case: "the box near the green box is red"
+};
+std::variant<Truth, Verdict> evaluate(const Predication& p, Context& ctx);
+Verdict answer_query(const Query& q, Context& ctx);
+Verdict answer_assertion(const Predication& p, Context& ctx);
+
+}  // namespace construe::solver::detail

@@ -1,0 +1,509 @@
+#include "solver/ntuple.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <set>
+#include <utility>
+
+namespace construe::solver {
+
+namespace {
+
+using nlohmann::json;
+using world::failure;
+
+template <class E>
+using Names = std::vector<std::pair<std::string_view, E>>;
+
+const Names<Givenness> kGivenness{{"definite", Givenness::definite},
+                                  {"indefinite", Givenness::indefinite},
+                                  {"wh", Givenness::wh},
+                                  {"unspecified", Givenness::unspecified}};
+const Names<Number> kNumber{{"singular", Number::singular}, {"plural", Number::plural}};
+const Names<SizeWord> kSize{{"big", SizeWord::big}, {"small", SizeWord::small}};
+const Names<Degree> kDegree{{"positive", Degree::positive},
+                            {"comparative", Degree::comparative},
+                            {"superlative", Degree::superlative}};
+const Names<Heading> kHeading{{"north", Heading::north},
+                              {"south", Heading::south},
+                              {"east", Heading::east},
+                              {"west", Heading::west}};
+const Names<Relation> kRelation{{"at", Relation::at},
+                                {"location", Relation::location},
+                                {"near", Relation::near},
+                                {"next_to", Relation::next_to},
+                                {"behind", Relation::behind},
+                                {"in_front_of", Relation::in_front_of},
+                                {"left_of", Relation::left_of},
+                                {"right_of", Relation::right_of},
+                                {"between", Relation::between},
+                                {"north_side", Relation::north_side},
+                                {"south_side", Relation::south_side},
+                                {"east_side", Relation::east_side},
+                                {"west_side", Relation::west_side},
+                                {"north_of", Relation::north_of},
+                                {"south_of", Relation::south_of},
+                                {"east_of", Relation::east_of},
+                                {"west_of", Relation::west_of}};
+const Names<ProcessKind> kKind{{"motion", ProcessKind::motion},
+                               {"caused_motion", ProcessKind::caused_motion},
+                               {"serial", ProcessKind::serial},
+                               {"stop", ProcessKind::stop}};
+const Names<Wh> kWh{
+    {"where", Wh::where}, {"which", Wh::which}, {"what", Wh::what}, {"how_many", Wh::how_many}};
+const Names<PredicateType> kPredicate{
+    {"command", PredicateType::command},     {"query", PredicateType::query},
+    {"assertion", PredicateType::assertion}, {"conditional", PredicateType::conditional},
+    {"fragment", PredicateType::fragment},   {"not_understood", PredicateType::not_understood}};
+const std::set<std::string> kReturnTypes{
+    "error_descriptor", "boolean", "location", "object_list", "count", "property", "none"};
+// Metres per unit of distance.
+const std::vector<std::pair<std::string_view, double>> kUnits{
+    {"meter", 1.0}, {"centimeter", 0.01}, {"square", 1.0}, {"inch", 0.0254}, {"foot", 0.3048}};
+
+NtupleError error_at(const std::string& pointer, std::string message) {
+  return {pointer, std::move(message)};
+}
+
+std::optional<NtupleError> only_known(const json& j, const std::string& at,
+                                      std::initializer_list<std::string_view> known) {
+  if (!j.is_object()) return error_at(at, "must be an object");
+  for (const auto& [key, value] : j.items()) {
+    if (std::find(known.begin(), known.end(), key) == known.end())
+      return error_at(at + "/" + key, "unknown field '" + key + "'");
+  }
+  return std::nullopt;
+}
+
+Parsed<std::string> string_field(const json& j, const std::string& at, const char* key) {
+  const json& v = j.at(key);
+  if (!v.is_string()) return failure(error_at(at + "/" + key, "must be a string"));
+  return v.get<std::string>();
+}
+
+template <class E>
+Parsed<E> enum_field(const json& j, const std::string& at, const char* key, const Names<E>& names) {
+  auto s = string_field(j, at, key);
+  if (!s) return failure(s.error());
+  for (const auto& [name, value] : names) {
+    if (name == s.value()) return value;
+  }
+  return failure(error_at(at + "/" + key, "'" + s.value() + "' is not a known " + key));
+}
+
+Parsed<double> number_field(const json& j, const std::string& at, const char* key) {
+  const json& v = j.at(key);
+  if (!v.is_number() || !std::isfinite(v.get<double>()))
+    return failure(error_at(at + "/" + key, "must be a finite number"));
+  return v.get<double>();
+}
+
+Parsed<LocationDescriptor> parse_location(const json& j, const std::string& at) {
+  if (auto e = only_known(j, at, {"relation", "object", "second_object", "x", "y"}))
+    return failure(*e);
+  if (!j.contains("relation")) return failure(error_at(at + "/relation", "missing relation"));
+  LocationDescriptor loc;
+  loc.pointer = at;
+  auto rel = enum_field(j, at, "relation", kRelation);
+  if (!rel) return failure(rel.error());
+  loc.relation = rel.value();
+  if (loc.relation == Relation::location) {
+    if (!j.contains("x") || !j.contains("y"))
+      return failure(error_at(at, "a location needs x and y"));
+    auto x = number_field(j, at, "x");
+    if (!x) return failure(x.error());
+    auto y = number_field(j, at, "y");
+    if (!y) return failure(y.error());
+    loc.point = world::Vec2{x.value(), y.value()};
+    return loc;
+  }
+  for (const char* key : {"object", "second_object"}) {
+    if (!j.contains(key)) continue;
+    auto o = parse_object(j.at(key), at + "/" + key);
+    if (!o) return failure(o.error());
+    loc.landmarks.push_back(o.value());
+  }
+  const std::size_t wanted = loc.relation == Relation::between ? 2 : 1;
+  if (loc.landmarks.size() != wanted) {
+    return failure(error_at(at, std::string("relation '") + std::string(to_string(loc.relation)) +
+                                    "' needs " +
+                                    (wanted == 2 ? "object and second_object" : "an object")));
+  }
+  return loc;
+}
+
+Parsed<double> parse_distance(const json& j, const std::string& at) {
+  if (auto e = only_known(j, at, {"value", "units"})) return failure(*e);
+  if (!j.contains("value") || !j.contains("units"))
+    return failure(error_at(at, "a distance needs value and units"));
+  auto v = number_field(j, at, "value");
+  if (!v) return failure(v.error());
+  auto u = string_field(j, at, "units");
+  if (!u) return failure(u.error());
+  for (const auto& [name, metres] : kUnits) {
+    if (name == u.value()) return v.value() * metres;
+  }
+  return failure(error_at(at + "/units", "'" + u.value() + "' is not a known unit"));
+}
+
+Parsed<Process> parse_process(const json& j, const std::string& at) {
+  if (auto e = only_known(j, at,
+                          {"kind", "action", "protagonist", "acted_upon", "heading", "distance",
+                           "speed", "goal", "control_state", "processes"})) {
+    return failure(*e);
+  }
+  if (!j.contains("kind")) return failure(error_at(at + "/kind", "missing kind"));
+  Process p;
+  p.pointer = at;
+  auto kind = enum_field(j, at, "kind", kKind);
+  if (!kind) return failure(kind.error());
+  p.kind = kind.value();
+  if (j.contains("action")) {
+    auto a = string_field(j, at, "action");
+    if (!a) return failure(a.error());
+    p.action = a.value();
+  }
+  for (const auto& [key, slot] :
+       {std::pair{"protagonist", &p.protagonist}, std::pair{"acted_upon", &p.acted_upon}}) {
+    if (!j.contains(key)) continue;
+    auto o = parse_object(j.at(key), at + "/" + key);
+    if (!o) return failure(o.error());
+    *slot = o.value();
+  }
+  if (j.contains("heading")) {
+    auto h = enum_field(j, at, "heading", kHeading);
+    if (!h) return failure(h.error());
+    p.heading = h.value();
+  }
+  if (j.contains("distance")) {
+    auto d = parse_distance(j.at("distance"), at + "/distance");
+    if (!d) return failure(d.error());
+    if (d.value() < 0.0) return failure(error_at(at + "/distance", "a distance is not negative"));
+    p.distance = d.value();
+  }
+  if (j.contains("speed")) {
+    auto s = number_field(j, at, "speed");
+    if (!s) return failure(s.error());
+    if (s.value() < 0.0 || s.value() > 1.0)
+      return failure(error_at(at + "/speed", "speed is between 0 and 1"));
+    p.speed = s.value();
+  }
+  if (j.contains("goal")) {
+    auto g = parse_location(j.at("goal"), at + "/goal");
+    if (!g) return failure(g.error());
+    p.goal = g.value();
+  }
+  if (j.contains("control_state")) {
+    auto c = string_field(j, at, "control_state");
+    if (!c) return failure(c.error());
+    if (c.value() != "ongoing" && c.value() != "ended")
+      return failure(error_at(at + "/control_state", "must be ongoing or ended"));
+  }
+  if (j.contains("processes")) {
+    const json& steps = j.at("processes");
+    if (!steps.is_array() || steps.empty())
+      return failure(error_at(at + "/processes", "must be a non-empty array"));
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      auto s = parse_process(steps.at(i), at + "/processes/" + std::to_string(i));
+      if (!s) return failure(s.error());
+      p.steps.push_back(s.value());
+    }
+  }
+  if (p.kind == ProcessKind::serial && p.steps.empty())
+    return failure(error_at(at + "/processes", "a serial process needs processes"));
+  return p;
+}
+
+Parsed<Property> parse_property(const json& j, const std::string& at) {
+  if (auto e = only_known(j, at, {"name", "value", "degree"})) return failure(*e);
+  if (!j.contains("name")) return failure(error_at(at + "/name", "missing name"));
+  Property p;
+  auto name = string_field(j, at, "name");
+  if (!name) return failure(name.error());
+  if (name.value() != "color" && name.value() != "size")
+    return failure(error_at(at + "/name", "a property is color or size"));
+  p.name = name.value();
+  if (j.contains("value")) {
+    auto v = string_field(j, at, "value");
+    if (!v) return failure(v.error());
+    p.value = v.value();
+  }
+  if (j.contains("degree")) {
+    auto d = enum_field(j, at, "degree", kDegree);
+    if (!d) return failure(d.error());
+    p.degree = d.value();
+  }
+  if (p.name == "size" && p.value != "big" && p.value != "small")
+    return failure(error_at(at + "/value", "a size is big or small"));
+  return p;
+}
+
+Parsed<Comparison> parse_comparison(const json& j, const std::string& at) {
+  if (auto e = only_known(j, at, {"property", "direction", "object"})) return failure(*e);
+  if (!j.contains("object")) return failure(error_at(at + "/object", "missing object"));
+  Comparison c;
+  if (j.contains("property")) {
+    auto p = string_field(j, at, "property");
+    if (!p) return failure(p.error());
+    if (p.value() != "size") return failure(error_at(at + "/property", "only size compares"));
+  }
+  if (j.contains("direction")) {
+    auto d = string_field(j, at, "direction");
+    if (!d) return failure(d.error());
+    if (d.value() != "more" && d.value() != "less")
+      return failure(error_at(at + "/direction", "must be more or less"));
+    c.more = d.value() == "more";
+  }
+  auto o = parse_object(j.at("object"), at + "/object");
+  if (!o) return failure(o.error());
+  c.object = o.value();
+  return c;
+}
+
+Parsed<Predication> parse_predication(const json& j, const std::string& at) {
+  if (auto e = only_known(j, at, {"protagonist", "property", "relation", "comparison", "category"}))
+    return failure(*e);
+  if (!j.contains("protagonist"))
+    return failure(error_at(at + "/protagonist", "missing protagonist"));
+  Predication p;
+  p.pointer = at;
+  auto who = parse_object(j.at("protagonist"), at + "/protagonist");
+  if (!who) return failure(who.error());
+  p.protagonist = who.value();
+  if (j.contains("property")) {
+    auto v = parse_property(j.at("property"), at + "/property");
+    if (!v) return failure(v.error());
+    p.property = v.value();
+  }
+  if (j.contains("relation")) {
+    auto v = parse_location(j.at("relation"), at + "/relation");
+    if (!v) return failure(v.error());
+    p.relation = v.value();
+  }
+  if (j.contains("comparison")) {
+    auto v = parse_comparison(j.at("comparison"), at + "/comparison");
+    if (!v) return failure(v.error());
+    p.comparison = v.value();
+  }
+  if (j.contains("category")) {
+    auto v = parse_object(j.at("category"), at + "/category");
+    if (!v) return failure(v.error());
+    p.category = v.value();
+  }
+  return p;
+}
+
+Parsed<Query> parse_query(const json& j, const std::string& at) {
+  if (auto e = only_known(j, at, {"specific_wh", "asked_property", "predication"}))
+    return failure(*e);
+  if (!j.contains("predication"))
+    return failure(error_at(at + "/predication", "missing predication"));
+  Query q;
+  if (j.contains("specific_wh")) {
+    auto wh = enum_field(j, at, "specific_wh", kWh);
+    if (!wh) return failure(wh.error());
+    q.wh = wh.value();
+  }
+  if (j.contains("asked_property")) {
+    auto a = string_field(j, at, "asked_property");
+    if (!a) return failure(a.error());
+    if (a.value() != "color" && a.value() != "size" && a.value() != "location")
+      return failure(error_at(at + "/asked_property", "must be color, size or location"));
+    q.asked_property = a.value();
+  }
+  auto p = parse_predication(j.at("predication"), at + "/predication");
+  if (!p) return failure(p.error());
+  q.predication = p.value();
+  return q;
+}
+
+Parsed<std::vector<ObjectDescriptor>> parse_addressees(const json& j) {
+  std::vector<ObjectDescriptor> out;
+  if (j.is_array()) {
+    if (j.empty()) return failure(error_at("/addressee", "an addressee list is not empty"));
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      auto o = parse_object(j.at(i), "/addressee/" + std::to_string(i));
+      if (!o) return failure(o.error());
+      out.push_back(o.value());
+    }
+    return out;
+  }
+  auto o = parse_object(j, "/addressee");
+  if (!o) return failure(o.error());
+  out.push_back(o.value());
+  return out;
+}
+
+// Parses the optional top-level member `key` with `parse` into `slot`.
+template <class T, class F>
+std::optional<NtupleError> optional_member(const json& j, const char* key, F parse,
+                                           std::optional<T>& slot) {
+  if (!j.contains(key)) return std::nullopt;
+  auto v = parse(j.at(key), std::string("/") + key);
+  if (!v) return v.error();
+  slot = v.value();
+  return std::nullopt;
+}
+
+std::optional<NtupleError> check_required_parts(const Request& r) {
+  switch (r.type) {
+    case PredicateType::command:
+      if (!r.process) return error_at("/process", "a command needs a process");
+      break;
+    case PredicateType::conditional:
+      if (!r.process) return error_at("/process", "a conditional needs a process");
+      if (!r.condition) return error_at("/condition", "a conditional needs a condition");
+      break;
+    case PredicateType::query:
+      if (!r.query) return error_at("/query", "a query needs a query");
+      break;
+    case PredicateType::assertion:
+      if (!r.assertion) return error_at("/assertion", "an assertion needs an assertion");
+      break;
+    case PredicateType::fragment:
+      if (!r.fragment) return error_at("/fragment", "a fragment needs a fragment");
+      break;
+    case PredicateType::not_understood:
+      break;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+Parsed<ObjectDescriptor> parse_object(const json& j, const std::string& at) {
+  if (auto e = only_known(j, at,
+                          {"type", "givenness", "number", "referent", "color", "size", "degree",
+                           "location", "pronoun", "anaphoric_one"})) {
+    return failure(*e);
+  }
+  if (!j.contains("type")) return failure(error_at(at + "/type", "missing type"));
+  ObjectDescriptor d;
+  d.pointer = at;
+  auto type = string_field(j, at, "type");
+  if (!type) return failure(type.error());
+  d.type = type.value();
+  if (j.contains("givenness")) {
+    auto g = enum_field(j, at, "givenness", kGivenness);
+    if (!g) return failure(g.error());
+    d.givenness = g.value();
+  }
+  if (j.contains("number")) {
+    auto n = enum_field(j, at, "number", kNumber);
+    if (!n) return failure(n.error());
+    d.number = n.value();
+  }
+  for (const auto& [key, slot] :
+       {std::pair{"referent", &d.referent}, std::pair{"color", &d.color}}) {
+    if (!j.contains(key)) continue;
+    auto s = string_field(j, at, key);
+    if (!s) return failure(s.error());
+    *slot = s.value();
+  }
+  if (j.contains("size")) {
+    auto s = enum_field(j, at, "size", kSize);
+    if (!s) return failure(s.error());
+    d.size = s.value();
+  }
+  if (j.contains("degree")) {
+    auto g = enum_field(j, at, "degree", kDegree);
+    if (!g) return failure(g.error());
+    d.degree = g.value();
+  }
+  if (j.contains("location")) {
+    auto l = parse_location(j.at("location"), at + "/location");
+    if (!l) return failure(l.error());
+    d.location = std::make_shared<const LocationDescriptor>(l.value());
+  }
+  if (j.contains("pronoun")) {
+    auto s = string_field(j, at, "pronoun");
+    if (!s) return failure(s.error());
+    d.pronoun = true;
+  }
+  if (j.contains("anaphoric_one")) {
+    if (!j.at("anaphoric_one").is_boolean())
+      return failure(error_at(at + "/anaphoric_one", "must be a boolean"));
+    d.anaphoric_one = j.at("anaphoric_one").get<bool>();
+  }
+  return d;
+}
+
+Parsed<Request> parse_request(const json& j) {
+  if (auto e = only_known(j, "",
+                          {"predicate_type", "return_type", "utterance", "addressee", "process",
+                           "condition", "query", "assertion", "fragment", "missing"})) {
+    return failure(*e);
+  }
+  for (const char* key : {"predicate_type", "return_type"}) {
+    if (!j.contains(key)) return failure(error_at(std::string("/") + key, "missing field"));
+  }
+  Request r;
+  auto type = enum_field(j, "", "predicate_type", kPredicate);
+  if (!type) return failure(type.error());
+  r.type = type.value();
+  auto ret = string_field(j, "", "return_type");
+  if (!ret) return failure(ret.error());
+  if (!kReturnTypes.contains(ret.value()))
+    return failure(error_at("/return_type", "'" + ret.value() + "' is not a return type"));
+  r.return_type = ret.value();
+  if (j.contains("utterance")) {
+    auto u = string_field(j, "", "utterance");
+    if (!u) return failure(u.error());
+    r.utterance = u.value();
+  }
+  if (j.contains("addressee")) {
+    auto a = parse_addressees(j.at("addressee"));
+    if (!a) return failure(a.error());
+    r.addressees = a.value();
+  }
+  if (auto e = optional_member(j, "process", parse_process, r.process)) return failure(*e);
+  if (auto e = optional_member(j, "condition", parse_predication, r.condition)) return failure(*e);
+  if (auto e = optional_member(j, "assertion", parse_predication, r.assertion)) return failure(*e);
+  if (auto e = optional_member(j, "query", parse_query, r.query)) return failure(*e);
+  if (auto e = optional_member(j, "fragment", parse_object, r.fragment)) return failure(*e);
+  if (j.contains("missing")) {
+    const json& m = j.at("missing");
+    if (!m.is_array()) return failure(error_at("/missing", "must be an array of strings"));
+    for (const json& s : m) {
+      if (!s.is_string()) return failure(error_at("/missing", "must be an array of strings"));
+      r.missing.push_back(s.get<std::string>());
+    }
+  }
+  if (auto e = check_required_parts(r)) return failure(*e);
+  return r;
+}
+
+std::string_view to_string(Heading h) {
+  for (const auto& [name, value] : kHeading) {
+    if (value == h) return name;
+  }
+  return "?";
+}
+
+std::string_view to_string(Relation r) {
+  for (const auto& [name, value] : kRelation) {
+    if (value == r) return name;
+  }
+  return "?";
+}
+
+world::Vec2 unit_vector(Heading h) {
+  switch (h) {
+    case Heading::north:
+      return {0.0, 1.0};
+    case Heading::south:
+      return {0.0, -1.0};
+    case Heading::east:
+      return {1.0, 0.0};
+    case Heading::west:
+      return {-1.0, 0.0};
+  }
+  return {};
+}
+
+double yaw_of(Heading h) {
+  return world::yaw_of(unit_vector(h));
+}
+
+}  // namespace construe::solver

@@ -1,0 +1,33 @@
+// Spatial relations and sizes computed from the world's geometry. The thresholds are in
+// thresholds.hpp (and docs/solver.md).
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "solver/ntuple.hpp"
+#include "world/world.hpp"
+
+namespace construe::solver {
+
+// Edge-to-edge distance of two objects' footprints (0 when they touch).
+double gap(const world::ObjectInfo& a, const world::ObjectInfo& b);
+
+// The direction a directional relation points to from the landmark: north_of is north;
+// behind is away from the viewer (the robot), in_front_of toward it; left_of/right_of are
+// to the viewer's left/right as it looks at the landmark. Empty for the other relations
+// (and when the viewer stands on the landmark).
+std::optional<world::Vec2> relation_axis(Relation r, world::Vec2 landmark, world::Vec2 viewer);
+
+// Whether `o` stands in relation `r` to `landmarks` (one, or two for between), or to
+// `point` for the relation `location`. `viewer` is the robot's position.
+bool relation_holds(Relation r, const world::ObjectInfo& o,
+                    const std::vector<world::ObjectInfo>& landmarks,
+                    std::optional<world::Vec2> point, world::Vec2 viewer);
+
+enum class SizeClass { big, small, neither };
+
+// big/small of `o` relative to `kind`, the objects of its descriptor's type.
+SizeClass size_class(const world::ObjectInfo& o, const std::vector<world::ObjectInfo>& kind);
+
+}  // namespace construe::solver
