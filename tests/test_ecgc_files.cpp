@@ -364,3 +364,22 @@ TEST_CASE("garbage: deeply nested and truncated ontology statements", "[files][g
   CHECK(summary(truncated) == Strings{"ontology-syntax 3", "ontology-syntax 3"});
   CHECK(ont.types.size() == 1);
 }
+
+TEST_CASE("garbage: a byte-order mark is reported, and read as the ICSI readers do",
+          "[files][garbage]") {
+  const std::string bom = "\xEF\xBB\xBF";
+  Parsed tok;
+  auto file = tokens(tok, bom + "mug :: Noun :: self.m <-- @mug\n");
+  CHECK(summary(tok) == Strings{"unknown-character 1"});
+  REQUIRE(file.entries.size() == 1);
+  CHECK(file.entries[0].lemma.text == bom + "mug");  // part of the lemma, as in the ICSI reader
+  Parsed ont;
+  ontology(ont, bom + "DEFS:\n(type a)\nINSTS:\n");
+  CHECK(summary(ont) == Strings{"unknown-character 1"});
+  CHECK(ont.diags.items()[0].message.find("U+FEFF") != std::string::npos);
+  Parsed pr;
+  add(pr, bom + "BEAM_SIZE = 3\n", "test.prefs");
+  auto prefs = ecgc::parse_prefs(pr.file, pr.sources, pr.diags);
+  CHECK(summary(pr) == Strings{"ignored-prefs-line 1", "unknown-character 1"});
+  CHECK(prefs.setting("BEAM_SIZE") == nullptr);
+}

@@ -95,6 +95,7 @@ ast::MappingFile parse_mappings(FileId file, const SourceManager& sources, Diagn
   result.file = file;
   FileReporter out(file, sources.text(file), diags);
   if (!out.check_not_binary()) return result;
+  out.check_bom();
   MappingReader reader(out);
   text_files::LineReader lines(out.text());
   text_files::Line line;

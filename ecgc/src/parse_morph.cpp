@@ -60,7 +60,7 @@ class MorphDictionaryReader {
       std::size_t end = field.find_first_of("/,", start);
       if (end == std::string_view::npos) end = field.size();
       std::string_view name = field.substr(start, end - start);
-      if (!is_identifier(name)) {
+      if (!text_files::is_name(name)) {
         out_.report("morph-bad-format", name.empty() ? field : name,
                     name.empty() ? "an empty inflection name in " + in_quotes(field)
                                  : "the inflection name " + in_quotes(name) + " is not a name");
@@ -173,7 +173,7 @@ class InflectionTableReader {
     std::vector<std::string_view> names;
     text_files::split_trimmed(field, ",", names);
     for (std::string_view name : names) {
-      if (!is_identifier(name)) {
+      if (!text_files::is_name(name)) {
         out_.report(
             "inflection-bad-format", name.empty() ? field : name,
             "the inflection key " + in_quotes(field) + " holds " +
@@ -247,7 +247,7 @@ class InflectionTableReader {
     std::vector<std::string_view> names;
     text_files::split_trimmed(field, ", ", names);
     for (std::string_view name : names) {
-      if (!is_identifier(name)) {
+      if (!text_files::is_name(name)) {
         out_.report("inflection-bad-format", name.empty() ? field : name,
                     "expected a construction name, found " + in_quotes(name) +
                         " (names are separated by a comma and one blank)");
@@ -314,6 +314,7 @@ ast::MorphDictionary parse_morph_dictionary(FileId file, const SourceManager& so
   result.file = file;
   FileReporter out(file, sources.text(file), diags);
   if (!out.check_not_binary()) return result;
+  out.check_bom();
   std::string_view text = out.text();
   // Real dictionaries average about 55 bytes a line; garbage with many empty lines must not
   // make us reserve a form per byte.
@@ -332,6 +333,7 @@ ast::InflectionTable parse_inflection_table(FileId file, const SourceManager& so
   result.file = file;
   FileReporter out(file, sources.text(file), diags);
   if (!out.check_not_binary()) return result;
+  out.check_bom();
   InflectionTableReader reader(out, result);
   text_files::LineReader lines(out.text());
   text_files::Line line;

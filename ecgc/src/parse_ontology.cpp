@@ -195,7 +195,7 @@ class OntologyLexer {
     pos_ += n;
     if (out_.full()) return;
     out_.report("unknown-character", out_.span(b, pos_),
-                "unknown character " + in_quotes(text_.substr(b, n)) +
+                "unknown character " + text_files::describe_character(cp, text_.substr(b, n)) +
                     " in an ontology (the ICSI reader skips it)");
   }
 

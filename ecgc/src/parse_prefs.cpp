@@ -97,6 +97,7 @@ class PrefsReader {
     stack_.push_back(canonical(sources_.path(file)));
     FileReporter out(file, sources_.text(file), diags_);
     if (out.check_not_binary()) {
+      out.check_bom();
       std::optional<OpenBlock> block;
       text_files::LineReader lines(out.text());
       text_files::Line line;

@@ -180,6 +180,15 @@ class FileReporter {
     return false;
   }
 
+  // A byte-order mark is not skipped by the ICSI readers: it becomes part of the first line
+  // (a prefs key, a lemma, a section name), which then silently means something else.
+  void check_bom() {
+    if (!text_.starts_with("\xEF\xBB\xBF")) return;
+    report("unknown-character", span(0, 3),
+           "a byte-order mark (U+FEFF) starts the file; the ICSI readers take it as part of the "
+           "first line: save the file as UTF-8 without BOM");
+  }
+
   // A file holding NUL bytes is not text: one diagnostic instead of one per line.
   bool check_not_binary() {
     std::size_t nul = text_.find('\0');
@@ -196,6 +205,33 @@ class FileReporter {
   std::size_t limit_;
   std::size_t count_ = 0;
 };
+
+// is_identifier() with a fast path for plain ASCII names, which is what the large word-form
+// dictionaries hold (one call per inflection name, 150,000 calls for the CELEX one).
+inline bool is_name(std::string_view s) {
+  auto ascii_start = [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+  };
+  auto ascii_continue = [&](char c) {
+    return ascii_start(c) || (c >= '0' && c <= '9') || c == '-';
+  };
+  if (s.empty() || !ascii_start(s.front())) return is_identifier(s);
+  for (char c : s.substr(1)) {
+    if (!ascii_continue(c)) return is_identifier(s);
+  }
+  return true;
+}
+
+// How to name a character in a message: invisible ones by their code point.
+inline std::string describe_character(char32_t cp, std::string_view as_written) {
+  if (cp == 0xFEFF) return "a byte-order mark (U+FEFF)";
+  if (cp == 0xA0) return "a non-breaking space (U+00A0)";
+  if (cp < 0x20 || cp == 0x7F) {
+    const char* hex = "0123456789ABCDEF";
+    return std::string("control character U+00") + hex[(cp >> 4) & 0xF] + hex[cp & 0xF];
+  }
+  return "'" + std::string(as_written) + "'";
+}
 
 inline std::string in_quotes(std::string_view s) {
   std::string out;

@@ -137,6 +137,7 @@ ast::TokenFile parse_tokens(FileId file, const SourceManager& sources, Diagnosti
   result.file = file;
   FileReporter out(file, sources.text(file), diags);
   if (!out.check_not_binary()) return result;
+  out.check_bom();
   TokenReader reader(out);
   text_files::LineReader lines(out.text());
   text_files::Line line;
