@@ -376,7 +376,15 @@ class ProjectLoader {
     FileCollector collector(diags_, exts);
     for (const ast::PrefsItem* item : items("ONTOLOGY_PATHS")) {
       fs::path root = resolve(item->text, item->span.file);
-      if (!collector.collect(root, item->span, found)) report_missing(root, item->text, item->span);
+      std::size_t before = found.size();
+      if (!collector.collect(root, item->span, found)) {
+        report_missing(root, item->text, item->span);
+      } else if (found.size() == before && !fs::is_directory(root)) {
+        diags_.report("ignored-ontology-file", item->span,
+                      root.string() +
+                          " is not read: its name ends with none of the "
+                          "ONTOLOGY_EXTENSIONS");
+      }
     }
     if (found.size() == 1) {
       if (auto id = add_file(found.front())) {
