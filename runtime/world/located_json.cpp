@@ -122,13 +122,19 @@ class PointerTracker {
   std::vector<Frame> frames_;
 };
 
-// nlohmann's message reads "[json.exception.parse_error.101] parse error at line 2,
-// column 3: syntax error ..."; keep what follows the position.
+// nlohmann's messages read "[json.exception.parse_error.101] parse error at line 2,
+// column 3: syntax error ..." or "[json.exception.out_of_range.406] number overflow ...":
+// keep the explanation, without the tag and the position (given separately).
 std::string explanation(const std::string& what) {
-  const auto column = what.find("column ");
-  const auto colon = what.find(": ", column == std::string::npos ? 0 : column);
-  if (colon == std::string::npos) return what;
-  return what.substr(colon + 2);
+  std::string out = what;
+  if (const auto tag = out.find("] "); !out.empty() && out[0] == '[' && tag != std::string::npos)
+    out = out.substr(tag + 2);
+  if (out.rfind("parse error", 0) == 0) {
+    const auto column = out.find("column ");
+    const auto colon = out.find(": ", column == std::string::npos ? 0 : column);
+    if (colon != std::string::npos) out = out.substr(colon + 2);
+  }
+  return out;
 }
 
 }  // namespace
@@ -173,6 +179,11 @@ Result<LocatedJson, JsonSyntaxError> parse_located_json(std::string_view text) {
     // e.byte is 1-based: the position of the character that broke the syntax.
     const std::size_t at = e.byte == 0 ? 0 : e.byte - 1;
     const auto [line, column] = line_and_column(text, at);
+    return failure(JsonSyntaxError{line, column, explanation(e.what())});
+  } catch (const nlohmann::json::exception& e) {
+    // A number too large for a double ("1e999") is reported as out_of_range, without a
+    // position: the characters read so far tell where.
+    const auto [line, column] = line_and_column(text, consumed == 0 ? 0 : consumed - 1);
     return failure(JsonSyntaxError{line, column, explanation(e.what())});
   }
   return out;

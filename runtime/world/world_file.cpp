@@ -46,14 +46,19 @@ const char* kind_of(const json& v) {
 }
 
 FieldError wrong_kind(const std::string& at, const char* wanted, const json& v) {
-  return {at, std::string("must be ") + wanted + ", got " + kind_of(v)};
+  const std::string what = at.empty() ? "a world file" : "it";
+  return {at, what + " must be " + wanted + ", got " + kind_of(v)};
 }
 
 // Rejects members not in `known`: a misspelt field would otherwise be silently ignored.
 std::optional<FieldError> only_known(const json& obj, const std::string& at,
                                      const std::set<std::string>& known) {
   for (const auto& [key, value] : obj.items()) {
-    if (!known.contains(key)) return FieldError{at + "/" + key, "unknown field '" + key + "'"};
+    if (known.contains(key)) continue;
+    std::string list;
+    for (const std::string& k : known)
+      list += (list.empty() ? "" : ", ") + k;
+    return FieldError{at + "/" + key, "unknown field '" + key + "' (known: " + list + ")"};
   }
   return std::nullopt;
 }
@@ -68,7 +73,7 @@ Parsed<double> number_at(const json& obj, const std::string& at, const std::stri
   const json& v = obj.at(key);
   if (!v.is_number()) return failure(wrong_kind(here, "a number", v));
   const double d = v.get<double>();
-  if (!std::isfinite(d)) return failure(FieldError{here, "must be a finite number"});
+  if (!std::isfinite(d)) return failure(FieldError{here, "it must be a finite number"});
   return d;
 }
 
