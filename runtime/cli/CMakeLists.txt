@@ -1,6 +1,6 @@
 # The `ecg` tool. Each stage library that provides subcommands is linked when it exists.
 file(GLOB ECG_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(ecg main.cpp commands.cpp ${ECG_COMMAND_SOURCES})
+add_executable(ecg main.cpp commands.cpp common.cpp ${ECG_COMMAND_SOURCES})
 target_include_directories(ecg PRIVATE ${CMAKE_SOURCE_DIR}/runtime)
 target_link_libraries(ecg PRIVATE construe_format construe_warnings Boost::program_options
                       nlohmann_json::nlohmann_json)

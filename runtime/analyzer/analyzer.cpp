@@ -1,0 +1,187 @@
+#include "analyzer/analyzer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "analyzer/search.hpp"
+
+namespace construe {
+
+using analysis::kNone;
+
+struct Analyzer::Workspace {
+  explicit Workspace(const Table& t) : atoms(t) {}
+  analysis::AtomPool atoms;
+  analysis::Chart chart, robust_chart;
+};
+
+Analyzer::Analyzer(const Table& table, AnalyzerOptions options)
+    : table_(&table), options_(options), work_(std::make_unique<Workspace>(table)) {
+  if (options_.num_analyses <= 0) options_.num_analyses = table.parameters().num_analyses;
+  if (options_.multi_root_penalty == 0) options_.multi_root_penalty = table.parameters().multi_root_penalty;
+  if (options_.multi_root_penalty > 0) options_.multi_root_penalty = -options_.multi_root_penalty;
+}
+
+Analyzer::~Analyzer() = default;
+Analyzer::Analyzer(Analyzer&&) noexcept = default;
+Analyzer& Analyzer::operator=(Analyzer&&) noexcept = default;
+
+namespace {
+
+SemSpec semspec_of(const Table& t, const analysis::Graph& g, const analysis::AtomPool& atoms) {
+  std::vector<SemSpec::Node> nodes(g.node_count);
+  for (std::uint32_t i = 0; i < g.node_count; ++i) {
+    const analysis::Node& n = g.nodes[i];
+    SemSpec::Node& out = nodes[i];
+    out.type = n.type;
+    out.flags = n.flags;
+    if (n.atom != kNone) out.value = std::string(atoms.str(n.atom));
+    for (const analysis::Arc& a : analysis::arcs_of(g, i)) out.roles.emplace_back(a.role, a.target);
+  }
+  return SemSpec(t, std::move(nodes));
+}
+
+Analysis make_analysis(const Table& t, analysis::Deriver& d, std::uint32_t item,
+                       const analysis::Deriver::Derivation& derivation, const analysis::AtomPool& atoms) {
+  Analysis a;
+  a.cost = derivation.score;
+  a.roots.push_back(d.tree(item, derivation, a.tree));
+  a.semspec = semspec_of(t, d.arena().view(d.replay(item, derivation)), atoms);
+  return a;
+}
+
+double elapsed_us(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+AnalysisResult Analyzer::analyze(std::string_view utterance) {
+  auto tokens = tokenize(utterance);
+  if (!tokens) {
+    AnalysisResult r;
+    r.error = tokens.error().message;
+    return r;
+  }
+  return analyze(tokens.value());
+}
+
+AnalysisResult Analyzer::analyze(const std::vector<Token>& tokens) {
+  const auto t0 = std::chrono::steady_clock::now();
+  AnalysisResult result;
+  result.tokens = tokens;
+  const Table& t = *table_;
+  if (tokens.empty()) {
+    result.error = "the input has no words";
+    return result;
+  }
+  if (tokens.size() > static_cast<std::size_t>(options_.max_words)) {
+    result.error = "the input has " + std::to_string(tokens.size()) + " tokens; the limit is " +
+                   std::to_string(options_.max_words) + " (--max-words)";
+    return result;
+  }
+  Lexicalized lex = lexicalize(t, tokens);
+  result.unknown_words = lex.unknown;
+  Workspace& w = *work_;
+  w.atoms.clear();
+  w.chart.clear();
+  analysis::SearchContext ctx{t, options_, t0 + std::chrono::milliseconds(options_.timeout_ms)};
+  result.error = analysis::build_chart(ctx, lex, false, w.chart);
+  const auto n = static_cast<std::uint32_t>(tokens.size());
+  if (result.error.empty()) {
+    analysis::Deriver deriver(ctx, w.chart, w.atoms);
+    std::uint32_t root = analysis::find_root(w.chart, t, 0, n);
+    for (std::uint32_t k = 0; root != kNone && k < static_cast<std::uint32_t>(options_.num_analyses); ++k) {
+      const analysis::Deriver::Derivation* d = deriver.get(root, k);
+      if (!d) break;
+      result.analyses.push_back(make_analysis(t, deriver, root, *d, w.atoms));
+    }
+    result.ok = !result.analyses.empty();
+    result.candidates = w.chart.candidates;
+    result.stats.unifications += deriver.unifications();
+    result.stats.failed_unifications += deriver.failures();
+    if (!result.ok && deriver.budget_exhausted()) {
+      result.error = "the analysis stopped at its limit of " + std::to_string(options_.max_unifications) +
+                     " unifications or " + std::to_string(options_.timeout_ms) + " ms";
+    }
+  }
+  result.stats.items += w.chart.items.size();
+  result.stats.edges += w.chart.edges.size();
+  if (!result.ok && result.error.empty() && options_.partial) {
+    // No analysis spans the input: the best cover by several roots, left to right.
+    w.robust_chart.clear();
+    std::string error = analysis::build_chart(ctx, lex, true, w.robust_chart);
+    result.stats.items += w.robust_chart.items.size();
+    result.stats.edges += w.robust_chart.edges.size();
+    if (!error.empty()) {
+      result.error = error;
+    } else {
+      analysis::Deriver deriver(ctx, w.robust_chart, w.atoms);
+      struct Best {
+        double score = analysis::kImpossible;
+        std::uint32_t from = kNone, item = kNone;  // item kNone: the word is skipped
+      };
+      std::vector<Best> best(n + 1);
+      best[0].score = 0;
+      for (std::uint32_t j = 1; j <= n; ++j) {
+        best[j] = Best{best[j - 1].score + analysis::kSkippedWordCost, j - 1, kNone};
+        for (std::uint32_t i = 0; i < j; ++i) {
+          if (best[i].score <= analysis::kImpossible) continue;
+          std::uint32_t root = analysis::find_root(w.robust_chart, t, i, j);
+          if (root == kNone) continue;
+          const analysis::Deriver::Derivation* d = deriver.get(root, 0);
+          if (!d) continue;
+          double s = best[i].score + d->score + options_.multi_root_penalty;
+          if (s > best[j].score) best[j] = Best{s, i, root};
+        }
+      }
+      std::vector<std::pair<std::uint32_t, std::uint32_t>> cover;  // (start, item)
+      for (std::uint32_t j = n; j > 0;) {
+        const Best& b = best[j];
+        if (b.item == kNone) {
+          result.left_out.push_back(j - 1);
+        } else {
+          cover.emplace_back(b.from, b.item);
+          if (j - b.from == 1) result.left_out.push_back(b.from);
+        }
+        j = b.from;
+      }
+      std::reverse(cover.begin(), cover.end());
+      std::sort(result.left_out.begin(), result.left_out.end());
+      if (!cover.empty()) {
+        Analysis a;
+        a.cost = best[n].score - options_.multi_root_penalty;  // the first root costs nothing extra
+        for (const auto& [start, item] : cover) {
+          const analysis::Deriver::Derivation* d = deriver.get(item, 0);
+          a.roots.push_back(deriver.tree(item, *d, a.tree));
+          a.root_semspecs.push_back(semspec_of(t, deriver.arena().view(deriver.replay(item, *d)), w.atoms));
+        }
+        // The meaning of the widest root stands for the whole.
+        std::size_t widest = 0;
+        for (std::size_t r = 1; r < a.roots.size(); ++r) {
+          const ConstructNode& x = a.tree[a.roots[r]];
+          const ConstructNode& y = a.tree[a.roots[widest]];
+          if (x.end - x.begin > y.end - y.begin) widest = r;
+        }
+        a.semspec = a.root_semspecs[widest];
+        result.analyses.push_back(std::move(a));
+        result.partial = true;
+        result.candidates = w.robust_chart.candidates;
+      }
+      result.stats.unifications += deriver.unifications();
+      result.stats.failed_unifications += deriver.failures();
+    }
+  }
+  result.stats.microseconds = elapsed_us(t0);
+  return result;
+}
+
+std::vector<std::string> unknown_word_messages(const AnalysisResult& r) {
+  std::vector<std::string> out;
+  for (std::uint32_t p : r.unknown_words) {
+    out.push_back("unknown word '" + r.tokens[p].text + "' at position " + std::to_string(p + 1));
+  }
+  return out;
+}
+
+}  // namespace construe

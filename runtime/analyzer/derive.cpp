@@ -1,0 +1,214 @@
+// Stage two of the search: analyses drawn best-first from the packed chart (lazy k-best
+// over its hypergraph), each one's feature structure unified on the way. A derivation
+// whose unification fails is dropped and the next best is drawn, so every item's list of
+// derivations holds only consistent ones, best first.
+#include <algorithm>
+#include <bit>
+
+#include "analyzer/search.hpp"
+
+namespace construe::analysis {
+
+Deriver::Deriver(const SearchContext& ctx, Chart& chart, AtomPool& atoms)
+    : ctx_(ctx), chart_(chart), atoms_(atoms), unifier_(ctx.table, atoms) {
+  slots_.resize(chart.items.size());
+}
+
+void Deriver::start(std::uint32_t item) {
+  Slot& slot = slots_[item];
+  slot.started = true;
+  for (std::uint32_t e = chart_.items[item].edges; e != kNone; e = chart_.edges[e].next) {
+    push(slot, chart_.edges[e], e, 0, 0);
+  }
+}
+
+double Deriver::estimate(const Edge& e, std::uint32_t r1, std::uint32_t r2) {
+  auto bound = [&](std::uint32_t item, std::uint32_t r) {
+    const Slot& s = slots_[item];
+    if (r < s.list.size()) return s.list[r].score;
+    if (!s.list.empty()) return s.list.back().score;  // later ranks score no better
+    return chart_.items[item].inside;
+  };
+  double score = e.weight;
+  if (e.kind != EdgeKind::Lexical) score += bound(e.tail1, r1);
+  if (e.kind == EdgeKind::Extend) score += bound(e.tail2, r2);
+  return score;
+}
+
+void Deriver::push(Slot& slot, const Edge& e, std::uint32_t e_index, std::uint32_t r1, std::uint32_t r2) {
+  std::uint64_t key = (std::uint64_t{e_index} << 40) | (std::uint64_t{r1} << 20) | r2;
+  if (r1 >= (1u << 20) || r2 >= (1u << 20) || !slot.seen.insert(key).second) return;
+  slot.heap.push_back(Candidate{estimate(e, r1, r2), e_index, r1, r2});
+  std::push_heap(slot.heap.begin(), slot.heap.end());
+}
+
+std::span<const StringId> Deriver::drop_for(std::uint32_t constituent) {
+  const format::ConstituentRecord& k = ctx_.table.all_constituents()[constituent];
+  drop_.clear();
+  if (!(k.flags & format::kKeepInRestriction)) drop_.push_back(k.name);
+  return drop_;
+}
+
+std::span<const StringId> Deriver::drop_all(ConstructionIndex c) {
+  drop_.clear();
+  for (const format::ConstituentRecord& k : ctx_.table.constituents(ctx_.table.construction(c))) {
+    if (!(k.flags & format::kKeepInRestriction)) drop_.push_back(k.name);
+  }
+  std::sort(drop_.begin(), drop_.end());
+  return drop_;
+}
+
+bool Deriver::build(const Edge& e, const Derivation* d1, const Derivation* d2, GraphRef& out) {
+  return combine(e, d1 ? &d1->fs : nullptr, d2 ? &d2->fs : nullptr, true, out);
+}
+
+// One hyperedge's feature structure from its tails' structures `a` (the passive child of a
+// Project, the open instance of an Extend or Complete) and `b` (the child of an Extend).
+bool Deriver::combine(const Edge& e, const GraphRef* a, const GraphRef* b, bool restrict,
+                      GraphRef& out) {
+  const Table& t = ctx_.table;
+  switch (e.kind) {
+    case EdgeKind::Lexical: {
+      const LexicalCandidate& c = chart_.candidates[e.tail1];
+      Graph g = table_graph(t, c.nodes_begin, c.nodes_count);
+      StringId atom = c.value_node != kNone ? atoms_.intern(c.value) : kNone;
+      out = unifier_.copy(g, {}, arena_, c.value_node, atom);
+      return true;
+    }
+    case EdgeKind::Project: {
+      const format::ConstituentRecord& k = t.all_constituents()[e.constituent];
+      const format::ConstructionRecord& owner = t.construction(k.construction);
+      Graph parent = table_graph(t, owner.nodes_begin, owner.nodes_count);
+      Graph child = arena_.view(*a);
+      std::span<const StringId> drop = restrict ? drop_for(e.constituent) : std::span<const StringId>();
+      return k.slot_node != kNone && unifier_.unify(parent, k.slot_node, child, drop, arena_, out);
+    }
+    case EdgeKind::Extend: {
+      const format::ConstituentRecord& k = t.all_constituents()[e.constituent];
+      Graph parent = arena_.view(*a);
+      std::uint32_t slot = follow(parent, 0, k.name);
+      Graph child = arena_.view(*b);
+      std::span<const StringId> drop = restrict ? drop_for(e.constituent) : std::span<const StringId>();
+      return slot != kNone && unifier_.unify(parent, slot, child, drop, arena_, out);
+    }
+    case EdgeKind::Complete: {
+      if (!restrict) {
+        out = *a;
+        return true;
+      }
+      Graph g = arena_.view(*a);
+      out = unifier_.copy(g, drop_all(chart_.items[e.head].cxn), arena_);
+      return true;
+    }
+  }
+  return false;
+}
+
+GraphRef Deriver::replay(std::uint32_t item, const Derivation& d) {
+  (void)item;
+  const Edge& e = chart_.edges[d.edge];
+  GraphRef a, b, out;
+  if (e.kind != EdgeKind::Lexical) a = replay(e.tail1, slots_[e.tail1].list[d.rank1]);
+  if (e.kind == EdgeKind::Extend) b = replay(e.tail2, slots_[e.tail2].list[d.rank2]);
+  if (!combine(e, &a, &b, false, out)) return d.fs;
+  return out;
+}
+
+const Deriver::Derivation* Deriver::get(std::uint32_t item, std::uint32_t k) {
+  if (!slots_[item].started) start(item);
+  while (slots_[item].list.size() <= k) {
+    Slot& slot = slots_[item];
+    if (slot.heap.empty()) return nullptr;
+    if (unifier_.unifications() >= ctx_.options.max_unifications || ctx_.timed_out()) {
+      budget_exhausted_ = true;
+      return nullptr;
+    }
+    std::pop_heap(slot.heap.begin(), slot.heap.end());
+    Candidate c = slot.heap.back();
+    slot.heap.pop_back();
+    const Edge e = chart_.edges[c.edge];
+    // The tails' derivations at the candidate's ranks (copied: lists grow while we work).
+    std::optional<Derivation> d1, d2;
+    if (e.kind != EdgeKind::Lexical) {
+      const Derivation* p = get(e.tail1, c.rank1);
+      if (!p) continue;
+      d1 = *p;
+    }
+    if (e.kind == EdgeKind::Extend) {
+      const Derivation* p = get(e.tail2, c.rank2);
+      if (!p) continue;
+      d2 = *p;
+    }
+    Slot& here = slots_[item];
+    double actual = e.weight + (d1 ? d1->score : 0.0) + (d2 ? d2->score : 0.0);
+    if (actual < c.score - 1e-9) {  // the estimate was optimistic: queue it at its real score
+      c.score = actual;
+      here.heap.push_back(c);
+      std::push_heap(here.heap.begin(), here.heap.end());
+      continue;
+    }
+    GraphRef fs;
+    bool ok = build(e, d1 ? &*d1 : nullptr, d2 ? &*d2 : nullptr, fs);
+    if (e.kind != EdgeKind::Lexical) push(here, e, c.edge, c.rank1 + 1, c.rank2);
+    if (e.kind == EdgeKind::Extend) push(here, e, c.edge, c.rank1, c.rank2 + 1);
+    if (ok) here.list.push_back(Derivation{actual, fs, c.edge, c.rank1, c.rank2});
+  }
+  return &slots_[item].list[k];
+}
+
+void Deriver::collect(std::uint32_t item, const Derivation& d, std::vector<ConstructNode>& tree,
+                      std::uint32_t node) const {
+  const Table& t = ctx_.table;
+  const Edge& e = chart_.edges[d.edge];
+  if (e.kind == EdgeKind::Lexical) {
+    tree[node].candidate = static_cast<int>(e.tail1);
+    return;
+  }
+  // A finished instance: walk its chain of active derivations back to the first constituent.
+  std::vector<std::pair<std::uint32_t, std::pair<std::uint32_t, std::uint32_t>>> children;  // (constituent, (passive, rank))
+  const Derivation* a = &slots_[e.tail1].list[d.rank1];
+  std::uint32_t a_item = e.tail1;
+  while (true) {
+    const Edge& ae = chart_.edges[a->edge];
+    if (ae.kind == EdgeKind::Project) {
+      children.push_back({ae.constituent, {ae.tail1, a->rank1}});
+      break;
+    }
+    children.push_back({ae.constituent, {ae.tail2, a->rank2}});
+    a_item = ae.tail1;
+    a = &slots_[a_item].list[a->rank1];
+  }
+  std::reverse(children.begin(), children.end());
+  const Item& finished = chart_.items[e.tail1];
+  auto ks = t.constituents(t.construction(finished.cxn));
+  for (std::size_t r = 0; r < ks.size(); ++r) {
+    if (!((finished.filled >> r) & 1u)) tree[node].omitted.emplace_back(t.str(ks[r].name));
+  }
+  for (const auto& [constituent, child] : children) {
+    const Item& ci = chart_.items[child.first];
+    ConstructNode n;
+    n.construction = ci.cxn;
+    n.begin = ci.begin;
+    n.end = ci.end;
+    n.role = std::string(t.str(t.all_constituents()[constituent].name));
+    tree.push_back(std::move(n));
+    auto index = static_cast<std::uint32_t>(tree.size() - 1);
+    tree[node].children.push_back(index);
+    collect(child.first, slots_[child.first].list[child.second], tree, index);
+  }
+  (void)item;
+}
+
+std::uint32_t Deriver::tree(std::uint32_t item, const Derivation& d, std::vector<ConstructNode>& tree) const {
+  const Item& it = chart_.items[item];
+  ConstructNode root;
+  root.construction = it.cxn;
+  root.begin = it.begin;
+  root.end = it.end;
+  tree.push_back(std::move(root));
+  auto index = static_cast<std::uint32_t>(tree.size() - 1);
+  collect(item, d, tree, index);
+  return index;
+}
+
+}  // namespace construe::analysis

@@ -1,0 +1,46 @@
+// Pieces the ecg subcommands share: finding and opening a table, reading the sentences to
+// work on, argument parsing, and the JSON shapes of analyses.
+#pragma once
+
+#include <boost/program_options.hpp>
+#include <istream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analyzer/analyzer.hpp"
+#include "cli/commands.hpp"
+#include "table/table.hpp"
+
+namespace construe::cli {
+
+// -t TABLE / --lang en|es, resolved to a path: an explicit -t wins; otherwise the table the
+// build installed for the language, next to the executable (build/share/<lang>-robot.ecgt).
+struct TableOptions {
+  std::string table;
+  std::string lang = "en";
+};
+void add_table_options(boost::program_options::options_description& opts, TableOptions& t);
+std::string default_table_path(const std::string& lang);
+// Opens the table; on failure prints the reason and returns nothing.
+std::optional<Table> open_table(const TableOptions& t, std::string_view command);
+
+// Parses `args` (options plus free positional words collected in `positional`). Returns -1
+// to go on, or the exit status (0 after --help, 2 after a usage error).
+int parse_args(Args args, boost::program_options::options_description& opts,
+               std::vector<std::string>& positional, std::string_view usage);
+
+// The sentences to process: the positional words, each one sentence, or else one per line
+// of standard input (blank lines kept, so that line numbers match).
+std::vector<std::string> read_sentences(const std::vector<std::string>& positional, std::istream& in);
+
+// The construction tree of an analysis as nested JSON.
+nlohmann::json tree_json(const Table& t, const AnalysisResult& r, const Analysis& a, std::uint32_t node);
+// One JSON record for an analysed sentence (the shape `ecg analyze` prints, docs/analyzer.md).
+nlohmann::json analysis_json(const Table& t, std::string_view input, const AnalysisResult& r);
+
+// The executable's folder (for the default table and world).
+std::string executable_dir();
+
+}  // namespace construe::cli
