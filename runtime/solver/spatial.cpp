@@ -106,7 +106,11 @@ bool relation_holds(Relation r, const ObjectInfo& o, const std::vector<ObjectInf
   if (!axis || !in_cone(l.pose.position(), o.pose.position(), *axis)) return false;
   const bool side = r == Relation::north_side || r == Relation::south_side ||
                     r == Relation::east_side || r == Relation::west_side;
-  return !side || gap(o, l) <= th::kNearGap;
+  const bool view = r == Relation::behind || r == Relation::in_front_of || r == Relation::left_of ||
+                    r == Relation::right_of;
+  if (side) return gap(o, l) <= th::kNearGap;
+  if (view) return gap(o, l) <= th::kViewRelationGap;
+  return true;
 }
 
 SizeClass size_class(const ObjectInfo& o, const std::vector<ObjectInfo>& kind) {

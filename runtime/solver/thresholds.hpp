@@ -12,6 +12,9 @@ inline constexpr double kNextToGap = 0.5;
 // Directional relations (north_of, behind, left_of, ...): the direction from the
 // landmark's centre to the object's centre is within this angle of the relation's axis.
 inline constexpr double kConeHalfAngle = 0.7853981633974483;  // 45 degrees
+// The view-dependent ones (behind, in front of, left of, right of) also need the
+// footprints at most this far apart: "the box behind box3" is not one across the room.
+inline constexpr double kViewRelationGap = 3.0;
 // "between A and B": the object's centre projects inside the segment A-B, at most this
 // far from it.
 inline constexpr double kBetweenHalfWidth = 1.0;
