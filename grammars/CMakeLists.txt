@@ -1,2 +1,28 @@
-# The project's own grammars are compiled into build/share/<name>.ecgt by the normal build
-# (added once ecgc can build tables).
+# The project's own grammars, compiled by ecgc into build/share/<name>.ecgt as part of the
+# normal build, so that the runtime has embedded defaults (ecg --lang en|es).
+
+# construe_grammar(NAME PREFS DEPENDS_GLOBS...): build/share/NAME.ecgt from PREFS; rebuilt
+# when any file matching the globs changes. The build fails on any lint error or warning.
+function(construe_grammar name prefs)
+  set(deps)
+  foreach(pattern ${ARGN})
+    file(GLOB_RECURSE found CONFIGURE_DEPENDS ${pattern})
+    list(APPEND deps ${found})
+  endforeach()
+  set(out ${CONSTRUE_SHARE_DIR}/${name}.ecgt)
+  add_custom_command(
+    OUTPUT ${out}
+    COMMAND ecgc build ${prefs} -o ${out} --Werror
+    DEPENDS ecgc ${prefs} ${deps}
+    COMMENT "ecgc build ${name}"
+    VERBATIM)
+  add_custom_target(grammar_${name} ALL DEPENDS ${out})
+endfunction()
+
+foreach(g en-robot es-robot)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${g}/${g}.prefs)
+    construe_grammar(${g} ${CMAKE_CURRENT_SOURCE_DIR}/${g}/${g}.prefs
+                     ${CMAKE_CURRENT_SOURCE_DIR}/${g}/*
+                     ${CMAKE_SOURCE_DIR}/tokens/${g}*)
+  endif()
+endforeach()

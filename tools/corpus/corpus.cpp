@@ -1,0 +1,227 @@
+#include "corpus/corpus.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+namespace construe::corpus {
+namespace {
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  return s;
+}
+
+struct KeyKind {
+  std::string_view key;
+  Expectation::Kind kind;
+};
+constexpr KeyKind kKeys[] = {
+    {"analysis:", Expectation::Kind::Analysis}, {"fact:", Expectation::Kind::Fact},
+    {"cxn:", Expectation::Kind::Construction},  {"unknown:", Expectation::Kind::Unknown},
+    {"ntuple-file:", Expectation::Kind::NTupleFile}, {"ntuple:", Expectation::Kind::NTuple},
+    {"status:", Expectation::Kind::Status},     {"reply~", Expectation::Kind::ReplyRegex},
+    {"reply:", Expectation::Kind::Reply},       {"world:", Expectation::Kind::World},
+};
+
+}  // namespace
+
+bool Item::has_tag(std::string_view t) const {
+  return std::find(tags.begin(), tags.end(), t) != tags.end();
+}
+
+Result<std::vector<Item>, Error> read_corpus_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{"cannot read corpus file " + path};
+  std::vector<Item> items;
+  std::set<std::string> names;
+  std::string raw;
+  int line = 0;
+  auto fail = [&](const std::string& why) { return Error{path + ":" + std::to_string(line) + ": " + why}; };
+  while (std::getline(in, raw)) {
+    ++line;
+    std::string_view s = trim(raw);
+    if (s.empty() || s.front() == '#') continue;
+    if (s.substr(0, 4) == "=== ") {
+      Item item;
+      item.name = std::string(trim(s.substr(4)));
+      item.file = path;
+      item.line = line;
+      if (item.name.empty()) return fail("an item needs a name after '==='");
+      if (!names.insert(item.name).second) return fail("a second item named '" + item.name + "'");
+      items.push_back(std::move(item));
+      continue;
+    }
+    if (items.empty()) return fail("expected an item ('=== NAME') first");
+    Item& item = items.back();
+    if (s.front() == ':') {
+      std::string_view attr = s.substr(1);
+      std::size_t sp = attr.find(' ');
+      std::string_view key = attr.substr(0, sp);
+      std::string_view value = sp == std::string_view::npos ? "" : trim(attr.substr(sp));
+      if (key == "tags") {
+        std::size_t p = 0;
+        std::string v(value);
+        while (p < v.size()) {
+          std::size_t q = v.find(' ', p);
+          std::string tag = v.substr(p, q == std::string::npos ? q : q - p);
+          if (!tag.empty()) item.tags.push_back(tag);
+          if (q == std::string::npos) break;
+          p = q + 1;
+        }
+      } else if (key == "skip") {
+        item.skip = std::string(value);
+      } else if (key == "expected-failure") {
+        item.expected_failure = std::string(value);
+      } else {
+        return fail("unknown attribute ':" + std::string(key) + "'");
+      }
+      continue;
+    }
+    if (s.front() == '>') {
+      Turn t;
+      t.utterance = std::string(trim(s.substr(1)));
+      t.line = line;
+      item.turns.push_back(std::move(t));
+      continue;
+    }
+    bool matched = false;
+    for (const KeyKind& k : kKeys) {
+      if (s.substr(0, k.key.size()) != k.key) continue;
+      if (item.turns.empty()) return fail("an expectation before any '> utterance'");
+      item.turns.back().expect.push_back(Expectation{k.kind, std::string(trim(s.substr(k.key.size()))), line});
+      matched = true;
+      break;
+    }
+    if (!matched) return fail("cannot read this line: '" + std::string(s) + "'");
+  }
+  for (const Item& item : items) {
+    if (item.turns.empty()) {
+      line = item.line;
+      return fail("item '" + item.name + "' has no utterance");
+    }
+  }
+  return items;
+}
+
+Result<Corpus, Error> read_corpus(const std::string& path) {
+  namespace fs = std::filesystem;
+  Corpus c;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) {
+    for (const auto& e : fs::directory_iterator(path, ec)) {
+      if (e.is_regular_file() && e.path().extension() == ".corpus") c.files.push_back(e.path().string());
+    }
+    std::sort(c.files.begin(), c.files.end());
+  } else if (fs::is_regular_file(path, ec)) {
+    c.files.push_back(path);
+  } else {
+    return Error{"no corpus at " + path};
+  }
+  for (const std::string& f : c.files) {
+    auto items = read_corpus_file(f);
+    if (!items) return items.error();
+    for (Item& i : items.value()) c.items.push_back(std::move(i));
+  }
+  if (c.items.empty()) return Error{"the corpus " + path + " holds no item"};
+  return c;
+}
+
+std::vector<std::uint32_t> eval_path(const SemSpec& s, std::string_view path) {
+  std::vector<std::uint32_t> current;
+  if (s.empty()) return current;
+  current.push_back(SemSpec::root());
+  if (path == "root" || path.empty()) return current;
+  if (path.substr(0, 5) == "root.") path.remove_prefix(5);
+  while (!path.empty()) {
+    std::size_t dot = path.find('.');
+    std::string_view step = path.substr(0, dot);
+    path = dot == std::string_view::npos ? std::string_view() : path.substr(dot + 1);
+    std::set<std::uint32_t> next;
+    if (!step.empty() && step.front() == '^') {
+      std::string_view role = step.substr(1);
+      for (std::uint32_t n = 0; n < s.size(); ++n) {
+        for (const auto& [r, target] : s.node(n).roles) {
+          if (s.role_name(r) == role && std::find(current.begin(), current.end(), target) != current.end()) {
+            next.insert(n);
+          }
+        }
+      }
+    } else {
+      for (std::uint32_t n : current) {
+        if (auto t = s.follow(n, step)) next.insert(*t);
+      }
+    }
+    current.assign(next.begin(), next.end());
+    if (current.empty()) break;
+  }
+  return current;
+}
+
+std::optional<std::string> check_fact(const SemSpec& s, std::string_view fact) {
+  fact = trim(fact);
+  auto split = [&](std::string_view op) -> std::optional<std::pair<std::string_view, std::string_view>> {
+    std::size_t p = fact.find(op);
+    if (p == std::string_view::npos) return std::nullopt;
+    return std::make_pair(trim(fact.substr(0, p)), trim(fact.substr(p + op.size())));
+  };
+  auto describe = [&](std::uint32_t n) {
+    std::string d = "#" + std::to_string(n);
+    if (!s.type_name(n).empty()) d += std::string(" ") + (s.lattice(n) == "ontology" ? "@" : "") + std::string(s.type_name(n));
+    if (s.node(n).value) d += " = \"" + *s.node(n).value + "\"";
+    return d;
+  };
+  auto found = [&](const std::vector<std::uint32_t>& nodes) {
+    std::string d;
+    for (std::uint32_t n : nodes) d += (d.empty() ? "" : ", ") + describe(n);
+    return d.empty() ? std::string("nothing") : d;
+  };
+  if (auto p = split(" == ")) {
+    auto a = eval_path(s, p->first), b = eval_path(s, p->second);
+    for (std::uint32_t x : a) {
+      if (std::find(b.begin(), b.end(), x) != b.end()) return std::nullopt;
+    }
+    return "'" + std::string(p->first) + "' (" + found(a) + ") and '" + std::string(p->second) + "' (" +
+           found(b) + ") are not the same node";
+  }
+  if (fact.size() > 7 && fact.substr(fact.size() - 7) == " exists") {
+    std::string_view path = trim(fact.substr(0, fact.size() - 7));
+    if (!eval_path(s, path).empty()) return std::nullopt;
+    return "'" + std::string(path) + "' reaches no node";
+  }
+  if (fact.size() > 7 && fact.substr(fact.size() - 7) == " absent") {
+    std::string_view path = trim(fact.substr(0, fact.size() - 7));
+    auto nodes = eval_path(s, path);
+    if (nodes.empty()) return std::nullopt;
+    return "'" + std::string(path) + "' reaches " + found(nodes);
+  }
+  if (auto p = split(" is ")) {
+    auto nodes = eval_path(s, p->first);
+    std::string_view type = p->second;
+    bool ontology = !type.empty() && type.front() == '@';
+    if (ontology) type.remove_prefix(1);
+    for (std::uint32_t n : nodes) {
+      if (s.is_a(n, type) && (s.lattice(n) == "ontology") == ontology) return std::nullopt;
+    }
+    return "'" + std::string(p->first) + "' is " + found(nodes) + ", not " + std::string(p->second) + " or below";
+  }
+  if (auto p = split(" = ")) {
+    auto nodes = eval_path(s, p->first);
+    std::string_view v = p->second;
+    for (std::uint32_t n : nodes) {
+      if (v.size() >= 2 && v.front() == '"' && v.back() == '"') {
+        if (s.node(n).value && *s.node(n).value == v.substr(1, v.size() - 2)) return std::nullopt;
+      } else {
+        bool ontology = !v.empty() && v.front() == '@';
+        std::string_view name = ontology ? v.substr(1) : v;
+        if (s.type_name(n) == name && (s.lattice(n) == "ontology") == ontology) return std::nullopt;
+      }
+    }
+    return "'" + std::string(p->first) + "' is " + found(nodes) + ", not " + std::string(v);
+  }
+  return "cannot read the fact '" + std::string(fact) + "' (use is, =, ==, exists or absent)";
+}
+
+}  // namespace construe::corpus
