@@ -19,7 +19,9 @@ using ast::DefinitionKind;
 // Which part of a definition body is being read, to report blocks out of order.
 enum class Part { Start, Evokes, Roles, Constituents, Constraints };
 
-std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
+std::string quoted(std::string_view s) {
+  return "'" + std::string(s) + "'";
+}
 
 class GrammarParser {
  public:
@@ -74,7 +76,8 @@ class GrammarParser {
   }
 
   void synchronize() {
-    while (!at_definition_start()) next();
+    while (!at_definition_start())
+      next();
   }
 
   // ---- diagnostics ----------------------------------------------------------------------
@@ -162,15 +165,14 @@ class GrammarParser {
       const Token& after = peek();
       if (after.kind == Tok::Ident || after.kind == Tok::Chain || is_keyword(after.kind)) {
         diags_.report("bad-slot-chain", Span{dot.span.file, out.span.begin, after.span.end},
-                      "blanks around '.' in slot chain " + quoted(text + "." +
-                                                                  std::string(after.text)) +
+                      "blanks around '.' in slot chain " +
+                          quoted(text + "." + std::string(after.text)) +
                           "; write it without blanks");
         next();
         text += "." + std::string(after.text);
         out.span.end = after.span.end;
       } else {
-        diags_.report("bad-slot-chain", dot.span,
-                      "slot chain " + quoted(text) + " ends with '.'");
+        diags_.report("bad-slot-chain", dot.span, "slot chain " + quoted(text) + " ends with '.'");
       }
       if (current_) current_->damaged = true;
     }
@@ -204,8 +206,7 @@ class GrammarParser {
     e.span = next().span;  // `evokes`
     if (!parse_typespec(e.type, "the evoked type")) return false;
     if (!accept(Tok::KwAs)) {
-      return fail("missing-token", peek(),
-                  "expected 'as NAME' after 'evokes " + e.type.name + "'");
+      return fail("missing-token", peek(), "expected 'as NAME' after 'evokes " + e.type.name + "'");
     }
     if (!parse_name(e.as, "the name of an evoked element")) return false;
     e.span.end = last_end_;
@@ -238,8 +239,7 @@ class GrammarParser {
                      (s.size() > 1 && s[0] == '.' &&
                       s.find_first_not_of("0123456789", 1) == std::string_view::npos);
     if (!prob_form) {
-      return fail("bad-number", t,
-                  quoted(s) + " is not a probability (write 0.9, .9, 1 or 1.0)");
+      return fail("bad-number", t, quoted(s) + " is not a probability (write 0.9, .9, 1 or 1.0)");
     }
     value = std::stod(std::string(s[0] == '.' ? "0" + std::string(s) : std::string(s)));
     return true;
@@ -282,14 +282,14 @@ class GrammarParser {
     if (!parse_name(c.name, "a constituent name")) return false;
     if (!accept(Tok::Colon)) {
       if (peek().kind != Tok::Ident) {
-        return fail("missing-token", peek(),
-                    "expected ':' and a construction type after constituent " +
-                        quoted(c.name.text));
+        return fail(
+            "missing-token", peek(),
+            "expected ':' and a construction type after constituent " + quoted(c.name.text));
       }
       // `det TheWord`: the intent is clear, so report and read on.
       diags_.report("missing-token", Span{c.name.span.file, c.name.span.end, peek().span.begin},
-                    "missing ':' between constituent " + quoted(c.name.text) +
-                        " and its type " + quoted(peek().text));
+                    "missing ':' between constituent " + quoted(c.name.text) + " and its type " +
+                        quoted(peek().text));
       if (current_) current_->damaged = true;
     }
     if (!parse_name(c.type, "a construction type")) return false;
@@ -347,7 +347,7 @@ class GrammarParser {
       case Tok::KwBefore:
       case Tok::KwMeets: {
         next();
-        c.op = op.kind == Tok::Identify ? ConstraintOp::Identify
+        c.op = op.kind == Tok::Identify   ? ConstraintOp::Identify
                : op.kind == Tok::KwBefore ? ConstraintOp::Before
                                           : ConstraintOp::Meets;
         ast::SlotChain rhs;
@@ -379,8 +379,8 @@ class GrammarParser {
 
   bool parse_constraints(Block& b) {
     next();  // `constraints`
-    while (peek().kind == Tok::Ident || peek().kind == Tok::Chain ||
-           peek().kind == Tok::KwIgnore || peek().kind == Tok::Dot) {
+    while (peek().kind == Tok::Ident || peek().kind == Tok::Chain || peek().kind == Tok::KwIgnore ||
+           peek().kind == Tok::Dot) {
       if (!parse_constraint(b)) return false;
     }
     return true;
@@ -484,12 +484,10 @@ class GrammarParser {
       b.present = true;
       b.keyword_span = next().span;
       std::string where = std::string(t.text) + " block of " + d.name.text;
-      ok = parse_block_type(b) &&
-           parse_block_items(b, block != 2, block == 3, block == 1, where);
+      ok = parse_block_type(b) && parse_block_items(b, block != 2, block == 3, block == 1, where);
     }
     if (ok) {
-      ok = expect_definition_end(
-          "'constructional', 'form', 'meaning' or the next definition");
+      ok = expect_definition_end("'constructional', 'form', 'meaning' or the next definition");
     }
     return finish_definition(ok);
   }
@@ -532,8 +530,8 @@ class GrammarParser {
       case Tok::KwSituation:
         next();
         return parse_schema_like(
-            t.kind == Tok::KwMap ? DefinitionKind::Map : DefinitionKind::Situation, t.span,
-            false, "");
+            t.kind == Tok::KwMap ? DefinitionKind::Map : DefinitionKind::Situation, t.span, false,
+            "");
       case Tok::KwGeneral: {
         next();
         const Token& what = peek();

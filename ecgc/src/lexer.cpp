@@ -63,10 +63,10 @@ Tok keyword_kind(std::string_view word) {
 // matches Java's Character.isLetter on every character seen in real grammars.
 bool is_non_ascii_letter(char32_t cp) {
   if (cp < 0xC0) return cp == 0xAA || cp == 0xB5 || cp == 0xBA;
-  if (cp == 0xD7 || cp == 0xF7) return false;                 // multiplication, division
-  if (cp >= 0x2000 && cp <= 0x2BFF) return false;             // punctuation and symbols
-  if (cp >= 0x3000 && cp <= 0x303F) return false;             // CJK punctuation
-  if (cp >= 0xFE00 && cp <= 0xFE0F) return false;             // variation selectors
+  if (cp == 0xD7 || cp == 0xF7) return false;      // multiplication, division
+  if (cp >= 0x2000 && cp <= 0x2BFF) return false;  // punctuation and symbols
+  if (cp >= 0x3000 && cp <= 0x303F) return false;  // CJK punctuation
+  if (cp >= 0xFE00 && cp <= 0xFE0F) return false;  // variation selectors
   if (cp == 0xFEFF || (cp >= 0xFFF0 && cp <= 0xFFFF)) return false;
   return true;
 }
@@ -117,7 +117,8 @@ class Lexer {
       if (c == ' ' || c == '\t' || c == '\n' || c == '\r') {
         ++pos_;
       } else if (at("//")) {
-        while (pos_ < text_.size() && text_[pos_] != '\n' && text_[pos_] != '\r') ++pos_;
+        while (pos_ < text_.size() && text_[pos_] != '\n' && text_[pos_] != '\r')
+          ++pos_;
       } else if (at("/*")) {
         skip_block_comment();
       } else {
@@ -177,12 +178,13 @@ class Lexer {
     if (c == '@') return lex_ext_ident(t);
     if (std::isdigit(c) || (c == '.' && pos_ + 1 < text_.size() &&
                             std::isdigit(static_cast<unsigned char>(text_[pos_ + 1])))) {
-      while (pos_ < text_.size() && (std::isdigit(static_cast<unsigned char>(text_[pos_])) ||
-                                     text_[pos_] == '.')) {
+      while (pos_ < text_.size() &&
+             (std::isdigit(static_cast<unsigned char>(text_[pos_])) || text_[pos_] == '.')) {
         ++pos_;
       }
       // A number glued to letters (`1st`) is one bad token, not a number and a name.
-      while (pos_ < text_.size() && ident_continue_at(pos_)) advance_code_point();
+      while (pos_ < text_.size() && ident_continue_at(pos_))
+        advance_code_point();
       return finish(t, Tok::Number, b);
     }
     if (ident_start_at(pos_)) return lex_word(t);
@@ -191,13 +193,20 @@ class Lexer {
     if (at("<--")) return fixed(t, Tok::Assign, 3);
     if (at("<=")) return fixed(t, Tok::UniAssign, 2);
     switch (c) {
-      case '#': return fixed(t, Tok::Negate, 1);
-      case ':': return fixed(t, Tok::Colon, 1);
-      case ',': return fixed(t, Tok::Comma, 1);
-      case '[': return fixed(t, Tok::LBracket, 1);
-      case ']': return fixed(t, Tok::RBracket, 1);
-      case '.': return fixed(t, Tok::Dot, 1);
-      default: break;
+      case '#':
+        return fixed(t, Tok::Negate, 1);
+      case ':':
+        return fixed(t, Tok::Colon, 1);
+      case ',':
+        return fixed(t, Tok::Comma, 1);
+      case '[':
+        return fixed(t, Tok::LBracket, 1);
+      case ']':
+        return fixed(t, Tok::RBracket, 1);
+      case '.':
+        return fixed(t, Tok::Dot, 1);
+      default:
+        break;
     }
     unknown_character();
     return false;
@@ -208,7 +217,8 @@ class Lexer {
     char32_t cp = 0;
     std::size_t n = decode_utf8(text_, pos_, cp);
     if (n == 0) {
-      while (pos_ < text_.size() && decode_utf8(text_, pos_, cp) == 0) ++pos_;
+      while (pos_ < text_.size() && decode_utf8(text_, pos_, cp) == 0)
+        ++pos_;
       error("invalid-utf8", b, pos_, "bytes that are not valid UTF-8");
       return;
     }
@@ -257,7 +267,8 @@ class Lexer {
 
   void scan_identifier() {
     advance_code_point();
-    while (pos_ < text_.size() && ident_continue_at(pos_)) advance_code_point();
+    while (pos_ < text_.size() && ident_continue_at(pos_))
+      advance_code_point();
   }
 
   // An identifier, a keyword, or a slot chain `a.b.c` (no blanks around the dots).
@@ -317,8 +328,8 @@ class Lexer {
   bool continuation_at(std::size_t p) {
     std::size_t q = p + 1;
     bool any = false;
-    while (q < text_.size() && (text_[q] == ' ' || text_[q] == '\t' || text_[q] == '\n' ||
-                                text_[q] == '\r')) {
+    while (q < text_.size() &&
+           (text_[q] == ' ' || text_[q] == '\t' || text_[q] == '\n' || text_[q] == '\r')) {
       ++q;
       any = true;
     }
@@ -393,26 +404,44 @@ std::vector<Token> lex_grammar(FileId file, const SourceManager& sources, Diagno
   return Lexer(file, sources.text(file), diags).run();
 }
 
-bool is_keyword(Tok t) { return t >= Tok::KwSchema; }
+bool is_keyword(Tok t) {
+  return t >= Tok::KwSchema;
+}
 
 std::string_view token_description(Tok t) {
   switch (t) {
-    case Tok::End: return "end of file";
-    case Tok::Ident: return "identifier";
-    case Tok::Chain: return "slot chain";
-    case Tok::ExtIdent: return "@type";
-    case Tok::String: return "string";
-    case Tok::Number: return "number";
-    case Tok::Identify: return "'<-->'";
-    case Tok::Assign: return "'<--'";
-    case Tok::UniAssign: return "'<='";
-    case Tok::Negate: return "'#'";
-    case Tok::Colon: return "':'";
-    case Tok::Comma: return "','";
-    case Tok::LBracket: return "'['";
-    case Tok::RBracket: return "']'";
-    case Tok::Dot: return "'.'";
-    default: return "keyword";
+    case Tok::End:
+      return "end of file";
+    case Tok::Ident:
+      return "identifier";
+    case Tok::Chain:
+      return "slot chain";
+    case Tok::ExtIdent:
+      return "@type";
+    case Tok::String:
+      return "string";
+    case Tok::Number:
+      return "number";
+    case Tok::Identify:
+      return "'<-->'";
+    case Tok::Assign:
+      return "'<--'";
+    case Tok::UniAssign:
+      return "'<='";
+    case Tok::Negate:
+      return "'#'";
+    case Tok::Colon:
+      return "':'";
+    case Tok::Comma:
+      return "','";
+    case Tok::LBracket:
+      return "'['";
+    case Tok::RBracket:
+      return "']'";
+    case Tok::Dot:
+      return "'.'";
+    default:
+      return "keyword";
   }
 }
 

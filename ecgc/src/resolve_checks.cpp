@@ -14,7 +14,8 @@ Span project_span(const ResolveContext& ctx) {
   if (!ctx.project.package_name_spans.empty()) return ctx.project.package_name_spans.front();
   if (ctx.project.prefs) return Span{ctx.project.prefs->file, 0, 0};
   for (const ImportGroup& g : ctx.project.groups) {
-    for (const ast::GrammarFile& f : g.files) return Span{f.file, 0, 0};
+    for (const ast::GrammarFile& f : g.files)
+      return Span{f.file, 0, 0};
   }
   return Span{};
 }
@@ -50,9 +51,10 @@ void check_required_names(ResolveContext& ctx) {
 void check_lexical(ResolveContext& ctx, const ConstructionInfo& c) {
   if (c.lexical() && !c.orth && !c.cyclic) {
     ctx.report("lexical-without-orth", c.def->name.span,
-               "construction '" + c.name + "' has no constituents and no orth (self.f.orth "
-               "<-- \"word\"): it is neither a word nor a phrase; make it general or give it "
-               "an orth");
+               "construction '" + c.name +
+                   "' has no constituents and no orth (self.f.orth "
+                   "<-- \"word\"): it is neither a word nor a phrase; make it general or give it "
+                   "an orth");
   }
 }
 
@@ -102,8 +104,10 @@ void check_order(ResolveContext& ctx, std::uint32_t index, const ConstructionInf
     if (a == kNoIndex || b == kNoIndex) continue;  // reported where written
     after[a].push_back(b);
     if (op != ast::ConstraintOp::Meets) continue;
-    for (auto [slot, side] : {std::pair{&meets_left[a], "left"}, std::pair{&meets_right[b], "right"}}) {
-      if (*slot && (*slot)->source != k.source && (k.written_in == index || (*slot)->written_in == index)) {
+    for (auto [slot, side] :
+         {std::pair{&meets_left[a], "left"}, std::pair{&meets_right[b], "right"}}) {
+      if (*slot && (*slot)->source != k.source &&
+          (k.written_in == index || (*slot)->written_in == index)) {
         std::size_t who = std::string_view(side) == "left" ? a : b;
         auto& d = ctx.report("competing-meets", k.source->span,
                              "constituent '" + c.constituents[who].name + "' of '" + c.name +
@@ -123,7 +127,8 @@ void check_order(ResolveContext& ctx, std::uint32_t index, const ConstructionInf
       if (colour[w] == 1) {
         std::string text;
         auto from = std::find(stack.begin(), stack.end(), w);
-        for (auto it = from; it != stack.end(); ++it) text += c.constituents[*it].name + " < ";
+        for (auto it = from; it != stack.end(); ++it)
+          text += c.constituents[*it].name + " < ";
         text += c.constituents[w].name;
         ctx.report("order-cycle", c.def->name.span,
                    "the order constraints of '" + c.name + "' form a cycle: " + text);
@@ -155,7 +160,8 @@ void check_unreachable(ResolveContext& ctx, const ConstructionInfo& c) {
 
 std::string chain_key(const std::vector<std::string>& parts) {
   std::string s;
-  for (const std::string& p : parts) s += p + ".";
+  for (const std::string& p : parts)
+    s += p + ".";
   return s;
 }
 
@@ -167,7 +173,8 @@ bool is_type_value(const ConstraintInfo& k) {
 // Whether applying `later` after `earlier` to one slot loses information: two different
 // strings, two incompatible types, or a type replaced by a more general one. A type and a
 // string set different facets of a slot and do not conflict; narrowing a type is the point.
-bool assignment_loses(const Grammar& g, const ConstraintInfo& earlier, const ConstraintInfo& later) {
+bool assignment_loses(const Grammar& g, const ConstraintInfo& earlier,
+                      const ConstraintInfo& later) {
   if (earlier.value_text == later.value_text) return false;
   bool et = is_type_value(earlier), lt = is_type_value(later);
   if (et != lt) return false;
@@ -206,8 +213,8 @@ void check_assignments(ResolveContext& ctx, std::uint32_t index, const Info& def
           });
           if (joined_before) continue;
         }
-        bool textual_miss = a_local != b_local &&
-                            here.source->lhs.text() != other.source->lhs.text();
+        bool textual_miss =
+            a_local != b_local && here.source->lhs.text() != other.source->lhs.text();
         Span at = (a_local || b_local) ? here.source->span : def_info.def->name.span;
         if (textual_miss) {
           auto& d = ctx.report(
@@ -242,14 +249,16 @@ void check_grammar(ResolveContext& ctx) {
     check_order(ctx, i, c);
     check_unreachable(ctx, c);
     std::vector<const ConstructionInfo*> parents;
-    for (std::uint32_t p : c.parents) parents.push_back(&g.constructions[p]);
+    for (std::uint32_t p : c.parents)
+      parents.push_back(&g.constructions[p]);
     check_assignments(ctx, i, c, parents, c.constraints);
   }
   for (std::uint32_t i = 0; i < g.schemas.size(); ++i) {
     const SchemaInfo& s = g.schemas[i];
     if (s.def->damaged) continue;
     std::vector<const SchemaInfo*> parents;
-    for (std::uint32_t p : s.parents) parents.push_back(&g.schemas[p]);
+    for (std::uint32_t p : s.parents)
+      parents.push_back(&g.schemas[p]);
     check_assignments(ctx, i, s, parents, s.constraints);
   }
 }

@@ -23,7 +23,9 @@ std::vector<std::uint32_t> compute_line_starts(std::string_view text) {
   return starts;
 }
 
-bool is_utf8_continuation(unsigned char c) { return (c & 0xC0u) == 0x80u; }
+bool is_utf8_continuation(unsigned char c) {
+  return (c & 0xC0u) == 0x80u;
+}
 
 }  // namespace
 
@@ -71,7 +73,8 @@ std::string_view SourceManager::line_text(FileId id, std::uint32_t line) const {
   std::uint32_t end = line < f->line_starts.size() ? f->line_starts[line]
                                                    : static_cast<std::uint32_t>(f->text.size());
   std::string_view s(f->text.data() + begin, end - begin);
-  while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.remove_suffix(1);
+  while (!s.empty() && (s.back() == '\n' || s.back() == '\r'))
+    s.remove_suffix(1);
   return s;
 }
 
