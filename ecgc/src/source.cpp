@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
-#include <sstream>
 
 namespace ecgc {
 namespace {
@@ -84,10 +82,18 @@ bool read_file(const std::string& path, std::string& out) {
   if (!std::filesystem::is_regular_file(path, ec)) return false;
   std::ifstream in(path, std::ios::binary);
   if (!in) return false;
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) return false;
-  out = std::move(buffer).str();
+  // Size the string once and read straight into it: the 4 MB word-form dictionary of the
+  // ICSI grammars is read on every lint, and a string stream copies it twice.
+  in.seekg(0, std::ios::end);
+  std::streamoff size = in.tellg();
+  if (size < 0) return false;
+  in.seekg(0, std::ios::beg);
+  out.resize(static_cast<std::size_t>(size));
+  in.read(out.data(), size);
+  if (in.gcount() != size) {
+    out.clear();
+    return false;
+  }
   return true;
 }
 
