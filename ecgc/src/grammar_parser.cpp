@@ -2,6 +2,7 @@
 // the intent is clear (blocks out of order, a missing ':' between a constituent and its
 // type): it reports the problem and reads on, so that one run shows every independent error.
 // Anything else ends the current definition; reading resumes at the next definition keyword.
+#include <charconv>
 #include <string>
 
 #include "ecgc/parse.hpp"
@@ -241,7 +242,10 @@ class GrammarParser {
     if (!prob_form) {
       return fail("bad-number", t, quoted(s) + " is not a probability (write 0.9, .9, 1 or 1.0)");
     }
-    value = std::stod(std::string(s[0] == '.' ? "0" + std::string(s) : std::string(s)));
+    // from_chars, not stod: stod throws on a long run of zeros that underflows.
+    std::string digits = s[0] == '.' ? "0" + std::string(s) : std::string(s);
+    value = 0;
+    std::from_chars(digits.data(), digits.data() + digits.size(), value);
     return true;
   }
 

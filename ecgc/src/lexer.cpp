@@ -75,8 +75,11 @@ constexpr std::size_t kMaxLexErrorsPerFile = 50;
 
 class Lexer {
  public:
-  Lexer(FileId file, std::string_view text, Diagnostics& diags)
-      : file_(file), text_(text), diags_(diags) {}
+  // `counting` lexers only look for the definitions an open comment hides: they ignore an
+  // unterminated comment of their own instead of scanning its rest again (which made a file
+  // of many `/*` quadratic and recursed once per `/*`).
+  Lexer(FileId file, std::string_view text, Diagnostics& diags, bool counting = false)
+      : file_(file), text_(text), diags_(diags), counting_(counting) {}
 
   std::vector<Token> run() {
     std::vector<Token> out;
@@ -141,7 +144,7 @@ class Lexer {
       }
       ++pos_;
     }
-    report_unterminated_comment(start);
+    if (!counting_) report_unterminated_comment(start);
   }
 
   // An open comment hides everything after it; say how much, and whether definitions hide
@@ -152,7 +155,7 @@ class Lexer {
     std::vector<Token> hidden;
     {
       Diagnostics scratch;
-      Lexer inner(file_, rest.substr(2), scratch);
+      Lexer inner(file_, rest.substr(2), scratch, true);
       hidden = inner.run();
     }
     std::size_t definitions = 0;
@@ -341,6 +344,7 @@ class Lexer {
   FileId file_;
   std::string_view text_;
   Diagnostics& diags_;
+  bool counting_ = false;
   std::size_t pos_ = 0;
   std::size_t errors_ = 0;
 };
