@@ -1,6 +1,7 @@
 // Whole-grammar checks after resolution: the names the analyzer relies on (ROOT,
 // UNKNOWN-ITEM, GeneralTypeCxn), lexical and phrasal well-formedness (A3-A6, A12b, K7),
-// assignments that silently lose (section 4.7, 4.8) and declarations that do nothing.
+// assignments that silently lose (section 4.7, 4.8), declarations that do nothing and
+// constructions no analysis can contain.
 #include <algorithm>
 #include <functional>
 #include <map>
@@ -236,11 +237,60 @@ void check_assignments(ResolveContext& ctx, std::uint32_t index, const Info& def
   }
 }
 
+// The constructions an analysis can contain: ROOT, the UNKNOWN-ITEM fallback, and whatever
+// is below a constituent type (of any construction) or a token parent (section 11.1, 11.2).
+// Marks the types that admit their subtypes; used_constructions() then walks the ancestors.
+TypeSet admitting_types(const Grammar& g) {
+  TypeSet admits;
+  for (const ConstructionInfo& c : g.constructions) {
+    for (const ConstituentInfo& k : c.constituents) {
+      if (k.type != kNoIndex) admits.insert(k.type);
+    }
+  }
+  for (const TokenInfo& t : g.tokens)
+    admits.insert(t.parent);
+  if (g.root != kNoIndex) admits.insert(g.root);
+  if (g.unknown_word != kNoIndex) admits.insert(g.unknown_word);
+  return admits;
+}
+
+bool admitted(const Grammar& g, std::uint32_t index, const TypeSet& admits) {
+  const auto& ancestors = g.ancestors[static_cast<int>(Lattice::Construction)];
+  if (index >= ancestors.size()) return admits.contains(index);
+  const TypeSet& up = ancestors[index];
+  for (std::size_t w = 0; w < up.bits.size() && w < admits.bits.size(); ++w) {
+    if ((up.bits[w] & admits.bits[w]) != 0) return true;
+  }
+  return false;
+}
+
+// A concrete construction no analysis can contain: dead grammar, usually a constituent type
+// or token parent that was renamed, or a subcase put under the wrong parent. Without ROOT
+// nothing can be analysed at all, and missing-root says so once instead.
+void check_unused(ResolveContext& ctx) {
+  const Grammar& g = ctx.grammar;
+  if (g.root == kNoIndex) return;
+  TypeSet admits = admitting_types(g);
+  for (std::uint32_t i = 0; i < g.constructions.size(); ++i) {
+    const ConstructionInfo& c = g.constructions[i];
+    if (c.general || c.morph || c.cyclic || c.def->damaged) continue;
+    if (admitted(g, i, admits)) continue;
+    ctx.report("unused-construction", c.def->name.span,
+               "construction '" + c.name +
+                   "' can never be part of an analysis: it is not "
+                   "ROOT, no constituent type and no token parent is '" +
+                   c.name +
+                   "' or above "
+                   "it, and it is not the UNKNOWN-ITEM fallback");
+  }
+}
+
 }  // namespace
 
 void check_grammar(ResolveContext& ctx) {
   const Grammar& g = ctx.grammar;
   check_required_names(ctx);
+  check_unused(ctx);
   for (std::uint32_t i = 0; i < g.constructions.size(); ++i) {
     const ConstructionInfo& c = g.constructions[i];
     if (c.def->damaged) continue;
