@@ -32,6 +32,8 @@ struct ResolveContext {
     std::size_t more = 0;
   };
   std::unordered_map<std::string, MissingName> missing_names;
+  // unknown-package errors, which finish_missing_reports() tells what is left undefined.
+  std::vector<std::size_t> unknown_packages;
 
   Diagnostic& report(std::string_view check, Span span, std::string message) {
     return diags.report(check, span, std::move(message));
@@ -66,7 +68,8 @@ void add_where_defined_note(ResolveContext& ctx, Diagnostic& d, std::string_view
 // a note on that error for the next few uses, a count for the rest.
 void report_missing(ResolveContext& ctx, std::string_view check, Span span, std::string message,
                     const std::string& name);
-// Adds the "N more uses" notes; called once at the end of resolution.
+// Adds the "N more uses" notes, and to each unknown-package error the names the grammar
+// uses but lacks; called once at the end of resolution.
 void finish_missing_reports(ResolveContext& ctx);
 
 std::vector<std::string> strip_self(const std::vector<std::string>& parts);

@@ -34,7 +34,8 @@ PackageIndex index_packages(const Project& project) {
         note_defined(p.name.text);
         ix.first_decl.try_emplace({p.name.text, g}, p.span);
       }
-      for (const ast::ImportDecl& i : f.imports) ix.imports[{i.package, g}].push_back(&i);
+      for (const ast::ImportDecl& i : f.imports)
+        ix.imports[{i.package, g}].push_back(&i);
       for (const ast::Definition& d : f.definitions) {
         note_defined(d.package);
         ++ix.definition_count[{d.package, g}];
@@ -73,6 +74,7 @@ std::set<std::string, std::less<>> wanted_packages(ResolveContext& ctx, const Pa
       ctx.report("unknown-package", at,
                  "package '" + p + "' named in PACKAGE_NAME is not defined by any grammar file " +
                      "under IMPORT_PATHS (" + group_list(project) + ")");
+      ctx.unknown_packages.push_back(ctx.diags.items().size() - 1);
       continue;
     }
     if (wanted.insert(p).second) work.push_back(p);
@@ -134,10 +136,14 @@ void report_file_without_package(ResolveContext& ctx) {
 
 Lattice lattice_of(ast::DefinitionKind k) {
   switch (k) {
-    case ast::DefinitionKind::Schema: return Lattice::Schema;
-    case ast::DefinitionKind::Construction: return Lattice::Construction;
-    case ast::DefinitionKind::Map: return Lattice::Map;
-    case ast::DefinitionKind::Situation: return Lattice::Situation;
+    case ast::DefinitionKind::Schema:
+      return Lattice::Schema;
+    case ast::DefinitionKind::Construction:
+      return Lattice::Construction;
+    case ast::DefinitionKind::Map:
+      return Lattice::Map;
+    case ast::DefinitionKind::Situation:
+      return Lattice::Situation;
   }
   return Lattice::Schema;
 }
@@ -152,9 +158,9 @@ void add_definition(ResolveContext& ctx, const ast::Definition& d) {
                                    : l == Lattice::Schema     ? g.schemas[it->second].def
                                    : l == Lattice::Map        ? g.maps[it->second].def
                                                               : g.situations[it->second].def;
-    auto& diag = ctx.report("duplicate-definition", d.name.span,
-                            std::string(lattice_name(l)) + " '" + d.name.text +
-                                "' is defined twice");
+    auto& diag =
+        ctx.report("duplicate-definition", d.name.span,
+                   std::string(lattice_name(l)) + " '" + d.name.text + "' is defined twice");
     diag.notes.push_back({first->name.span, "first definition"});
     return;
   }
@@ -197,8 +203,8 @@ void select_definitions(ResolveContext& ctx) {
         }
         if (d.kind == ast::DefinitionKind::Map || d.kind == ast::DefinitionKind::Situation) {
           ctx.report("map-or-situation-dropped", d.name.span,
-                     std::string(d.kind == ast::DefinitionKind::Map ? "map" : "situation") +
-                         " '" + d.name.text +
+                     std::string(d.kind == ast::DefinitionKind::Map ? "map" : "situation") + " '" +
+                         d.name.text +
                          "' is read but dropped: the ICSI loader keeps only schemas and "
                          "constructions, and so does ecgc");
           continue;
@@ -248,13 +254,44 @@ void report_missing(ResolveContext& ctx, std::string_view check, Span span, std:
   }
 }
 
+namespace {
+
+// "ROOT, Foo, Bar and 12 more": the undefined names, sorted, the first few spelled out.
+std::string missing_name_list(const ResolveContext& ctx) {
+  constexpr std::size_t kListedNames = 8;
+  std::vector<std::string> names;
+  if (ctx.grammar.root == kNoIndex) names.push_back("ROOT");
+  for (const auto& [name, m] : ctx.missing_names)
+    names.push_back(name);
+  std::sort(names.begin(), names.end());
+  std::string text;
+  for (std::size_t i = 0; i < names.size() && i < kListedNames; ++i) {
+    text += (i == 0 ? "" : ", ") + names[i];
+  }
+  if (names.size() > kListedNames) {
+    text += " and " + std::to_string(names.size() - kListedNames) + " more";
+  }
+  return text;
+}
+
+}  // namespace
+
 void finish_missing_reports(ResolveContext& ctx) {
   constexpr std::size_t kListedUses = 3;
   for (auto& [name, m] : ctx.missing_names) {
     if (m.more <= kListedUses) continue;
     ctx.diags.items()[m.diagnostic].notes.push_back(
-        {Span{}, std::to_string(m.more - kListedUses) + " more uses of '" + name +
-                     "' are not listed"});
+        {Span{},
+         std::to_string(m.more - kListedUses) + " more uses of '" + name + "' are not listed"});
+  }
+  // A package that does not exist cannot say what it would have defined; what the grammar
+  // lacks is the best account of the damage.
+  std::string lacking = missing_name_list(ctx);
+  for (std::size_t i : ctx.unknown_packages) {
+    Diagnostic& d = ctx.diags.items()[i];
+    d.notes.push_back({d.span, lacking.empty() ? "the rest of the grammar does not miss any name"
+                                               : "without it the grammar lacks names it uses: " +
+                                                     lacking + " (each has its own error)"});
   }
 }
 
