@@ -256,14 +256,15 @@ void report_missing(ResolveContext& ctx, std::string_view check, Span span, std:
 
 namespace {
 
-// "ROOT, Foo, Bar and 12 more": the undefined names, sorted, the first few spelled out.
+// "ROOT, Bar, Foo and 12 more": the undefined names, sorted (a missing ROOT first), the
+// first few spelled out.
 std::string missing_name_list(const ResolveContext& ctx) {
   constexpr std::size_t kListedNames = 8;
   std::vector<std::string> names;
-  if (ctx.grammar.root == kNoIndex) names.push_back("ROOT");
   for (const auto& [name, m] : ctx.missing_names)
     names.push_back(name);
   std::sort(names.begin(), names.end());
+  if (ctx.grammar.root == kNoIndex) names.insert(names.begin(), "ROOT");
   std::string text;
   for (std::size_t i = 0; i < names.size() && i < kListedNames; ++i) {
     text += (i == 0 ? "" : ", ") + names[i];
