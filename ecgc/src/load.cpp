@@ -235,6 +235,11 @@ class ProjectLoader {
     if (auto f = scalar_file("MAPPING_PATH")) {
       if (auto id = add_file(*f)) p_.mappings = parse_mappings(*id, p_.sources, diags_);
     }
+    // Construe's extension: the n-tuple templates (docs/templates.md), read as text here
+    // and parsed by the template compiler.
+    if (auto f = scalar_file("TEMPLATE_PATH")) {
+      if (auto id = add_file(*f)) p_.templates = *id;
+    }
     for (const ast::PrefsItem* item : items("PACKAGE_NAME")) {
       p_.package_names.push_back(item->text);
       p_.package_name_spans.push_back(item->span);

@@ -369,6 +369,7 @@ void lower_misc(Lowering& L) {
   L.w.declare(fmt::SectionId::Mappings, sizeof(fmt::MappingRecord));
   for (const std::string& s : g.example_sentences) L.w.add(fmt::SectionId::Examples, L.w.intern(s));
   L.w.declare(fmt::SectionId::Examples, sizeof(std::uint32_t));
+  for (char c : g.templates_json) L.w.add(fmt::SectionId::Templates, c);
   L.w.declare(fmt::SectionId::Templates, 1);
 }
 

@@ -25,8 +25,10 @@ constexpr std::array<std::string_view, 8> kListKeys{
     "EXAMPLE_SENTENCES", "TOKEN_PATH",   "MORPHOLOGY_PATH", "PACKAGE_NAME",
 };
 
-// Every scalar key the ICSI preferences class declares (section 8.2), used or not.
-constexpr std::array<std::string_view, 29> kScalarKeys{
+// Every scalar key the ICSI preferences class declares (section 8.2), used or not, and
+// Construe's own TEMPLATE_PATH (docs/templates.md), which the ICSI tools ignore.
+constexpr std::array<std::string_view, 30> kScalarKeys{
+    "TEMPLATE_PATH",
     "GRAMMAR_EXTENSIONS",
     "ONTOLOGY_EXTENSIONS",
     "ONTOLOGY_TYPE",

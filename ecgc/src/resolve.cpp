@@ -1,6 +1,7 @@
 #include <algorithm>
 
 #include "ecgc/grammar.hpp"
+#include "ecgc/templates.hpp"
 #include "resolve_internal.hpp"
 
 namespace ecgc {
@@ -121,6 +122,7 @@ Grammar resolve(const Project& project, Diagnostics& diags) {
   detail::resolve_lexicon(ctx);
   detail::check_grammar(ctx);
   detail::finish_missing_reports(ctx);
+  g.templates_json = compile_templates(project, g, diags);
   return g;
 }
 

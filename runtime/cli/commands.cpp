@@ -8,12 +8,14 @@ namespace construe::cli {
 // Declared here, defined in the cmd_*.cpp files.
 int run_version(Args args);
 int run_analyze(Args args);
+int run_ntuple(Args args);
 int run_run(Args args);
 
 namespace {
 
 constexpr std::array kCommands{
     Command{"analyze", "analyse sentences; print one JSON record each (tree, SemSpec)", run_analyze},
+    Command{"ntuple", "sentences to n-tuples (JSON), sharing discourse state", run_ntuple},
     Command{"version", "print the version of ecg and of the table format", run_version},
     Command{"run", "run n-tuples against a box world; print one JSON record each", run_run},
 };

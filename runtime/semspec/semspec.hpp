@@ -46,6 +46,18 @@ class SemSpec {
   std::optional<std::uint32_t> at(std::uint32_t from, std::string_view path) const;
   std::string_view role_name(StringId id) const { return table_->str(id); }
 
+  // Every node a path reaches from `from` (docs/corpus.md): dotted role names, where a step
+  // `^role` goes backwards to any node whose `role` points at the current one. "" is `from`.
+  std::vector<std::uint32_t> select(std::uint32_t from, std::string_view path) const;
+  // Whether a fact holds at `from`: `PATH is TYPE`, `PATH = VALUE`, `PATH == PATH2`,
+  // `PATH exists`, `PATH absent` (paths relative to `from`; "self" or "" is `from` itself).
+  // Returns nothing when it holds, else why not.
+  std::optional<std::string> check(std::uint32_t from, std::string_view fact) const;
+  // Whether node n's type is `type` or below it; `@name` for ontology types.
+  bool has_type(std::uint32_t n, std::string_view type) const;
+  // A short description of a node for messages: "#12 @box", "#3 = \"Imperative\"".
+  std::string describe(std::uint32_t n) const;
+
   // {"root": 0, "nodes": [{"id", "type", "lattice", "value", "roles": {role: id}}]}:
   // docs/semspec.md describes the shape.
   nlohmann::json to_json() const;
@@ -53,8 +65,12 @@ class SemSpec {
   std::string to_dot(std::string_view title = "semspec") const;
 
  private:
+  const std::vector<std::vector<std::pair<StringId, std::uint32_t>>>& referrers() const;
+
   const Table* table_ = nullptr;
   std::vector<Node> nodes_;
+  // Incoming arcs per node, built on the first backward step.
+  mutable std::vector<std::vector<std::pair<StringId, std::uint32_t>>> referrers_;
 };
 
 }  // namespace construe

@@ -130,98 +130,12 @@ Result<Corpus, Error> read_corpus(const std::string& path) {
 }
 
 std::vector<std::uint32_t> eval_path(const SemSpec& s, std::string_view path) {
-  std::vector<std::uint32_t> current;
-  if (s.empty()) return current;
-  current.push_back(SemSpec::root());
-  if (path == "root" || path.empty()) return current;
-  if (path.substr(0, 5) == "root.") path.remove_prefix(5);
-  while (!path.empty()) {
-    std::size_t dot = path.find('.');
-    std::string_view step = path.substr(0, dot);
-    path = dot == std::string_view::npos ? std::string_view() : path.substr(dot + 1);
-    std::set<std::uint32_t> next;
-    if (!step.empty() && step.front() == '^') {
-      std::string_view role = step.substr(1);
-      for (std::uint32_t n = 0; n < s.size(); ++n) {
-        for (const auto& [r, target] : s.node(n).roles) {
-          if (s.role_name(r) == role && std::find(current.begin(), current.end(), target) != current.end()) {
-            next.insert(n);
-          }
-        }
-      }
-    } else {
-      for (std::uint32_t n : current) {
-        if (auto t = s.follow(n, step)) next.insert(*t);
-      }
-    }
-    current.assign(next.begin(), next.end());
-    if (current.empty()) break;
-  }
-  return current;
+  return s.select(SemSpec::root(), path);
 }
 
 std::optional<std::string> check_fact(const SemSpec& s, std::string_view fact) {
-  fact = trim(fact);
-  auto split = [&](std::string_view op) -> std::optional<std::pair<std::string_view, std::string_view>> {
-    std::size_t p = fact.find(op);
-    if (p == std::string_view::npos) return std::nullopt;
-    return std::make_pair(trim(fact.substr(0, p)), trim(fact.substr(p + op.size())));
-  };
-  auto describe = [&](std::uint32_t n) {
-    std::string d = "#" + std::to_string(n);
-    if (!s.type_name(n).empty()) d += std::string(" ") + (s.lattice(n) == "ontology" ? "@" : "") + std::string(s.type_name(n));
-    if (s.node(n).value) d += " = \"" + *s.node(n).value + "\"";
-    return d;
-  };
-  auto found = [&](const std::vector<std::uint32_t>& nodes) {
-    std::string d;
-    for (std::uint32_t n : nodes) d += (d.empty() ? "" : ", ") + describe(n);
-    return d.empty() ? std::string("nothing") : d;
-  };
-  if (auto p = split(" == ")) {
-    auto a = eval_path(s, p->first), b = eval_path(s, p->second);
-    for (std::uint32_t x : a) {
-      if (std::find(b.begin(), b.end(), x) != b.end()) return std::nullopt;
-    }
-    return "'" + std::string(p->first) + "' (" + found(a) + ") and '" + std::string(p->second) + "' (" +
-           found(b) + ") are not the same node";
-  }
-  if (fact.size() > 7 && fact.substr(fact.size() - 7) == " exists") {
-    std::string_view path = trim(fact.substr(0, fact.size() - 7));
-    if (!eval_path(s, path).empty()) return std::nullopt;
-    return "'" + std::string(path) + "' reaches no node";
-  }
-  if (fact.size() > 7 && fact.substr(fact.size() - 7) == " absent") {
-    std::string_view path = trim(fact.substr(0, fact.size() - 7));
-    auto nodes = eval_path(s, path);
-    if (nodes.empty()) return std::nullopt;
-    return "'" + std::string(path) + "' reaches " + found(nodes);
-  }
-  if (auto p = split(" is ")) {
-    auto nodes = eval_path(s, p->first);
-    std::string_view type = p->second;
-    bool ontology = !type.empty() && type.front() == '@';
-    if (ontology) type.remove_prefix(1);
-    for (std::uint32_t n : nodes) {
-      if (s.is_a(n, type) && (s.lattice(n) == "ontology") == ontology) return std::nullopt;
-    }
-    return "'" + std::string(p->first) + "' is " + found(nodes) + ", not " + std::string(p->second) + " or below";
-  }
-  if (auto p = split(" = ")) {
-    auto nodes = eval_path(s, p->first);
-    std::string_view v = p->second;
-    for (std::uint32_t n : nodes) {
-      if (v.size() >= 2 && v.front() == '"' && v.back() == '"') {
-        if (s.node(n).value && *s.node(n).value == v.substr(1, v.size() - 2)) return std::nullopt;
-      } else {
-        bool ontology = !v.empty() && v.front() == '@';
-        std::string_view name = ontology ? v.substr(1) : v;
-        if (s.type_name(n) == name && (s.lattice(n) == "ontology") == ontology) return std::nullopt;
-      }
-    }
-    return "'" + std::string(p->first) + "' is " + found(nodes) + ", not " + std::string(v);
-  }
-  return "cannot read the fact '" + std::string(fact) + "' (use is, =, ==, exists or absent)";
+  if (s.empty()) return "there is no SemSpec";
+  return s.check(SemSpec::root(), fact);
 }
 
 }  // namespace construe::corpus

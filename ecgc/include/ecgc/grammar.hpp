@@ -153,6 +153,7 @@ struct Grammar {
   Parameters parameters;
   std::vector<std::string> packages;  // the selected packages, sorted
   std::vector<std::string> example_sentences;
+  std::string templates_json;  // the compiled n-tuple templates (docs/templates.md), or ""
 
   // ancestors[lattice][i]: every supertype of i, i included (reflexive-transitive closure).
   std::vector<TypeSet> ancestors[5];

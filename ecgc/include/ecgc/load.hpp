@@ -51,6 +51,7 @@ struct Project {
   std::vector<ast::MorphDictionary> morphologies;
   std::optional<ast::InflectionTable> inflections;
   std::optional<ast::MappingFile> mappings;
+  std::optional<FileId> templates;  // TEMPLATE_PATH: n-tuple templates (docs/templates.md)
   Parameters parameters;
   std::vector<std::string> package_names;  // PACKAGE_NAME items, in order
   std::vector<Span> package_name_spans;

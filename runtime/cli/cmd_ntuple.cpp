@@ -1,0 +1,57 @@
+// `ecg ntuple`: sentences in, one n-tuple (JSON) per sentence out, with discourse state
+// (pronouns, "one", clarification fragments) shared across the sentences of one call.
+#include <iostream>
+
+#include "cli/common.hpp"
+#include "specializer/discourse.hpp"
+#include "specializer/specializer.hpp"
+
+namespace construe::cli {
+namespace po = boost::program_options;
+
+nlohmann::json understand(const Table& table, Analyzer& analyzer, const Specializer& specializer,
+                          Discourse& discourse, const std::string& sentence, const ReferenceQuery* world,
+                          AnalysisResult* analysis_out) {
+  AnalysisResult r = analyzer.analyze(sentence);
+  nlohmann::json ntuple;
+  if (r.analyses.empty() || !r.ok) {
+    std::vector<std::string> missing = unknown_word_messages(r);
+    if (!r.error.empty()) missing.push_back(r.error);
+    if (missing.empty()) missing.push_back("a complete analysis of the sentence");
+    ntuple = Specializer::not_understood(sentence, std::move(missing));
+  } else {
+    ntuple = discourse.resolve(specializer.specialize(r.analyses.front().semspec, sentence), world);
+  }
+  (void)table;
+  if (analysis_out) *analysis_out = std::move(r);
+  return ntuple;
+}
+
+int run_ntuple(Args args) {
+  TableOptions table_opts;
+  bool pretty = false;
+  po::options_description opts("options");
+  opts.add_options()("help,h", "show this help");
+  add_table_options(opts, table_opts);
+  opts.add_options()("pretty", po::bool_switch(&pretty), "indent the JSON");
+  std::vector<std::string> positional;
+  if (int rc = parse_args(args, opts, positional, "ecg ntuple [options] [SENTENCE ...]"); rc >= 0) return rc;
+  auto table = open_table(table_opts, "ntuple");
+  if (!table) return 2;
+  auto specializer = Specializer::create(*table);
+  if (!specializer) {
+    std::cerr << "ecg ntuple: " << specializer.error().message << '\n';
+    return 2;
+  }
+  Analyzer analyzer(*table);
+  Discourse discourse(*table);
+  int failures = 0;
+  for (const std::string& s : read_sentences(positional, std::cin)) {
+    nlohmann::json n = understand(*table, analyzer, specializer.value(), discourse, s, nullptr, nullptr);
+    if (n.value("predicate_type", "") == "not_understood") ++failures;
+    std::cout << n.dump(pretty ? 2 : -1) << '\n';
+  }
+  return failures > 0 ? 1 : 0;
+}
+
+}  // namespace construe::cli
