@@ -8,11 +8,16 @@ namespace ecgc {
 
 std::string_view lattice_name(Lattice l) {
   switch (l) {
-    case Lattice::Schema: return "schema";
-    case Lattice::Construction: return "construction";
-    case Lattice::Map: return "map";
-    case Lattice::Situation: return "situation";
-    case Lattice::Ontology: return "ontology type";
+    case Lattice::Schema:
+      return "schema";
+    case Lattice::Construction:
+      return "construction";
+    case Lattice::Map:
+      return "map";
+    case Lattice::Situation:
+      return "situation";
+    case Lattice::Ontology:
+      return "ontology type";
   }
   return "?";
 }
@@ -33,22 +38,32 @@ std::optional<Type> Grammar::find(Lattice lattice, std::string_view name) const 
 std::string_view Grammar::name(Type t) const {
   if (!t.valid()) return "?";
   switch (t.lattice) {
-    case Lattice::Schema: return schemas[t.index].name;
-    case Lattice::Construction: return constructions[t.index].name;
-    case Lattice::Map: return maps[t.index].name;
-    case Lattice::Situation: return situations[t.index].name;
-    case Lattice::Ontology: return ontology[t.index].name;
+    case Lattice::Schema:
+      return schemas[t.index].name;
+    case Lattice::Construction:
+      return constructions[t.index].name;
+    case Lattice::Map:
+      return maps[t.index].name;
+    case Lattice::Situation:
+      return situations[t.index].name;
+    case Lattice::Ontology:
+      return ontology[t.index].name;
   }
   return "?";
 }
 
 std::size_t Grammar::lattice_size(Lattice l) const {
   switch (l) {
-    case Lattice::Schema: return schemas.size();
-    case Lattice::Construction: return constructions.size();
-    case Lattice::Map: return maps.size();
-    case Lattice::Situation: return situations.size();
-    case Lattice::Ontology: return ontology.size();
+    case Lattice::Schema:
+      return schemas.size();
+    case Lattice::Construction:
+      return constructions.size();
+    case Lattice::Map:
+      return maps.size();
+    case Lattice::Situation:
+      return situations.size();
+    case Lattice::Ontology:
+      return ontology.size();
   }
   return 0;
 }
@@ -60,7 +75,9 @@ bool Grammar::subtype(Type sub, Type super) const {
   return anc[sub.index].contains(super.index);
 }
 
-bool Grammar::comparable(Type a, Type b) const { return subtype(a, b) || subtype(b, a); }
+bool Grammar::comparable(Type a, Type b) const {
+  return subtype(a, b) || subtype(b, a);
+}
 
 namespace {
 

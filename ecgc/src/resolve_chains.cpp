@@ -14,11 +14,16 @@ std::optional<Step> find_step(const Grammar& g, Type context, std::string_view n
     return std::nullopt;
   };
   switch (context.lattice) {
-    case Lattice::Schema: return from_roles(g.schemas[context.index].roles);
-    case Lattice::Map: return from_roles(g.maps[context.index].roles);
-    case Lattice::Situation: return from_roles(g.situations[context.index].roles);
-    case Lattice::Ontology: return std::nullopt;
-    case Lattice::Construction: break;
+    case Lattice::Schema:
+      return from_roles(g.schemas[context.index].roles);
+    case Lattice::Map:
+      return from_roles(g.maps[context.index].roles);
+    case Lattice::Situation:
+      return from_roles(g.situations[context.index].roles);
+    case Lattice::Ontology:
+      return std::nullopt;
+    case Lattice::Construction:
+      break;
   }
   const ConstructionInfo& c = g.constructions[context.index];
   if (name == "m") return Step{RoleInfo::Kind::Pole, c.meaning_type};
@@ -46,18 +51,27 @@ std::optional<Step> find_step(const Grammar& g, Type context, std::string_view n
 std::vector<std::string> step_names(const Grammar& g, Type context) {
   std::vector<std::string> out;
   auto add_roles = [&](const std::vector<RoleInfo>& roles) {
-    for (const RoleInfo& r : roles) out.push_back(r.name);
+    for (const RoleInfo& r : roles)
+      out.push_back(r.name);
   };
   switch (context.lattice) {
-    case Lattice::Schema: add_roles(g.schemas[context.index].roles); break;
-    case Lattice::Map: add_roles(g.maps[context.index].roles); break;
-    case Lattice::Situation: add_roles(g.situations[context.index].roles); break;
-    case Lattice::Ontology: break;
+    case Lattice::Schema:
+      add_roles(g.schemas[context.index].roles);
+      break;
+    case Lattice::Map:
+      add_roles(g.maps[context.index].roles);
+      break;
+    case Lattice::Situation:
+      add_roles(g.situations[context.index].roles);
+      break;
+    case Lattice::Ontology:
+      break;
     case Lattice::Construction: {
       const ConstructionInfo& c = g.constructions[context.index];
       out.push_back("m");
       out.push_back("f");
-      for (const ConstituentInfo& k : c.constituents) out.push_back(k.name);
+      for (const ConstituentInfo& k : c.constituents)
+        out.push_back(k.name);
       if (c.constructional_type && c.constructional_type->lattice == Lattice::Schema) {
         add_roles(g.schemas[c.constructional_type->index].roles);
       }
@@ -92,7 +106,8 @@ namespace {
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
   std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t j = 0; j <= b.size(); ++j)
+    row[j] = j;
   for (std::size_t i = 1; i <= a.size(); ++i) {
     std::size_t diag = row[0];
     row[0] = i;
@@ -183,8 +198,8 @@ void check_identify(ResolveContext& ctx, const Site& site, const ConstraintInfo&
   std::string why = a->lattice != b->lattice ? "types from different lattices"
                                              : "types neither of which is below the other";
   ctx.report("type-clash-in-binding", c.span,
-             "in '" + site.owner + "', '" + c.lhs.text() + " <--> " + c.rhs->text() +
-                 "' binds " + why + ": " + type_text(g, a) + " and " + type_text(g, b));
+             "in '" + site.owner + "', '" + c.lhs.text() + " <--> " + c.rhs->text() + "' binds " +
+                 why + ": " + type_text(g, a) + " and " + type_text(g, b));
 }
 
 void check_value(ResolveContext& ctx, const Site& site, const ConstraintInfo& k,
@@ -197,12 +212,14 @@ void check_value(ResolveContext& ctx, const Site& site, const ConstraintInfo& k,
       if (v.kind == ast::Value::Kind::Ontology) {
         ctx.report("unknown-ontology-type", v.span,
                    "'@" + v.text + "' is not a type of the ontology" +
-                       suggestion([&] {
-                         std::vector<std::string> all;
-                         for (const auto& o : g.ontology) all.push_back(o.name);
-                         return all;
-                       }(),
-                                  v.text));
+                       suggestion(
+                           [&] {
+                             std::vector<std::string> all;
+                             for (const auto& o : g.ontology)
+                               all.push_back(o.name);
+                             return all;
+                           }(),
+                           v.text));
       } else if (v.kind == ast::Value::Kind::Name && g.find(Lattice::Construction, v.text)) {
         ctx.report("bad-filler", v.span,
                    "'" + v.text + "' is a construction; a bare filler must name a schema");
@@ -215,7 +232,8 @@ void check_value(ResolveContext& ctx, const Site& site, const ConstraintInfo& k,
       } else {
         ctx.report("assign-from-chain", v.span,
                    "the right side of '<--' must be a value (@type, \"string\" or a schema "
-                   "name); '" + v.text + "' is " +
+                   "name); '" +
+                       v.text + "' is " +
                        (v.kind == ast::Value::Kind::Chain ? "a slot chain" : "no type") +
                        ", which the ICSI analyzer crashes on; to bind two slots write '<-->'");
       }

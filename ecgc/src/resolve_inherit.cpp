@@ -9,7 +9,9 @@
 namespace ecgc::detail {
 namespace {
 
-bool is_reserved(std::string_view name) { return name == "m" || name == "f"; }
+bool is_reserved(std::string_view name) {
+  return name == "m" || name == "f";
+}
 
 std::string describe_type(const Grammar& g, const std::optional<Type>& t) {
   if (!t) return "untyped";
@@ -67,8 +69,7 @@ bool same_constraint(const ConstraintInfo& a, const ConstraintInfo& b) {
   const ast::Constraint& x = *a.source;
   const ast::Constraint& y = *b.source;
   return a.block == b.block && x.op == y.op && x.ignored == y.ignored &&
-         x.lhs.parts == y.lhs.parts &&
-         (x.rhs ? y.rhs && x.rhs->parts == y.rhs->parts : !y.rhs) &&
+         x.lhs.parts == y.lhs.parts && (x.rhs ? y.rhs && x.rhs->parts == y.rhs->parts : !y.rhs) &&
          (x.value ? y.value && x.value->text == y.value->text : !y.value);
 }
 
@@ -82,8 +83,8 @@ void inherit_constraints(std::vector<ConstraintInfo>& mine, std::size_t own_coun
     if (c.overridable()) {
       std::string text = c.source->lhs.text();
       for (std::size_t i = 0; i < own_count && !overridden; ++i) {
-        overridden = mine[i].overridable() && mine[i].block == c.block &&
-                     mine[i].source->lhs.text() == text;
+        overridden =
+            mine[i].overridable() && mine[i].block == c.block && mine[i].source->lhs.text() == text;
       }
     }
     if (overridden) continue;
@@ -125,11 +126,11 @@ void merge_role(ResolveContext& ctx, std::vector<RoleInfo>& mine, const RoleInfo
   std::string problem = mt.lattice != pt.lattice ? "types from different lattices"
                         : g.subtype(pt, mt)      ? "a wider type than the inherited one"
                                                  : "incompatible types";
-  auto& d = ctx.report("incompatible-role-override", is_local ? it->span : site.owner_span,
-                       std::string(site.what) + " '" + it->name + "' of '" +
-                           std::string(site.owner) + "' has " + problem + ": " +
-                           describe_type(g, it->type) + " here, " +
-                           describe_type(g, inherited.type) + " inherited");
+  auto& d =
+      ctx.report("incompatible-role-override", is_local ? it->span : site.owner_span,
+                 std::string(site.what) + " '" + it->name + "' of '" + std::string(site.owner) +
+                     "' has " + problem + ": " + describe_type(g, it->type) + " here, " +
+                     describe_type(g, inherited.type) + " inherited");
   d.notes.push_back({inherited.span, "inherited declaration"});
 }
 
@@ -216,11 +217,13 @@ void inherit_schemas(ResolveContext& ctx, Lattice lattice,
     add_block_constraints(ctx, constraints, body, BlockKind::Body, i);
     std::size_t own = constraints.size();
     std::set<std::string, std::less<>> local;
-    for (const RoleInfo& r : roles) local.insert(r.name);
+    for (const RoleInfo& r : roles)
+      local.insert(r.name);
     MergeSite site{s.name, s.def->name.span, "role"};
     for (std::uint32_t p : s.parents) {
       if (s.cyclic) break;
-      for (const RoleInfo& r : list[p].roles) merge_role(ctx, roles, r, local, site);
+      for (const RoleInfo& r : list[p].roles)
+        merge_role(ctx, roles, r, local, site);
       inherit_constraints(constraints, own, list[p].constraints);
     }
     s.roles = std::move(roles);
@@ -252,10 +255,9 @@ std::optional<Type> effective_pole(ResolveContext& ctx, const std::vector<PoleCa
       bool mix = best->lattice == Lattice::Ontology || k.type->lattice == Lattice::Ontology;
       ctx.report("inconsistent-pole-type", c.def->name.span,
                  "construction '" + c.name + "' " +
-                     (mix ? "mixes grammar and ontology types" : "mixes lattices") +
-                     " for its " + std::string(pole) + " pole: " + describe_type(g, best) +
-                     " (from " + best_from + ") and " + describe_type(g, k.type) + " (from " +
-                     k.from + ")");
+                     (mix ? "mixes grammar and ontology types" : "mixes lattices") + " for its " +
+                     std::string(pole) + " pole: " + describe_type(g, best) + " (from " +
+                     best_from + ") and " + describe_type(g, k.type) + " (from " + k.from + ")");
       continue;
     }
     if (g.subtype(*k.type, *best)) {
@@ -381,8 +383,10 @@ void inherit_constructions(ResolveContext& ctx, const std::vector<std::uint32_t>
     add_block_constraints(ctx, constraints, def.meaning, BlockKind::Meaning, i);
     std::size_t own = constraints.size();
     std::set<std::string, std::less<>> local_constituents, local_evokes;
-    for (const auto& k : constituents) local_constituents.insert(k.name);
-    for (const auto& e : evokes) local_evokes.insert(e.name);
+    for (const auto& k : constituents)
+      local_constituents.insert(k.name);
+    for (const auto& e : evokes)
+      local_evokes.insert(e.name);
     MergeSite csite{c.name, def.name.span, "constituent"};
     MergeSite esite{c.name, def.name.span, "evoked element"};
 
@@ -395,7 +399,8 @@ void inherit_constructions(ResolveContext& ctx, const std::vector<std::uint32_t>
       for (const auto& k : parent.constituents) {
         merge_constituent(ctx, constituents, k, local_constituents, csite);
       }
-      for (const auto& e : parent.evokes) merge_role(ctx, evokes, e, local_evokes, esite);
+      for (const auto& e : parent.evokes)
+        merge_role(ctx, evokes, e, local_evokes, esite);
       inherit_constraints(constraints, own, parent.constraints);
     }
     c.constructional_type = effective_pole(ctx, cons, c, "constructional");

@@ -11,14 +11,17 @@ std::vector<std::vector<std::uint32_t>*> parent_lists(Grammar& g, Lattice l) {
   std::vector<std::vector<std::uint32_t>*> out;
   switch (l) {
     case Lattice::Construction:
-      for (auto& c : g.constructions) out.push_back(&c.parents);
+      for (auto& c : g.constructions)
+        out.push_back(&c.parents);
       break;
     case Lattice::Ontology:
-      for (auto& o : g.ontology) out.push_back(&o.parents);
+      for (auto& o : g.ontology)
+        out.push_back(&o.parents);
       break;
     default: {
       auto& list = l == Lattice::Schema ? g.schemas : l == Lattice::Map ? g.maps : g.situations;
-      for (auto& s : list) out.push_back(&s.parents);
+      for (auto& s : list)
+        out.push_back(&s.parents);
     }
   }
   return out;
@@ -26,11 +29,16 @@ std::vector<std::vector<std::uint32_t>*> parent_lists(Grammar& g, Lattice l) {
 
 const ast::Definition* definition_of(const Grammar& g, Lattice l, std::uint32_t i) {
   switch (l) {
-    case Lattice::Construction: return g.constructions[i].def;
-    case Lattice::Schema: return g.schemas[i].def;
-    case Lattice::Map: return g.maps[i].def;
-    case Lattice::Situation: return g.situations[i].def;
-    case Lattice::Ontology: return nullptr;
+    case Lattice::Construction:
+      return g.constructions[i].def;
+    case Lattice::Schema:
+      return g.schemas[i].def;
+    case Lattice::Map:
+      return g.maps[i].def;
+    case Lattice::Situation:
+      return g.situations[i].def;
+    case Lattice::Ontology:
+      return nullptr;
   }
   return nullptr;
 }
@@ -71,11 +79,20 @@ std::string_view type_name(const Grammar& g, Lattice l, std::uint32_t i) {
 
 void set_cyclic(Grammar& g, Lattice l, std::uint32_t i) {
   switch (l) {
-    case Lattice::Construction: g.constructions[i].cyclic = true; break;
-    case Lattice::Schema: g.schemas[i].cyclic = true; break;
-    case Lattice::Map: g.maps[i].cyclic = true; break;
-    case Lattice::Situation: g.situations[i].cyclic = true; break;
-    case Lattice::Ontology: break;
+    case Lattice::Construction:
+      g.constructions[i].cyclic = true;
+      break;
+    case Lattice::Schema:
+      g.schemas[i].cyclic = true;
+      break;
+    case Lattice::Map:
+      g.maps[i].cyclic = true;
+      break;
+    case Lattice::Situation:
+      g.situations[i].cyclic = true;
+      break;
+    case Lattice::Ontology:
+      break;
   }
 }
 
@@ -104,18 +121,22 @@ void report_cycles(ResolveContext& ctx, Lattice l, const std::vector<bool>& orde
       at = next;
     }
     if (position[at] < 0 || at == path.back()) {
-      for (std::uint32_t n : path) reported[n] = true;
+      for (std::uint32_t n : path)
+        reported[n] = true;
       continue;
     }
     std::vector<std::uint32_t> cycle(path.begin() + position[at], path.end());
-    bool already = std::any_of(cycle.begin(), cycle.end(),
-                               [&](std::uint32_t n) { return reported[n]; });
-    for (std::uint32_t n : path) reported[n] = true;
+    bool already =
+        std::any_of(cycle.begin(), cycle.end(), [&](std::uint32_t n) { return reported[n]; });
+    for (std::uint32_t n : path)
+      reported[n] = true;
     if (already) continue;
     std::string text;
-    for (std::uint32_t n : cycle) text += std::string(type_name(g, l, n)) + " -> ";
+    for (std::uint32_t n : cycle)
+      text += std::string(type_name(g, l, n)) + " -> ";
     text += std::string(type_name(g, l, cycle.front()));
-    for (std::uint32_t n : cycle) set_cyclic(g, l, n);
+    for (std::uint32_t n : cycle)
+      set_cyclic(g, l, n);
     ctx.report("subcase-cycle", name_span(g, l, cycle.front()),
                "subcase cycle: " + text + "; its members inherit nothing");
   }
@@ -134,7 +155,8 @@ std::vector<std::uint32_t> close_lattice(ResolveContext& ctx, Lattice l) {
   std::vector<std::vector<std::uint32_t>> children(n);
   for (std::uint32_t i = 0; i < n; ++i) {
     pending[i] = static_cast<std::uint32_t>(lists[i]->size());
-    for (std::uint32_t p : *lists[i]) children[p].push_back(i);
+    for (std::uint32_t p : *lists[i])
+      children[p].push_back(i);
   }
   std::deque<std::uint32_t> ready;
   for (std::uint32_t i = 0; i < n; ++i) {
@@ -164,7 +186,8 @@ std::vector<std::uint32_t> close_lattice(ResolveContext& ctx, Lattice l) {
       stack.pop_back();
       if (anc[i].contains(x)) continue;
       anc[i].insert(x);
-      for (std::uint32_t p : *lists[x]) stack.push_back(p);
+      for (std::uint32_t p : *lists[x])
+        stack.push_back(p);
     }
   }
   return order;

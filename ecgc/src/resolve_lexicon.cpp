@@ -36,8 +36,9 @@ ConstraintInfo token_constraint(ResolveContext& ctx, const ast::TokenConstraint&
       break;
     case ast::Value::Kind::Chain:
       ctx.report("assign-from-chain", t.value.span,
-                 "the value '" + t.value.text + "' is a slot chain; it must be @type, "
-                 "\"string\" or a schema name");
+                 "the value '" + t.value.text +
+                     "' is a slot chain; it must be @type, "
+                     "\"string\" or a schema name");
       break;
   }
   info.value_kind = t.value.kind == ast::Value::Kind::String ? ConstraintInfo::ValueKind::String
@@ -66,15 +67,16 @@ void check_token_constraint(ResolveContext& ctx, const ast::TokenEntry& e,
     std::string hint;
     for (const ConstraintInfo& k : parent.constraints) {
       if (k.lhs == info.lhs && k.source->lhs.text() != chain) {
-        hint = "; the parent writes it as '" + k.source->lhs.text() +
-               "' and the match is textual";
+        hint = "; the parent writes it as '" + k.source->lhs.text() + "' and the match is textual";
         break;
       }
     }
     ctx.report("token-chain-not-in-parent", t.chain.span,
                "token '" + e.lemma.text + "': '" + chain + "' is not constrained by '" +
-                   parent.name + "' (a token may only set chains its parent's meaning or "
-                   "constructional block constrains)" + hint);
+                   parent.name +
+                   "' (a token may only set chains its parent's meaning or "
+                   "constructional block constrains)" +
+                   hint);
     return;
   }
   if (match->value_kind == ConstraintInfo::ValueKind::Ontology &&
@@ -82,17 +84,18 @@ void check_token_constraint(ResolveContext& ctx, const ast::TokenEntry& e,
       match->value_type && !g.subtype(*info.value_type, *match->value_type)) {
     ctx.report("token-value-not-subtype", t.value.span,
                "token '" + e.lemma.text + "': @" + info.value_text + " is not a subtype of @" +
-                   match->value_text + ", which '" + parent.name + "' assigns to '" + chain +
-                   "'");
+                   match->value_text + ", which '" + parent.name + "' assigns to '" + chain + "'");
   }
 }
 
 std::string token_key(const ast::TokenEntry& e) {
   std::vector<std::string> parts;
-  for (const auto& c : e.constraints) parts.push_back(c.chain.text() + "<--" + c.value.text);
+  for (const auto& c : e.constraints)
+    parts.push_back(c.chain.text() + "<--" + c.value.text);
   std::sort(parts.begin(), parts.end());
   std::string key = e.lemma.text + "::" + e.parent.text;
-  for (const auto& p : parts) key += "::" + p;
+  for (const auto& p : parts)
+    key += "::" + p;
   return key;
 }
 
@@ -186,12 +189,14 @@ void resolve_word_forms(ResolveContext& ctx) {
   for (const ConstructionInfo& c : g.constructions) {
     if (c.orth && c.orth->size() >= 2) lexemes.insert(c.orth->substr(1, c.orth->size() - 2));
   }
-  for (const TokenInfo& t : g.tokens) token_lemmas.insert(t.lemma);
+  for (const TokenInfo& t : g.tokens)
+    token_lemmas.insert(t.lemma);
   std::map<std::string, WordForm, std::less<>> forms;
   std::set<std::string, std::less<>> lemmas_seen;
   for (const ast::MorphDictionary& dict : ctx.project.morphologies) {
     for (const ast::MorphForm& f : dict.forms) {
-      for (const ast::MorphAnalysis& a : f.analyses) lemmas_seen.insert(a.lemma);
+      for (const ast::MorphAnalysis& a : f.analyses)
+        lemmas_seen.insert(a.lemma);
       bool relevant = lexemes.contains(f.form) || token_lemmas.contains(f.form);
       for (const ast::MorphAnalysis& a : f.analyses) {
         relevant = relevant || lexemes.contains(a.lemma) || token_lemmas.contains(a.lemma);
@@ -211,14 +216,16 @@ void resolve_word_forms(ResolveContext& ctx) {
       }
     }
   }
-  for (auto& [form, w] : forms) g.word_forms.push_back(std::move(w));
+  for (auto& [form, w] : forms)
+    g.word_forms.push_back(std::move(w));
 
   std::set<std::string> reported;
   for (const TokenInfo& t : g.tokens) {
     if (!lemmas_seen.contains(t.lemma) && reported.insert(t.lemma).second) {
       ctx.report("token-without-morphology", t.span,
-                 "token lemma '" + t.lemma + "' is not the lemma of any word form in the "
-                 "MORPHOLOGY_PATH dictionaries, so no input word can reach it");
+                 "token lemma '" + t.lemma +
+                     "' is not the lemma of any word form in the "
+                     "MORPHOLOGY_PATH dictionaries, so no input word can reach it");
     }
   }
 }
@@ -228,14 +235,15 @@ void check_inflections_present(ResolveContext& ctx) {
   const Grammar& g = ctx.grammar;
   if (g.word_forms.empty()) return;
   std::set<std::string, std::less<>> token_lemmas;
-  for (const TokenInfo& t : g.tokens) token_lemmas.insert(t.lemma);
+  for (const TokenInfo& t : g.tokens)
+    token_lemmas.insert(t.lemma);
   std::set<std::string> reported;
   for (const WordForm& w : g.word_forms) {
     for (const WordAnalysis& a : w.analyses) {
       if (!token_lemmas.contains(a.lemma)) continue;
-      auto it = std::lower_bound(
-          g.inflections.begin(), g.inflections.end(), a.inflection,
-          [](const InflectionInfo& i, const std::string& k) { return i.key < k; });
+      auto it =
+          std::lower_bound(g.inflections.begin(), g.inflections.end(), a.inflection,
+                           [](const InflectionInfo& i, const std::string& k) { return i.key < k; });
       bool meaning = it != g.inflections.end() && it->key == a.inflection && it->in_meaning;
       bool constructional =
           it != g.inflections.end() && it->key == a.inflection && it->in_constructional;

@@ -14,7 +14,8 @@ constexpr std::array<std::string_view, 8> kBuiltins{
 
 std::vector<std::string> parent_names(const ast::OntologyType& t) {
   std::vector<std::string> names;
-  for (const ast::Name& n : t.parents) names.push_back(n.text);
+  for (const ast::Name& n : t.parents)
+    names.push_back(n.text);
   std::sort(names.begin(), names.end());
   return names;
 }
@@ -47,8 +48,9 @@ void resolve_ontology(ResolveContext& ctx) {
       const ast::OntologyType* earlier = declared[it->second];
       if (earlier == nullptr) {
         ctx.report("conflicting-ontology-type", t.name.span,
-                   "'" + t.name.text + "' is a built-in ontology type; this declaration "
-                                       "replaces its parents");
+                   "'" + t.name.text +
+                       "' is a built-in ontology type; this declaration "
+                       "replaces its parents");
       } else if (parent_names(*earlier) != parent_names(t)) {
         auto& d = ctx.report("conflicting-ontology-type", t.name.span,
                              "ontology type '" + t.name.text +
