@@ -122,7 +122,7 @@ Grammar resolve(const Project& project, Diagnostics& diags) {
       g.mappings.emplace_back(m.ontology_name, m.application_name);
     }
   }
-  detail::ResolveContext ctx{project, diags, g, {}, {}, {}};
+  detail::ResolveContext ctx(project, diags, g);
   detail::select_definitions(ctx);
   detail::resolve_ontology(ctx);
   detail::close_lattice(ctx, Lattice::Ontology);

@@ -157,6 +157,23 @@ struct Site {
   std::string owner;
 };
 
+// Whether a chain that failed at `failed_step` failed because of a name that did not resolve
+// (reported already): the type searched has an unresolved name (a missing parent may have
+// brought the role), or the previous step is untyped inside such a type (its declared type
+// may be the missing one).
+bool walks_incomplete(const ResolveContext& ctx, Type context,
+                      const std::vector<std::string>& parts, std::size_t failed_step) {
+  std::optional<Type> before, current = context;
+  for (std::size_t i = 0; i < failed_step && current && current->valid(); ++i) {
+    std::optional<Step> step = find_step(ctx.grammar, *current, parts[i]);
+    if (!step) return false;
+    before = current;
+    current = step->type;
+  }
+  if (current && current->valid()) return incomplete(ctx, *current);
+  return before && before->valid() && incomplete(ctx, *before);
+}
+
 // Resolves one side of a constraint, reporting an unknown role at the exact step.
 bool check_chain(ResolveContext& ctx, const Site& site, const ast::SlotChain& chain,
                  const std::vector<std::string>& parts, std::optional<Type>& type) {
@@ -166,6 +183,7 @@ bool check_chain(ResolveContext& ctx, const Site& site, const ast::SlotChain& ch
     type = r.type;
     return true;
   }
+  if (walks_incomplete(ctx, site.context, parts, r.failed_step)) return false;
   std::size_t shift = chain.parts.size() - parts.size();  // a stripped `self`
   Span at = part_span(chain, r.failed_step + shift);
   const std::string& name = parts[r.failed_step];
@@ -271,7 +289,7 @@ void check_order(ResolveContext& ctx, const Site& site, const ConstraintInfo& k)
     bool is_constituent =
         !parts.empty() && std::any_of(cx.constituents.begin(), cx.constituents.end(),
                                       [&](const ConstituentInfo& x) { return x.name == parts[0]; });
-    if (!is_constituent) {
+    if (!is_constituent && !incomplete(ctx, site.context)) {
       ctx.report("form-constraint-on-non-constituent", chain->span,
                  "'" + chain->text() + "' in an order constraint of '" + cx.name +
                      "' does not start with a constituent of it");
@@ -321,11 +339,25 @@ void check_constraints(ResolveContext& ctx) {
   }
 }
 
+bool incomplete(const ResolveContext& ctx, Type t) {
+  const TypeSet& marked = ctx.incomplete[static_cast<int>(t.lattice)];
+  if (marked.bits.empty() || !t.valid()) return false;
+  const auto& ancestors = ctx.grammar.ancestors[static_cast<int>(t.lattice)];
+  if (t.index >= ancestors.size()) return marked.contains(t.index);
+  const TypeSet& up = ancestors[t.index];
+  for (std::size_t w = 0; w < up.bits.size() && w < marked.bits.size(); ++w) {
+    if ((up.bits[w] & marked.bits[w]) != 0) return true;
+  }
+  return false;
+}
+
 std::optional<Type> resolve_type_name(ResolveContext& ctx, const ast::TypeRef& ref, Lattice home,
                                       std::string_view what) {
   const Grammar& g = ctx.grammar;
   if (ref.ontology) {
     if (auto t = g.find(Lattice::Ontology, ref.name)) return t;
+    if (ontology_unchecked(ctx)) return std::nullopt;
+    mark_incomplete(ctx);
     ctx.report("unknown-ontology-type", ref.span,
                std::string(what) + " '@" + ref.name + "' is not a type of the ontology");
     return std::nullopt;
@@ -336,6 +368,7 @@ std::optional<Type> resolve_type_name(ResolveContext& ctx, const ast::TypeRef& r
     if (auto t = g.find(l, ref.name)) found.push_back(*t);
   }
   if (found.size() == 1) return found.front();
+  mark_incomplete(ctx);
   if (found.size() > 1) {
     ctx.report("ambiguous-type-name", ref.span,
                std::string(what) + " '" + ref.name +

@@ -49,8 +49,9 @@ void check_required_names(ResolveContext& ctx) {
   }
 }
 
-void check_lexical(ResolveContext& ctx, const ConstructionInfo& c) {
-  if (c.lexical() && !c.orth && !c.cyclic) {
+void check_lexical(ResolveContext& ctx, std::uint32_t index, const ConstructionInfo& c) {
+  // A construction with an undefined parent may lack the orth or constituents it would bring.
+  if (c.lexical() && !c.orth && !c.cyclic && !incomplete(ctx, Type{Lattice::Construction, index})) {
     ctx.report("lexical-without-orth", c.def->name.span,
                "construction '" + c.name +
                    "' has no constituents and no orth (self.f.orth "
@@ -289,12 +290,16 @@ void check_unused(ResolveContext& ctx) {
 
 void check_grammar(ResolveContext& ctx) {
   const Grammar& g = ctx.grammar;
-  check_required_names(ctx);
-  check_unused(ctx);
+  // The names a whole grammar needs, and what it can use, mean nothing for one file checked
+  // on its own (check-file): grammar files rarely hold ROOT.
+  if (ctx.project.prefs) {
+    check_required_names(ctx);
+    check_unused(ctx);
+  }
   for (std::uint32_t i = 0; i < g.constructions.size(); ++i) {
     const ConstructionInfo& c = g.constructions[i];
     if (c.def->damaged) continue;
-    check_lexical(ctx, c);
+    check_lexical(ctx, i, c);
     check_extraposed(ctx, c);
     check_order(ctx, i, c);
     check_unreachable(ctx, c);

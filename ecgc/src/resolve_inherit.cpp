@@ -33,8 +33,9 @@ ConstraintInfo convert_constraint(ResolveContext& ctx, const ast::Constraint& c,
   switch (c.value->kind) {
     case ast::Value::Kind::Ontology:
       info.value_type = g.find(Lattice::Ontology, c.value->text);
-      info.value_kind = info.value_type ? ConstraintInfo::ValueKind::Ontology
-                                        : ConstraintInfo::ValueKind::Invalid;
+      info.value_kind = info.value_type || ontology_unchecked(ctx)
+                            ? ConstraintInfo::ValueKind::Ontology
+                            : ConstraintInfo::ValueKind::Invalid;
       break;
     case ast::Value::Kind::String:
       info.value_kind = ConstraintInfo::ValueKind::String;
@@ -200,6 +201,7 @@ void inherit_schemas(ResolveContext& ctx, Lattice lattice,
                : lattice == Lattice::Map  ? g.maps
                                           : g.situations;
   for (std::uint32_t i : order) {
+    ctx.resolving = Type{lattice, i};
     SchemaInfo& s = list[i];
     const ast::Block& body = s.def->body;
     std::vector<RoleInfo> roles = own_evokes(ctx, body, lattice, i);
@@ -229,6 +231,7 @@ void inherit_schemas(ResolveContext& ctx, Lattice lattice,
     s.roles = std::move(roles);
     s.constraints = std::move(constraints);
   }
+  ctx.resolving.reset();
 }
 
 namespace {
@@ -289,6 +292,7 @@ std::vector<ConstituentInfo> own_constituents(ResolveContext& ctx, const ast::Bl
     if (auto t = g.find(Lattice::Construction, k.type.text)) {
       info.type = t->index;
     } else {
+      mark_incomplete(ctx, Type{Lattice::Construction, index});
       bool is_other = false;
       for (Lattice l : {Lattice::Schema, Lattice::Map, Lattice::Situation}) {
         is_other = is_other || g.find(l, k.type.text).has_value();
@@ -364,6 +368,7 @@ void find_orth(ConstructionInfo& c, const Grammar& g) {
 void inherit_constructions(ResolveContext& ctx, const std::vector<std::uint32_t>& order) {
   Grammar& g = ctx.grammar;
   for (std::uint32_t i : order) {
+    ctx.resolving = Type{Lattice::Construction, i};
     ConstructionInfo& c = g.constructions[i];
     const ast::Definition& def = *c.def;
     auto own_pole = [&](const ast::Block& b, std::string_view what) -> std::optional<Type> {
@@ -411,6 +416,7 @@ void inherit_constructions(ResolveContext& ctx, const std::vector<std::uint32_t>
     c.constraints = std::move(constraints);
     if (c.lexical()) find_orth(c, g);
   }
+  ctx.resolving.reset();
 }
 
 }  // namespace ecgc::detail

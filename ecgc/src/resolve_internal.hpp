@@ -19,6 +19,7 @@ struct DefinitionRef {
 };
 
 struct ResolveContext {
+  ResolveContext(const Project& p, Diagnostics& d, Grammar& g) : project(p), diags(d), grammar(g) {}
   const Project& project;
   Diagnostics& diags;
   Grammar& grammar;
@@ -34,11 +35,33 @@ struct ResolveContext {
   std::unordered_map<std::string, MissingName> missing_names;
   // unknown-package errors, which finish_missing_reports() tells what is left undefined.
   std::vector<std::size_t> unknown_packages;
+  // Definitions with a name that did not resolve (a parent, a role, pole or constituent type):
+  // what they or their subcases lack may be exactly what the missing type would have brought,
+  // so chains through them are not reported again. `resolving` is the definition whose
+  // declarations are being resolved, if any.
+  TypeSet incomplete[5];
+  std::optional<Type> resolving;
 
   Diagnostic& report(std::string_view check, Span span, std::string message) {
     return diags.report(check, span, std::move(message));
   }
 };
+
+// A file checked on its own has no ontology to check its @types against: they are then
+// taken as untyped instead of each being reported.
+inline bool ontology_unchecked(const ResolveContext& ctx) {
+  return !ctx.project.prefs && ctx.project.ontologies.empty();
+}
+
+// Records that a name of `t` (or of ctx.resolving) did not resolve.
+inline void mark_incomplete(ResolveContext& ctx, Type t) {
+  ctx.incomplete[static_cast<int>(t.lattice)].insert(t.index);
+}
+inline void mark_incomplete(ResolveContext& ctx) {
+  if (ctx.resolving) mark_incomplete(ctx, *ctx.resolving);
+}
+// Whether `t` or one of its ancestors has a name that did not resolve.
+bool incomplete(const ResolveContext& ctx, Type t);
 
 // resolve_packages.cpp: chooses the definitions to keep and fills the lattices' members.
 void select_definitions(ResolveContext& ctx);

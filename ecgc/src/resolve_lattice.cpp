@@ -51,6 +51,7 @@ void resolve_parents(ResolveContext& ctx, Lattice l) {
     for (const ast::Name& p : def->parents) {
       std::optional<Type> t = g.find(l, p.text);
       if (!t) {
+        mark_incomplete(ctx, Type{l, i});
         report_missing(ctx, "undefined-type", p.span,
                        "parent '" + p.text + "' of " + std::string(lattice_name(l)) + " '" +
                            def->name.text + "' is not a defined " + std::string(lattice_name(l)),

@@ -66,6 +66,11 @@ std::string group_list(const Project& project) {
 std::set<std::string, std::less<>> wanted_packages(ResolveContext& ctx, const PackageIndex& ix) {
   const Project& project = ctx.project;
   std::set<std::string, std::less<>> wanted{std::string(kGlobal)};
+  // A file checked on its own (no prefs) is checked whole, whatever its packages are called.
+  if (!project.prefs) {
+    for (const auto& [package, groups] : ix.defined_in)
+      wanted.insert(package);
+  }
   std::vector<std::string> work;
   for (std::size_t i = 0; i < project.package_names.size(); ++i) {
     const std::string& p = project.package_names[i];
