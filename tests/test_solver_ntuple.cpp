@@ -95,3 +95,16 @@ TEST_CASE("unusable n-tuples are rejected at the field", "[solver][ntuple]") {
     CHECK_FALSE(r.error().message.empty());
   }
 }
+
+TEST_CASE("an n-tuple nested without end is refused, not a crash", "[solver][ntuple]") {
+  json j = {
+      {"predicate_type", "fragment"}, {"return_type", "none"}, {"fragment", {{"type", "box"}}}};
+  json* at = &j["fragment"];
+  for (int i = 0; i < 2000; ++i) {
+    (*at)["location"] = {{"relation", "near"}, {"object", {{"type", "box"}}}};
+    at = &(*at)["location"]["object"];
+  }
+  auto r = parse_request(j);
+  REQUIRE_FALSE(r.has_value());
+  CHECK(r.error().message == "nested too deeply");
+}

@@ -51,8 +51,8 @@ Verdict run_process(const Process& p, Context& ctx);
 Verdict move_to_goal(const LocationDescriptor& goal, double speed, Context& ctx);
 Verdict move_by(world::Vec2 direction, const std::string& words, double distance, double speed,
                 Context& ctx);
-// Drives the robot around obstacles to `goal`, facing `yaw` at the end (else the way it
-// went). `skip` names objects not to avoid.
+// Drives the robot around every other object to `goal`, facing `yaw` at the end (else
+// the way it went); backs away first from anything it touches.
 Verdict travel(Context& ctx, world::Vec2 goal, std::optional<double> yaw, double speed);
 double robot_radius(const world::ObjectInfo& robot);
 std::vector<world::Footprint> obstacles(const Scene& scene, const std::vector<std::string>& skip);

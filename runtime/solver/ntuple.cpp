@@ -66,6 +66,14 @@ NtupleError error_at(const std::string& pointer, std::string message) {
   return {pointer, std::move(message)};
 }
 
+// Descriptors and processes nest (locations name objects, serials hold processes); an
+// untrusted n-tuple nested without end would exhaust the stack.
+constexpr long kMaxDepth = 64;
+
+bool too_deep(const std::string& pointer) {
+  return std::count(pointer.begin(), pointer.end(), '/') > kMaxDepth;
+}
+
 std::optional<NtupleError> only_known(const json& j, const std::string& at,
                                       std::initializer_list<std::string_view> known) {
   if (!j.is_object()) return error_at(at, "must be an object");
@@ -148,6 +156,7 @@ Parsed<double> parse_distance(const json& j, const std::string& at) {
 }
 
 Parsed<Process> parse_process(const json& j, const std::string& at) {
+  if (too_deep(at)) return failure(error_at(at, "nested too deeply"));
   if (auto e = only_known(j, at,
                           {"kind", "action", "protagonist", "acted_upon", "heading", "distance",
                            "speed", "goal", "control_state", "processes"})) {
@@ -373,6 +382,7 @@ std::optional<NtupleError> check_required_parts(const Request& r) {
 }  // namespace
 
 Parsed<ObjectDescriptor> parse_object(const json& j, const std::string& at) {
+  if (too_deep(at)) return failure(error_at(at, "nested too deeply"));
   if (auto e = only_known(j, at,
                           {"type", "givenness", "number", "referent", "color", "size", "degree",
                            "location", "pronoun", "anaphoric_one"})) {

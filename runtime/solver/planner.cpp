@@ -4,8 +4,8 @@
 #include <boost/graph/astar_search.hpp>
 #include <boost/graph/filtered_graph.hpp>
 #include <boost/graph/grid_graph.hpp>
-#include <boost/property_map/function_property_map.hpp>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "solver/thresholds.hpp"
