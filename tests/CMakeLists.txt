@@ -18,6 +18,14 @@ function(construe_add_test name)
                        PROPERTIES ENVIRONMENT "CONSTRUE_BUILD_DIR=${CMAKE_BINARY_DIR}")
 endfunction()
 
+# Helpers shared by the tests (tests/support): building tables in memory, JSON Schema checks.
+add_library(construe_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/json_schema.cpp
+                                         ${CMAKE_CURRENT_SOURCE_DIR}/support/tables.cpp)
+target_include_directories(construe_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${CMAKE_SOURCE_DIR}/runtime)
+target_compile_definitions(construe_test_support PUBLIC ${CONSTRUE_TEST_DEFINES})
+target_link_libraries(construe_test_support PUBLIC ecgc_lib construe_table nlohmann_json::nlohmann_json)
+
 file(GLOB CONSTRUE_TEST_MODULES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/*.cmake)
 list(SORT CONSTRUE_TEST_MODULES)
 foreach(module ${CONSTRUE_TEST_MODULES})

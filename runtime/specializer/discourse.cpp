@@ -113,15 +113,15 @@ json Discourse::resolve(json ntuple, const ReferenceQuery* world) {
     json completed = *pending_;
     json::json_pointer at(pointer_);
     if (completed.contains(at) && completed[at].is_object()) {
-      json target = completed[at];
-      stack_.push_back(target);  // the descriptor asked about is the antecedent of "one"
-      if (answer.value("anaphoric_one", false) || !answer.contains("type")) {
-        answer["anaphoric_one"] = true;
-        answer = resolve_one(answer, world);
+      // The answer narrows the description asked about: it keeps every qualifier of that
+      // description and adds or replaces the answer's ("the small one" after "which red box?"
+      // is the small red box; "box3" names it).
+      json merged = completed[at];
+      for (auto& [key, value] : answer.items()) {
+        if (key == "anaphoric_one" || (key == "type" && value == "one")) continue;
+        merged[key] = value;
       }
-      answer.erase("anaphoric_one");
-      answer.erase("_accepts");
-      completed[at] = answer;
+      completed[at] = std::move(merged);
       pending_.reset();
       ntuple = std::move(completed);
     }
