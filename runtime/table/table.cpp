@@ -1,12 +1,11 @@
 #include "table/table.hpp"
 
-#include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <cerrno>
+#include <cstring>
 
 namespace construe {
 
@@ -42,7 +41,7 @@ Result<Table, Error> Table::open(const std::string& path) {
   auto storage = std::make_shared<Storage>();
   auto size = static_cast<std::size_t>(st.st_size);
   if (size > 0) {
-    void* p = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+    void* p = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
     if (p == MAP_FAILED) {
       int e = errno;
       ::close(fd);
@@ -81,7 +80,8 @@ bool Table::subtype(TypeId sub, TypeId super) const {
   if (l != types_[super].lattice) return false;
   const format::LatticeRecord& lr = lattices_[l];
   std::uint32_t i = super - lr.first_type;
-  std::size_t word = lr.ancestors_begin + std::size_t{sub - lr.first_type} * lr.words_per_set + i / 64;
+  std::size_t word =
+      lr.ancestors_begin + std::size_t{sub - lr.first_type} * lr.words_per_set + i / 64;
   return (ancestors_[word] >> (i % 64)) & 1u;
 }
 
@@ -93,67 +93,111 @@ std::optional<TypeId> Table::find_type(format::Lattice l, std::string_view name)
   return std::nullopt;
 }
 
+namespace {
+
+// The first index in [0, n) whose key is not less than the searched one, by bisection on
+// `less(i)`. Written out rather than std::lower_bound so that it stays in bounds even if a
+// damaged table is not sorted (the loader checks indices, not order): a miss, never a crash.
+template <class Less>
+std::size_t first_not_less(std::size_t n, Less less) {
+  std::size_t lo = 0, hi = n;
+  while (lo < hi) {
+    std::size_t mid = lo + (hi - lo) / 2;
+    if (less(mid))
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  return lo;
+}
+
+}  // namespace
+
 std::span<const format::OrthRecord> Table::orths(std::string_view word) const {
-  auto less = [&](const format::OrthRecord& a, std::string_view w) { return str(a.orth) < w; };
-  auto greater = [&](std::string_view w, const format::OrthRecord& a) { return w < str(a.orth); };
-  auto lo = std::lower_bound(orths_.begin(), orths_.end(), word, less);
-  auto hi = std::upper_bound(lo, orths_.end(), word, greater);
-  return {lo, hi};
+  std::size_t lo =
+      first_not_less(orths_.size(), [&](std::size_t i) { return str(orths_[i].orth) < word; });
+  std::size_t hi = lo;
+  while (hi < orths_.size() && str(orths_[hi].orth) == word)
+    ++hi;
+  return orths_.subspan(lo, hi - lo);
 }
 
 const format::FormRecord* Table::form(std::string_view word) const {
-  auto it = std::lower_bound(forms_.begin(), forms_.end(), word,
-                             [&](const format::FormRecord& f, std::string_view w) {
-                               return str(f.form) < w;
-                             });
-  return it != forms_.end() && str(it->form) == word ? &*it : nullptr;
+  std::size_t i =
+      first_not_less(forms_.size(), [&](std::size_t k) { return str(forms_[k].form) < word; });
+  return i < forms_.size() && str(forms_[i].form) == word ? &forms_[i] : nullptr;
 }
 
 std::span<const format::LexEntryRecord> Table::entries(std::string_view lemma,
                                                        std::uint32_t inflection) const {
-  auto key_less = [&](const format::LexEntryRecord& e, std::pair<std::string_view, std::uint32_t> k) {
-    std::string_view l = str(e.lemma);
-    return l < k.first || (l == k.first && e.inflection < k.second);
+  auto matches = [&](std::size_t i) {
+    return str(lex_entries_[i].lemma) == lemma && lex_entries_[i].inflection == inflection;
   };
-  auto key_greater = [&](std::pair<std::string_view, std::uint32_t> k, const format::LexEntryRecord& e) {
-    std::string_view l = str(e.lemma);
-    return k.first < l || (k.first == l && k.second < e.inflection);
-  };
-  std::pair<std::string_view, std::uint32_t> key{lemma, inflection};
-  auto lo = std::lower_bound(lex_entries_.begin(), lex_entries_.end(), key, key_less);
-  auto hi = std::upper_bound(lo, lex_entries_.end(), key, key_greater);
-  return {lo, hi};
+  std::size_t lo = first_not_less(lex_entries_.size(), [&](std::size_t i) {
+    std::string_view l = str(lex_entries_[i].lemma);
+    return l < lemma || (l == lemma && lex_entries_[i].inflection < inflection);
+  });
+  std::size_t hi = lo;
+  while (hi < lex_entries_.size() && matches(hi))
+    ++hi;
+  return lex_entries_.subspan(lo, hi - lo);
 }
 
 std::string_view section_name(format::SectionId id) {
   using S = format::SectionId;
   switch (id) {
-    case S::StringRefs: return "string index";
-    case S::StringBytes: return "string bytes";
-    case S::Lattices: return "lattices";
-    case S::Types: return "types";
-    case S::TypeParents: return "type parents";
-    case S::Ancestors: return "ancestor sets";
-    case S::Schemas: return "schemas";
-    case S::Roles: return "roles";
-    case S::Constructions: return "constructions";
-    case S::Constituents: return "constituents";
-    case S::Nodes: return "feature-structure nodes";
-    case S::Arcs: return "feature-structure arcs";
-    case S::Fillers: return "fillers";
-    case S::Projections: return "projections";
-    case S::Predictions: return "predictions";
-    case S::Orths: return "orths";
-    case S::Forms: return "word forms";
-    case S::Analyses: return "word-form analyses";
-    case S::Inflections: return "inflections";
-    case S::LexEntries: return "lexical entries";
-    case S::Tokens: return "tokens";
-    case S::ConstraintText: return "constraint texts";
-    case S::Parameters: return "parameters";
-    case S::Mappings: return "mappings";
-    case S::Examples: return "example sentences";
-    case S::Templates: return "templates";
+    case S::StringRefs:
+      return "string index";
+    case S::StringBytes:
+      return "string bytes";
+    case S::Lattices:
+      return "lattices";
+    case S::Types:
+      return "types";
+    case S::TypeParents:
+      return "type parents";
+    case S::Ancestors:
+      return "ancestor sets";
+    case S::Schemas:
+      return "schemas";
+    case S::Roles:
+      return "roles";
+    case S::Constructions:
+      return "constructions";
+    case S::Constituents:
+      return "constituents";
+    case S::Nodes:
+      return "feature-structure nodes";
+    case S::Arcs:
+      return "feature-structure arcs";
+    case S::Fillers:
+      return "fillers";
+    case S::Projections:
+      return "projections";
+    case S::Predictions:
+      return "predictions";
+    case S::Orths:
+      return "orths";
+    case S::Forms:
+      return "word forms";
+    case S::Analyses:
+      return "word-form analyses";
+    case S::Inflections:
+      return "inflections";
+    case S::LexEntries:
+      return "lexical entries";
+    case S::Tokens:
+      return "tokens";
+    case S::ConstraintText:
+      return "constraint texts";
+    case S::Parameters:
+      return "parameters";
+    case S::Mappings:
+      return "mappings";
+    case S::Examples:
+      return "example sentences";
+    case S::Templates:
+      return "templates";
   }
   return "unknown section";
 }

@@ -64,7 +64,8 @@ class Table {
   std::string_view construction_name(ConstructionIndex c) const {
     return type_name(constructions_[c].type);
   }
-  std::span<const format::ConstituentRecord> constituents(const format::ConstructionRecord& c) const {
+  std::span<const format::ConstituentRecord> constituents(
+      const format::ConstructionRecord& c) const {
     return constituents_.subspan(c.constituents_begin, c.constituents_count);
   }
   std::span<const format::ConstituentRecord> all_constituents() const { return constituents_; }
@@ -102,6 +103,7 @@ class Table {
   std::span<const format::AnalysisRecord> analyses(const format::FormRecord& f) const {
     return analyses_.subspan(f.analyses_begin, f.analyses_count);
   }
+  std::span<const format::AnalysisRecord> all_analyses() const { return analyses_; }
   std::span<const format::InflectionRecord> inflections() const { return inflections_; }
   // Lexical entries for (lemma, inflection).
   std::span<const format::LexEntryRecord> entries(std::string_view lemma,
@@ -155,6 +157,9 @@ class Table {
   std::span<const std::uint32_t> examples_;
   std::span<const std::byte> templates_;
 };
+
+// The checksum a table's header must hold: XXH3-64 of every byte after the header.
+std::uint64_t table_checksum(std::span<const std::byte> bytes);
 
 // The name of a section, for messages ("lexicon entries", "strings", ...).
 std::string_view section_name(format::SectionId id);

@@ -1,9 +1,23 @@
 // Validation of a table before anything reads it: header, directory, checksum, then every
 // offset, count and index in every section, so that the accessors can trust them.
+//
+// Speed matters (an open should take well under a millisecond for compRobots), so each
+// section is checked in one tight pass that folds its conditions into a flag, without a
+// branch or a call per record; the message names the section and what is wrong with it.
+// Every pass is linear in the size of the table: lists that a record owns by relative index
+// (a construction's constituents, a feature structure's nodes, a node's arcs, a type's
+// parents) must not overlap (docs/table-format.md, "Validation"), so nothing is checked
+// twice, and lists of independent records (roles, constraint texts, analyses) are checked
+// once as a whole, their owners only for the range.
+#include <xxhash.h>
 #include <cmath>
 #include <cstring>
 #include <string>
-#include <xxhash.h>
+#if defined(__x86_64__) && __has_include(<xxh_x86dispatch.h>)
+#define XXH_DISPATCH_DISABLE_REPLACE 1
+#include <xxh_x86dispatch.h>
+#define CONSTRUE_XXH3_DISPATCH 1
+#endif
 
 #include "table/table.hpp"
 
@@ -13,25 +27,61 @@ namespace {
 
 constexpr std::uint32_t kNone = format::kNone;
 using S = format::SectionId;
+using u64 = std::uint64_t;
 
-std::string hex(std::uint64_t v) {
+std::string hex(u64 v) {
   char buf[24];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
   return buf;
 }
 
+// [begin, begin + count) lies inside a list of `size` records. The fields are u32, so the
+// sum cannot overflow a u64.
+inline bool within(std::uint32_t begin, std::uint32_t count, u64 size) {
+  return u64{begin} + count <= size;
+}
+// An index into a list of `size` records, or kNone.
+inline bool optional_index(std::uint32_t id, u64 size) {
+  return id < size || id == kNone;
+}
+
+constexpr u64 kDirectoryEnd =
+    sizeof(format::Header) + u64{format::kSectionCount} * sizeof(format::SectionEntry);
+
 }  // namespace
 
+// libxxhash's dispatcher picks the widest vector unit at run time (AVX2 hashes about twice
+// as fast as the SSE2 baseline the library is compiled for); the hash is the same.
+std::uint64_t table_checksum(std::span<const std::byte> bytes) {
+  if (bytes.size() < sizeof(format::Header)) return 0;
+  const std::byte* p = bytes.data() + sizeof(format::Header);
+  const std::size_t n = bytes.size() - sizeof(format::Header);
+#ifdef CONSTRUE_XXH3_DISPATCH
+  return XXH3_64bits_dispatch(p, n);
+#else
+  return XXH3_64bits(p, n);
+#endif
+}
+
 struct TableValidator {
+  TableValidator(Table& table, std::span<const std::byte> b) : t(table), bytes(b) {}
   Table& t;
   std::span<const std::byte> bytes;
   std::span<const format::SectionEntry> directory;
   std::string error;
+  u64 strings = 0, types = 0;  // counts every pass compares against
 
   bool fail(std::string message) {
     if (error.empty()) error = std::move(message);
     return false;
   }
+  // One check of one section: `ok` folds every record's conditions.
+  bool check(bool ok, S id, const char* what) {
+    if (ok) return true;
+    return fail("table section '" + std::string(section_name(id)) + "' is invalid: " + what);
+  }
+
+  // ---- header, directory, checksum ----------------------------------------------------
 
   bool header() {
     if (bytes.size() < sizeof(format::Header)) {
@@ -47,19 +97,19 @@ struct TableValidator {
                   "; rebuild it with ecgc build");
     }
     if (h.header_size != sizeof(format::Header)) return fail("table header has the wrong size");
-    if (h.file_size != bytes.size()) {
-      return fail(h.file_size > bytes.size()
-                      ? "table is truncated: " + std::to_string(bytes.size()) + " of " +
-                            std::to_string(h.file_size) + " bytes"
-                      : "table has " + std::to_string(bytes.size() - h.file_size) +
-                            " bytes of trailing garbage");
-    }
-    if (h.file_size > format::kMaxFileSize) return fail("table is larger than any table can be");
     if (h.section_count != format::kSectionCount) {
       return fail("table has " + std::to_string(h.section_count) + " sections, expected " +
                   std::to_string(format::kSectionCount));
     }
-    std::uint64_t sum = XXH3_64bits(bytes.data() + sizeof h, bytes.size() - sizeof h);
+    if (h.file_size > format::kMaxFileSize) return fail("table is larger than any table can be");
+    if (h.file_size > bytes.size()) return fail(truncation(h.file_size));
+    if (h.file_size < bytes.size()) {
+      return fail("table has " + std::to_string(bytes.size() - h.file_size) +
+                  " bytes of trailing garbage after its end at byte " +
+                  std::to_string(h.file_size));
+    }
+    if (h.file_size < kDirectoryEnd) return fail("table is too short for its section directory");
+    u64 sum = table_checksum(bytes);
     if (sum != h.checksum) {
       return fail("checksum mismatch (stored " + hex(h.checksum) + ", computed " + hex(sum) +
                   "): the file is corrupted; rebuild it with ecgc build");
@@ -69,21 +119,43 @@ struct TableValidator {
     return true;
   }
 
+  // The file is shorter than its header says: name the first section that does not fit,
+  // reading the directory only as far as it is there (nothing else is trusted yet).
+  std::string truncation(u64 expected) const {
+    std::string tail =
+        " (" + std::to_string(bytes.size()) + " of " + std::to_string(expected) + " bytes)";
+    if (bytes.size() < kDirectoryEnd) return "table is truncated in its section directory" + tail;
+    for (std::uint32_t i = 0; i < format::kSectionCount; ++i) {
+      format::SectionEntry e;
+      std::memcpy(&e, bytes.data() + sizeof(format::Header) + i * sizeof e, sizeof e);
+      bool fits = e.offset <= bytes.size() && e.record_size != 0 &&
+                  e.count <= (bytes.size() - e.offset) / e.record_size;
+      if (!fits) {
+        return "table is truncated at section '" +
+               std::string(section_name(static_cast<S>(i + 1))) + "'" + tail;
+      }
+    }
+    return "table is truncated after its last section" + tail;
+  }
+
   template <class T>
   bool section(S id, std::size_t record_size, std::span<const T>& out) {
     const format::SectionEntry& e = directory[static_cast<std::size_t>(id) - 1];
-    std::string name(section_name(id));
-    if (e.id != static_cast<std::uint32_t>(id)) return fail("section directory is out of order at '" + name + "'");
-    if (e.record_size != record_size) {
-      return fail("section '" + name + "' has records of " + std::to_string(e.record_size) +
-                  " bytes, expected " + std::to_string(record_size));
+    if (e.id != static_cast<std::uint32_t>(id)) {
+      return fail("table section directory is out of order at '" + std::string(section_name(id)) +
+                  "'");
     }
-    std::uint64_t directory_end = sizeof(format::Header) + format::kSectionCount * sizeof(format::SectionEntry);
-    if (e.offset % format::kAlignment != 0 || e.offset < directory_end || e.offset > bytes.size()) {
-      return fail("section '" + name + "' starts at a bad offset");
+    if (e.record_size != record_size) {
+      return fail("table section '" + std::string(section_name(id)) + "' has records of " +
+                  std::to_string(e.record_size) + " bytes, expected " +
+                  std::to_string(record_size));
+    }
+    if (e.offset % format::kAlignment != 0 || e.offset < kDirectoryEnd || e.offset > bytes.size()) {
+      return fail("table section '" + std::string(section_name(id)) + "' starts at a bad offset");
     }
     if (e.count > (bytes.size() - e.offset) / record_size) {
-      return fail("table is truncated at section '" + name + "'");
+      return fail("table section '" + std::string(section_name(id)) +
+                  "' runs past the end of the file");
     }
     out = {reinterpret_cast<const T*>(bytes.data() + e.offset), static_cast<std::size_t>(e.count)};
     return true;
@@ -91,252 +163,285 @@ struct TableValidator {
 
   bool sections() {
     std::span<const std::byte> raw;
-    return section(S::StringRefs, sizeof(format::StringRef), t.string_refs_) &&
-           section(S::StringBytes, 1, t.string_bytes_) &&
-           section(S::Lattices, sizeof(format::LatticeRecord), t.lattices_) &&
-           section(S::Types, sizeof(format::TypeRecord), t.types_) &&
-           section(S::TypeParents, 4, t.type_parents_) &&
-           section(S::Ancestors, 8, t.ancestors_) &&
-           section(S::Schemas, sizeof(format::SchemaRecord), t.schemas_) &&
-           section(S::Roles, sizeof(format::RoleRecord), t.roles_) &&
-           section(S::Constructions, sizeof(format::ConstructionRecord), t.constructions_) &&
-           section(S::Constituents, sizeof(format::ConstituentRecord), t.constituents_) &&
-           section(S::Nodes, sizeof(format::NodeRecord), t.nodes_) &&
-           section(S::Arcs, sizeof(format::ArcRecord), t.arcs_) &&
-           section(S::Fillers, 8, t.fillers_) &&
-           section(S::Projections, 4, t.projections_) &&
-           section(S::Predictions, 8, t.predictions_) &&
-           section(S::Orths, sizeof(format::OrthRecord), t.orths_) &&
-           section(S::Forms, sizeof(format::FormRecord), t.forms_) &&
-           section(S::Analyses, sizeof(format::AnalysisRecord), t.analyses_) &&
-           section(S::Inflections, sizeof(format::InflectionRecord), t.inflections_) &&
-           section(S::LexEntries, sizeof(format::LexEntryRecord), t.lex_entries_) &&
-           section(S::Tokens, sizeof(format::TokenRecord), t.tokens_) &&
-           section(S::ConstraintText, 4, t.constraint_text_) &&
-           section(S::Parameters, sizeof(format::ParametersRecord), t.parameters_) &&
-           section(S::Mappings, sizeof(format::MappingRecord), t.mappings_) &&
-           section(S::Examples, 4, t.examples_) && section(S::Templates, 1, raw) &&
-           (t.templates_ = raw, true);
+    bool ok = section(S::StringRefs, sizeof(format::StringRef), t.string_refs_) &&
+              section(S::StringBytes, 1, t.string_bytes_) &&
+              section(S::Lattices, sizeof(format::LatticeRecord), t.lattices_) &&
+              section(S::Types, sizeof(format::TypeRecord), t.types_) &&
+              section(S::TypeParents, 4, t.type_parents_) &&
+              section(S::Ancestors, 8, t.ancestors_) &&
+              section(S::Schemas, sizeof(format::SchemaRecord), t.schemas_) &&
+              section(S::Roles, sizeof(format::RoleRecord), t.roles_) &&
+              section(S::Constructions, sizeof(format::ConstructionRecord), t.constructions_) &&
+              section(S::Constituents, sizeof(format::ConstituentRecord), t.constituents_) &&
+              section(S::Nodes, sizeof(format::NodeRecord), t.nodes_) &&
+              section(S::Arcs, sizeof(format::ArcRecord), t.arcs_) &&
+              section(S::Fillers, 8, t.fillers_) && section(S::Projections, 4, t.projections_) &&
+              section(S::Predictions, 8, t.predictions_) &&
+              section(S::Orths, sizeof(format::OrthRecord), t.orths_) &&
+              section(S::Forms, sizeof(format::FormRecord), t.forms_) &&
+              section(S::Analyses, sizeof(format::AnalysisRecord), t.analyses_) &&
+              section(S::Inflections, sizeof(format::InflectionRecord), t.inflections_) &&
+              section(S::LexEntries, sizeof(format::LexEntryRecord), t.lex_entries_) &&
+              section(S::Tokens, sizeof(format::TokenRecord), t.tokens_) &&
+              section(S::ConstraintText, 4, t.constraint_text_) &&
+              section(S::Parameters, sizeof(format::ParametersRecord), t.parameters_) &&
+              section(S::Mappings, sizeof(format::MappingRecord), t.mappings_) &&
+              section(S::Examples, 4, t.examples_) && section(S::Templates, 1, raw);
+    t.templates_ = raw;
+    strings = t.string_refs_.size();
+    types = t.types_.size();
+    return ok;
   }
 
-  // ---- content checks ---------------------------------------------------------------------
+  // ---- strings and types ----------------------------------------------------------------
 
-  bool range(std::uint64_t begin, std::uint64_t count, std::size_t size, const char* what) {
-    if (begin > size || count > size - begin) return fail(std::string("bad range of ") + what);
-    return true;
+  bool string_refs() {
+    const u64 n = t.string_bytes_.size();
+    bool ok = true;
+    for (const format::StringRef& r : t.string_refs_)
+      ok &= within(r.offset, r.length, n);
+    return check(ok, S::StringRefs, "a string lies outside the string bytes");
   }
-  bool string_id(std::uint32_t id, const char* what) {
-    if (id >= t.string_refs_.size()) return fail(std::string("bad string index in ") + what);
-    return true;
-  }
-  bool optional_string(std::uint32_t id, const char* what) { return id == kNone || string_id(id, what); }
-  bool type_id(std::uint32_t id, const char* what) {
-    if (id >= t.types_.size()) return fail(std::string("bad type index in ") + what);
-    return true;
-  }
-  bool optional_type(std::uint32_t id, const char* what) { return id == kNone || type_id(id, what); }
-  bool in_lattice(std::uint32_t id, format::Lattice l, const char* what) {
-    const format::LatticeRecord& lr = t.lattices_[static_cast<std::size_t>(l)];
-    if (id < lr.first_type || id - lr.first_type >= lr.count) {
-      return fail(std::string("type of the wrong lattice in ") + what);
+
+  // Every list of string ids that is checked as a whole.
+  bool string_lists() {
+    bool texts = true, examples = true, mappings = true, inflections = true;
+    for (std::uint32_t s : t.constraint_text_)
+      texts &= s < strings;
+    for (std::uint32_t s : t.examples_)
+      examples &= s < strings;
+    for (const format::MappingRecord& m : t.mappings_) {
+      mappings &= (m.ontology_name < strings) & (m.application_name < strings);
     }
-    return true;
-  }
-
-  bool strings() {
-    for (const format::StringRef& r : t.string_refs_) {
-      if (!range(r.offset, r.length, t.string_bytes_.size(), "string bytes")) return false;
-    }
-    return true;
+    for (const format::InflectionRecord& i : t.inflections_)
+      inflections &= i.key < strings;
+    return check(texts, S::ConstraintText, "a bad string index") &&
+           check(examples, S::Examples, "a bad string index") &&
+           check(mappings, S::Mappings, "a bad string index") &&
+           check(inflections, S::Inflections, "a bad string index");
   }
 
   bool lattices() {
-    if (t.lattices_.size() != format::kLatticeCount) return fail("the table must describe 5 lattices");
-    std::uint64_t next = 0;
-    for (const format::LatticeRecord& l : t.lattices_) {
-      if (l.first_type != next) return fail("lattice type ranges are not contiguous");
-      next += l.count;
-      if (l.words_per_set != (l.count + 63) / 64) return fail("bad ancestor set size");
-      if (!range(l.ancestors_begin, std::uint64_t{l.count} * l.words_per_set, t.ancestors_.size(),
-                 "ancestor sets")) {
-        return false;
-      }
+    if (!check(t.lattices_.size() == format::kLatticeCount, S::Lattices,
+               "there must be 5 lattices")) {
+      return false;
     }
-    if (next != t.types_.size()) return fail("lattices do not cover all types");
-    for (std::uint32_t i = 0; i < t.types_.size(); ++i) {
-      const format::TypeRecord& r = t.types_[i];
-      if (r.lattice >= format::kLatticeCount) return fail("bad lattice of a type");
-      if (!in_lattice(i, static_cast<format::Lattice>(r.lattice), "types")) return false;
-      if (!string_id(r.name, "types") ||
-          !range(r.parents_begin, r.parents_count, t.type_parents_.size(), "type parents")) {
-        return false;
-      }
-      for (std::uint32_t k = 0; k < r.parents_count; ++k) {
-        if (!in_lattice(t.type_parents_[r.parents_begin + k], static_cast<format::Lattice>(r.lattice),
-                        "type parents")) {
-          return false;
+    u64 next = 0;
+    bool ok = true;
+    for (const format::LatticeRecord& l : t.lattices_) {
+      ok &= l.first_type == next && l.words_per_set == (u64{l.count} + 63) / 64 &&
+            u64{l.ancestors_begin} + u64{l.count} * l.words_per_set <= t.ancestors_.size();
+      next += l.count;
+    }
+    return check(ok, S::Lattices, "bad type range or ancestor sets") &&
+           check(next == types, S::Lattices, "the lattices do not cover all types");
+  }
+
+  // A type's lattice is the one whose range holds it; its parents are in the same lattice;
+  // the parent lists of successive types do not overlap.
+  bool type_records() {
+    const u64 np = t.type_parents_.size();
+    bool ok = true, parents = true;
+    u64 parents_end = 0;
+    for (std::uint32_t l = 0; l < format::kLatticeCount; ++l) {
+      const format::LatticeRecord& lr = t.lattices_[l];
+      const std::uint32_t lo = lr.first_type, hi = lr.first_type + lr.count;
+      for (std::uint32_t i = lo; i < hi; ++i) {
+        const format::TypeRecord& r = t.types_[i];
+        bool range = within(r.parents_begin, r.parents_count, np) &&
+                     (r.parents_count == 0 || r.parents_begin >= parents_end);
+        ok &= (r.lattice == l) & (r.name < strings) & range;
+        if (!range) break;
+        if (r.parents_count != 0) parents_end = u64{r.parents_begin} + r.parents_count;
+        for (std::uint32_t p : t.type_parents_.subspan(r.parents_begin, r.parents_count)) {
+          parents &= (p >= lo) & (p < hi);
         }
       }
     }
-    return true;
+    return check(ok, S::Types, "a bad name, lattice or parent list") &&
+           check(parents, S::TypeParents, "a parent outside its type's lattice");
   }
 
-  bool roles(std::uint32_t begin, std::uint32_t count) {
-    if (!range(begin, count, t.roles_.size(), "roles")) return false;
-    for (std::uint32_t i = begin; i < begin + count; ++i) {
-      const format::RoleRecord& r = t.roles_[i];
-      if (!string_id(r.name, "roles") || !optional_type(r.type, "roles") ||
-          !optional_type(r.declared_in, "roles")) {
-        return false;
-      }
-      if (r.kind > static_cast<std::uint32_t>(format::RoleKind::Discourse)) return fail("bad role kind");
-    }
-    return true;
-  }
+  // ---- schemas and roles ----------------------------------------------------------------
 
-  bool texts(std::uint32_t begin, std::uint32_t count) {
-    if (!range(begin, count, t.constraint_text_.size(), "constraint texts")) return false;
-    for (std::uint32_t i = begin; i < begin + count; ++i) {
-      if (!string_id(t.constraint_text_[i], "constraint texts")) return false;
+  bool roles() {
+    bool ok = true;
+    for (const format::RoleRecord& r : t.roles_) {
+      ok &= (r.name < strings) & optional_index(r.type, types) &
+            (r.kind <= static_cast<std::uint32_t>(format::RoleKind::Discourse)) &
+            optional_index(r.declared_in, types);
     }
-    return true;
-  }
-
-  // The nodes of one feature structure: every reference stays inside it.
-  bool instance(std::uint32_t begin, std::uint32_t count) {
-    if (!range(begin, count, t.nodes_.size(), "feature-structure nodes")) return false;
-    for (std::uint32_t i = begin; i < begin + count; ++i) {
-      const format::NodeRecord& n = t.nodes_[i];
-      if (!optional_type(n.type, "nodes") || !optional_string(n.atom, "nodes") ||
-          !range(n.arcs_begin, n.arcs_count, t.arcs_.size(), "feature-structure arcs")) {
-        return false;
-      }
-      for (std::uint32_t a = n.arcs_begin; a < n.arcs_begin + n.arcs_count; ++a) {
-        const format::ArcRecord& arc = t.arcs_[a];
-        if (!string_id(arc.role, "arcs")) return false;
-        if (arc.target >= count) return fail("feature-structure arc leaves its structure");
-        if (a > n.arcs_begin && t.arcs_[a - 1].role >= arc.role) return fail("arcs are not sorted");
-      }
-    }
-    return true;
+    return check(ok, S::Roles, "a bad name, type, kind or declaring type");
   }
 
   bool schemas() {
-    for (const format::SchemaRecord& s : t.schemas_) {
-      if (!type_id(s.type, "schemas") || !in_lattice(s.type, format::Lattice::Schema, "schemas") ||
-          !roles(s.roles_begin, s.roles_count) || !texts(s.constraints_begin, s.constraints_count)) {
-        return false;
+    const format::LatticeRecord& sl =
+        t.lattices_[static_cast<std::size_t>(format::Lattice::Schema)];
+    if (!check(t.schemas_.size() == sl.count, S::Schemas,
+               "one record per schema type is required")) {
+      return false;
+    }
+    const u64 nr = t.roles_.size(), nt = t.constraint_text_.size();
+    bool ok = true;
+    for (std::uint32_t i = 0; i < t.schemas_.size(); ++i) {
+      const format::SchemaRecord& s = t.schemas_[i];
+      ok &= (s.type == sl.first_type + i) & within(s.roles_begin, s.roles_count, nr) &
+            within(s.constraints_begin, s.constraints_count, nt);
+    }
+    return check(ok, S::Schemas, "a record out of order or with a bad role or constraint range");
+  }
+
+  // ---- feature structures ---------------------------------------------------------------
+
+  // Every node on its own: its type, atom and arc list; arcs sorted by role within a node;
+  // the arc lists of successive nodes do not overlap.
+  bool nodes() {
+    const u64 na = t.arcs_.size();
+    bool ok = true, sorted = true, arcs = true;
+    u64 arcs_end = 0;
+    for (const format::NodeRecord& n : t.nodes_) {
+      bool range =
+          within(n.arcs_begin, n.arcs_count, na) && (n.arcs_count == 0 || n.arcs_begin >= arcs_end);
+      ok &= optional_index(n.type, types) & optional_index(n.atom, strings) & range &
+            ((n.flags & ~(format::kNegated | format::kUnidirectional)) == 0);
+      if (!range) break;
+      if (n.arcs_count == 0) continue;
+      arcs_end = u64{n.arcs_begin} + n.arcs_count;
+      for (std::uint32_t a = n.arcs_begin + 1; a < arcs_end; ++a) {
+        sorted &= t.arcs_[a - 1].role < t.arcs_[a].role;
+      }
+    }
+    for (const format::ArcRecord& a : t.arcs_)
+      arcs &= a.role < strings;
+    return check(ok, S::Nodes, "a bad type, atom, flags or arc list") &&
+           check(sorted, S::Arcs, "the arcs of a node are not sorted by role") &&
+           check(arcs, S::Arcs, "a bad role name");
+  }
+
+  // The feature structures of constructions, then of lexical entries, in that order, do not
+  // overlap, and every arc of one stays inside it. Runs after nodes().
+  u64 instances_end = 0;
+  bool instance(std::uint32_t begin, std::uint32_t count, bool& ok) {
+    if (count == 0) return true;
+    if (!within(begin, count, t.nodes_.size()) || begin < instances_end) return ok = false;
+    instances_end = u64{begin} + count;
+    for (const format::NodeRecord& n : t.nodes_.subspan(begin, count)) {
+      for (const format::ArcRecord& a : t.arcs_.subspan(n.arcs_begin, n.arcs_count)) {
+        ok &= a.target < count;
       }
     }
     return true;
+  }
+
+  // ---- constructions and constituents ---------------------------------------------------
+
+  bool constituent(const format::ConstituentRecord& x, std::uint32_t c,
+                   const format::ConstructionRecord& r) {
+    const format::LatticeRecord& cl =
+        t.lattices_[static_cast<std::size_t>(format::Lattice::Construction)];
+    const u64 words = t.construction_words();
+    const u64 allowed = r.constituents_count == 64 ? ~u64{0} : (u64{1} << r.constituents_count) - 1;
+    bool ok = (x.construction == c) & (x.name < strings) &
+              (x.type == kNone || (x.type >= cl.first_type && x.type - cl.first_type < cl.count)) &
+              (x.slot_node == kNone || x.slot_node < r.nodes_count) &
+              (u64{x.fillers_begin} + words <= t.fillers_.size()) &
+              (u64{x.predictions_begin} + words <= t.predictions_.size()) &
+              ((x.predecessors & ~allowed) == 0) & ((x.meets_before & ~allowed) == 0) &
+              !std::isnan(x.local_cost) & !std::isnan(x.omit_cost) & !std::isnan(x.expansion_cost);
+    if (!ok || words == 0) return ok;
+    // Bits past the last construction are zero, so a reader may walk a set's bits.
+    const std::uint32_t tail = static_cast<std::uint32_t>(t.constructions_.size() % 64);
+    const u64 spare = tail == 0 ? 0 : ~((u64{1} << tail) - 1);
+    return ((t.fillers_[x.fillers_begin + words - 1] & spare) == 0) &
+           ((t.predictions_[x.predictions_begin + words - 1] & spare) == 0);
   }
 
   bool constructions() {
-    const format::LatticeRecord& cl = t.lattices_[static_cast<std::size_t>(format::Lattice::Construction)];
-    if (t.constructions_.size() != cl.count) return fail("one construction record per construction type");
-    std::size_t words = t.construction_words();
+    const format::LatticeRecord& cl =
+        t.lattices_[static_cast<std::size_t>(format::Lattice::Construction)];
+    if (!check(t.constructions_.size() == cl.count, S::Constructions,
+               "one record per construction type is required")) {
+      return false;
+    }
+    const u64 nr = t.roles_.size(), nt = t.constraint_text_.size(), np = t.projections_.size();
+    bool ok = true, nodes = true, constituents = true;
+    u64 next_constituent = 0;  // a construction's constituents follow the previous one's
     for (std::uint32_t c = 0; c < t.constructions_.size(); ++c) {
       const format::ConstructionRecord& r = t.constructions_[c];
-      if (r.type != cl.first_type + c) return fail("construction records out of order");
-      if (!optional_type(r.constructional_type, "constructions") ||
-          !optional_type(r.form_type, "constructions") || !optional_type(r.meaning_type, "constructions") ||
-          !optional_string(r.orth, "constructions") || !instance(r.nodes_begin, r.nodes_count) ||
-          !roles(r.evokes_begin, r.evokes_count) || !texts(r.constraints_begin, r.constraints_count) ||
-          !range(r.constituents_begin, r.constituents_count, t.constituents_.size(), "constituents") ||
-          !range(r.projections_begin, r.projections_count, t.projections_.size(), "projections")) {
-        return false;
-      }
-      if (r.constituents_count > format::kMaxConstituents) return fail("too many constituents");
-      if (r.meaning_node != kNone && r.meaning_node >= r.nodes_count) return fail("bad meaning node");
-      for (std::uint32_t p = r.projections_begin; p < r.projections_begin + r.projections_count; ++p) {
-        if (t.projections_[p] >= t.constituents_.size()) return fail("bad projection");
-      }
-      for (std::uint32_t k = r.constituents_begin; k < r.constituents_begin + r.constituents_count; ++k) {
-        const format::ConstituentRecord& x = t.constituents_[k];
-        if (x.construction != c) return fail("constituent owned by another construction");
-        if (!string_id(x.name, "constituents") || !optional_type(x.type, "constituents") ||
-            !range(x.fillers_begin, words, t.fillers_.size(), "fillers") ||
-            !range(x.predictions_begin, words, t.predictions_.size(), "predictions")) {
-          return false;
-        }
-        if (x.type != kNone && !in_lattice(x.type, format::Lattice::Construction, "constituents")) return false;
-        if (x.slot_node != kNone && x.slot_node >= r.nodes_count) return fail("bad constituent slot");
-        std::uint64_t allowed = r.constituents_count == 64 ? ~std::uint64_t{0}
-                                                           : (std::uint64_t{1} << r.constituents_count) - 1;
-        if ((x.predecessors & ~allowed) != 0 || (x.meets_before & ~allowed) != 0) {
-          return fail("constituent order refers to missing constituents");
-        }
-        if (std::isnan(x.local_cost) || std::isnan(x.omit_cost) || std::isnan(x.expansion_cost)) {
-          return fail("constituent costs are not numbers");
-        }
-      }
+      ok &= (r.type == cl.first_type + c) & optional_index(r.constructional_type, types) &
+            optional_index(r.form_type, types) & optional_index(r.meaning_type, types) &
+            optional_index(r.orth, strings) & within(r.evokes_begin, r.evokes_count, nr) &
+            within(r.constraints_begin, r.constraints_count, nt) &
+            within(r.projections_begin, r.projections_count, np) &
+            (r.meaning_node == kNone || r.meaning_node < r.nodes_count) &
+            (r.constituents_count <= format::kMaxConstituents) &
+            (r.constituents_begin == next_constituent) &
+            within(r.constituents_begin, r.constituents_count, t.constituents_.size());
+      if (!ok) break;
+      next_constituent += r.constituents_count;
+      instance(r.nodes_begin, r.nodes_count, nodes);
+      for (const format::ConstituentRecord& x : t.constituents(r))
+        constituents &= constituent(x, c, r);
     }
-    return true;
+    bool projections = true;
+    for (std::uint32_t p : t.projections_)
+      projections &= p < t.constituents_.size();
+    return check(ok, S::Constructions, "a record out of order or with a bad index or range") &&
+           check(next_constituent == t.constituents_.size(), S::Constituents,
+                 "a constituent belongs to no construction") &&
+           check(constituents, S::Constituents, "a bad name, type, slot, order or cost") &&
+           check(nodes, S::Nodes, "construction feature structures overlap or leave their nodes") &&
+           check(projections, S::Projections, "a bad constituent index");
   }
+
+  // ---- lexicon --------------------------------------------------------------------------
 
   bool lexicon() {
-    const std::size_t nc = t.constructions_.size();
-    for (const format::OrthRecord& o : t.orths_) {
-      if (!string_id(o.orth, "orths") || o.construction >= nc) return fail("bad orth record");
-    }
-    for (const format::InflectionRecord& i : t.inflections_) {
-      if (!string_id(i.key, "inflections")) return false;
-    }
+    const u64 nc = t.constructions_.size(), ni = t.inflections_.size(), na = t.analyses_.size();
+    bool orths = true, forms = true, analyses = true, tokens = true, entries = true, nodes = true;
+    for (const format::OrthRecord& o : t.orths_)
+      orths &= (o.orth < strings) & (o.construction < nc);
     for (const format::FormRecord& f : t.forms_) {
-      if (!string_id(f.form, "word forms") ||
-          !range(f.analyses_begin, f.analyses_count, t.analyses_.size(), "word-form analyses")) {
-        return false;
-      }
+      forms &= (f.form < strings) & within(f.analyses_begin, f.analyses_count, na);
     }
-    for (const format::AnalysisRecord& a : t.analyses_) {
-      if (!string_id(a.lemma, "analyses") || a.inflection >= t.inflections_.size()) {
-        return fail("bad word-form analysis");
-      }
-    }
+    for (const format::AnalysisRecord& a : t.analyses_)
+      analyses &= (a.lemma < strings) & (a.inflection < ni);
+    const u64 nt = t.constraint_text_.size(), nk = t.tokens_.size();
     for (const format::TokenRecord& k : t.tokens_) {
-      if (!string_id(k.lemma, "tokens") || k.parent >= nc || !texts(k.constraints_begin, k.constraints_count)) {
-        return fail("bad token record");
-      }
+      tokens &= (k.lemma < strings) & (k.parent < nc) &
+                within(k.constraints_begin, k.constraints_count, nt);
     }
     for (const format::LexEntryRecord& e : t.lex_entries_) {
-      if (!string_id(e.lemma, "lexical entries") || e.construction >= nc ||
-          (e.inflection != kNone && e.inflection >= t.inflections_.size()) ||
-          (e.token != kNone && e.token >= t.tokens_.size()) || !instance(e.nodes_begin, e.nodes_count) ||
-          (e.value_node != kNone && e.value_node >= e.nodes_count) || e.nodes_count == 0) {
-        return fail("bad lexical entry");
-      }
+      entries &= optional_index(e.lemma, strings) & (e.construction < nc) &
+                 optional_index(e.inflection, ni) & optional_index(e.token, nk) &
+                 (e.nodes_count != 0) & (e.value_node == kNone || e.value_node < e.nodes_count);
+      instance(e.nodes_begin, e.nodes_count, nodes);
     }
-    return true;
+    return check(orths, S::Orths, "a bad string or construction index") &&
+           check(forms, S::Forms, "a bad string index or analysis range") &&
+           check(analyses, S::Analyses, "a bad lemma or inflection index") &&
+           check(tokens, S::Tokens, "a bad lemma, parent or constraint range") &&
+           check(entries, S::LexEntries, "a bad index or an empty feature structure") &&
+           check(nodes, S::Nodes, "lexical-entry feature structures overlap or leave their nodes");
   }
 
-  bool rest() {
-    if (t.parameters_.size() != 1) return fail("the table must hold one parameter record");
+  bool parameters() {
+    if (!check(t.parameters_.size() == 1, S::Parameters, "there must be one parameter record")) {
+      return false;
+    }
     const format::ParametersRecord& p = t.parameters_[0];
-    const std::size_t nc = t.constructions_.size(), ne = t.lex_entries_.size();
-    if ((p.root != kNone && p.root >= nc) || (p.unknown_word != kNone && p.unknown_word >= nc) ||
-        (p.general_type_cxn != kNone && p.general_type_cxn >= nc) ||
-        (p.number_singular != kNone && p.number_singular >= ne) ||
-        (p.number_plural != kNone && p.number_plural >= ne) || !string_id(p.grammar_name, "parameters")) {
-      return fail("bad parameter record");
-    }
-    if (p.beam_size < 1 || p.num_analyses < 1 || std::isnan(p.multi_root_penalty)) {
-      return fail("bad analyzer parameters");
-    }
-    for (const format::MappingRecord& m : t.mappings_) {
-      if (!string_id(m.ontology_name, "mappings") || !string_id(m.application_name, "mappings")) return false;
-    }
-    for (std::uint32_t s : t.examples_) {
-      if (!string_id(s, "example sentences")) return false;
-    }
-    for (std::uint32_t s : t.constraint_text_) {
-      if (!string_id(s, "constraint texts")) return false;
-    }
-    return true;
+    const u64 nc = t.constructions_.size(), ne = t.lex_entries_.size();
+    bool ok = optional_index(p.root, nc) & optional_index(p.unknown_word, nc) &
+              optional_index(p.general_type_cxn, nc) & optional_index(p.number_singular, ne) &
+              optional_index(p.number_plural, ne) & (p.grammar_name < strings) &
+              (p.beam_size >= 1) & (p.num_analyses >= 1) & !std::isnan(p.multi_root_penalty);
+    return check(ok, S::Parameters, "a bad index or analyzer setting");
   }
 
   bool run() {
-    return header() && sections() && strings() && lattices() && schemas() && constructions() &&
-           lexicon() && rest();
+    return header() && sections() && string_refs() && string_lists() && lattices() &&
+           type_records() && roles() && schemas() && nodes() && constructions() && lexicon() &&
+           parameters();
   }
 };
 
@@ -345,7 +450,7 @@ Result<Table, Error> Table::validate(std::shared_ptr<const Storage> storage,
   Table t;
   t.storage_ = std::move(storage);
   t.bytes_ = bytes;
-  TableValidator v{t, t.bytes_, {}, {}};
+  TableValidator v(t, t.bytes_);
   if (!v.run()) return Error{v.error};
   return t;
 }
