@@ -229,7 +229,29 @@ class GrammarParser {
       r.span.end = last_end_;
       b.roles.push_back(std::move(r));
     }
+    // `roles form`: a keyword where a role name belongs, rather than whatever may follow a
+    // role list (the next block or definition).
+    const Token& t = peek();
+    if (is_keyword(t.kind) && !can_follow_roles(t.kind)) {
+      return fail("keyword-as-identifier", t,
+                  quoted(t.text) + " is a keyword and cannot be used as a role name");
+    }
     return true;
+  }
+
+  bool can_follow_roles(Tok kind) const {
+    switch (kind) {
+      case Tok::KwEvokes:
+      case Tok::KwRoles:
+      case Tok::KwConstraints:
+        return true;
+      case Tok::KwConstructional:
+      case Tok::KwForm:
+      case Tok::KwMeaning:
+        return current_ && current_->kind == DefinitionKind::Construction;
+      default:
+        return at_definition_start();
+    }
   }
 
   bool parse_probability(const Token& t, double& value) {

@@ -71,6 +71,24 @@ bool is_non_ascii_letter(char32_t cp) {
   return true;
 }
 
+// Whether `t` starts a definition as grammar files are laid out: `schema` or `construction`
+// first on its line, or after `general`/`abstract` or `feature`/`semantic`. Prose in a
+// comment often says "schema" or "construction"; it should not count as a lost definition.
+bool begins_definition(std::string_view text, const Token& t) {
+  if (t.kind != Tok::KwSchema && t.kind != Tok::KwConstruction) return false;
+  std::size_t line_start = t.span.begin;
+  while (line_start > 0 && text[line_start - 1] != '\n' && text[line_start - 1] != '\r') {
+    --line_start;
+  }
+  std::string_view before = text.substr(line_start, t.span.begin - line_start);
+  std::size_t b = before.find_first_not_of(" \t");
+  if (b == std::string_view::npos) return true;
+  std::size_t e = before.find_last_not_of(" \t");
+  std::string_view word = before.substr(b, e - b + 1);
+  if (t.kind == Tok::KwConstruction) return iequals(word, "general") || iequals(word, "abstract");
+  return iequals(word, "feature") || iequals(word, "semantic");
+}
+
 constexpr std::size_t kMaxLexErrorsPerFile = 50;
 
 class Lexer {
@@ -159,8 +177,9 @@ class Lexer {
       hidden = inner.run();
     }
     std::size_t definitions = 0;
+    std::string_view inner_text = rest.substr(2);
     for (const Token& t : hidden) {
-      if (t.kind == Tok::KwSchema || t.kind == Tok::KwConstruction) ++definitions;
+      if (begins_definition(inner_text, t)) ++definitions;
     }
     if (definitions > 0) {
       error("unterminated-comment", start, start + 2,
@@ -294,13 +313,20 @@ class Lexer {
     std::size_t b = pos_;
     ++pos_;
     if (!ident_start_at(pos_)) {
+      // `@ cup`: report the blank, and read the name as meant so that it is not taken for a
+      // schema name further on.
+      std::size_t name = pos_;
+      while (name < text_.size() && (text_[name] == ' ' || text_[name] == '\t'))
+        ++name;
       error("unexpected-token", b, b + 1,
             "'@' must be followed immediately by an ontology type name");
-      return false;
+      if (name == pos_ || !ident_start_at(name)) return false;
+      pos_ = name;
     }
+    std::size_t name_begin = pos_;
     scan_identifier();
     t.kind = Tok::ExtIdent;
-    t.text = text_.substr(b + 1, pos_ - b - 1);
+    t.text = text_.substr(name_begin, pos_ - name_begin);
     t.span = span(b, pos_);
     return true;
   }
@@ -324,7 +350,8 @@ class Lexer {
       ++pos_;
     }
     error("unterminated-string", b, pos_, "string literal is not closed on its line");
-    return false;
+    // Still a string (up to the line end), so that the parser does not report its absence.
+    return finish(t, Tok::String, b);
   }
 
   // `\`, then blanks or line breaks, then `\`: consumed, and stays part of the string.

@@ -269,6 +269,17 @@ void check_value(ResolveContext& ctx, const Site& site, const ConstraintInfo& k,
                      "; the value replaces the declared type");
       return;
     }
+    case ConstraintInfo::ValueKind::String:
+      // A9, A10: the ICSI reader accepts these, its analyzer refuses them at start-up.
+      if (c.op == ast::ConstraintOp::Negate || c.op == ast::ConstraintOp::Unidirectional) {
+        bool negate = c.op == ast::ConstraintOp::Negate;
+        ctx.report("bad-filler", v.span,
+                   std::string("'") + (negate ? "#" : "<=") + "' takes an @type, not the string " +
+                       v.text +
+                       (negate ? "; the ICSI analyzer rejects a negated string"
+                               : "; the ICSI analyzer requires an ontology type here"));
+      }
+      return;
     default:
       return;
   }
