@@ -233,7 +233,8 @@ void resolve_word_forms(ResolveContext& ctx) {
 // A13: a word form whose inflection a token could take must be in both table sections.
 void check_inflections_present(ResolveContext& ctx) {
   const Grammar& g = ctx.grammar;
-  if (g.word_forms.empty()) return;
+  // Without a table at all, missing-table-path (or missing-file) says so once.
+  if (g.word_forms.empty() || !ctx.project.inflections) return;
   std::set<std::string, std::less<>> token_lemmas;
   for (const TokenInfo& t : g.tokens)
     token_lemmas.insert(t.lemma);
