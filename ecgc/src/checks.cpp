@@ -12,7 +12,6 @@ constexpr Severity W = Severity::Warning;
 // Keep sorted by id: find_check() searches it by binary search. docs/lint.md documents
 // every entry with an example; tests/lint corpus exercises every one.
 constexpr std::array kChecks{
-    CheckInfo{"ambiguous-type-name", E, "a name denotes types in several lattices"},
     CheckInfo{"assign-from-chain", E, "`<--` with a slot chain or a non-type name on the right"},
     CheckInfo{"assign-type-mismatch", W, "an assigned type is incompatible with the role's type"},
     CheckInfo{"bad-annotation", E, "a constituent annotation is not one or two probabilities"},
@@ -23,7 +22,8 @@ constexpr std::array kChecks{
     CheckInfo{"competing-meets", E, "a constituent on the same side of two `meets`"},
     CheckInfo{"conflicting-ontology-type", W, "an ontology type declared twice with other parents"},
     CheckInfo{"constituent-not-construction", E, "a constituent typed by a non-construction"},
-    CheckInfo{"constraints-do-not-unify", E, "a definition's own constraints contradict each other"},
+    CheckInfo{"constraints-do-not-unify", E,
+              "a definition's own constraints contradict each other"},
     CheckInfo{"double-assignment", W, "two different values assigned to one slot"},
     CheckInfo{"duplicate-definition", E, "a name defined twice in one lattice"},
     CheckInfo{"duplicate-token", E, "the same token entry twice"},
@@ -41,7 +41,8 @@ constexpr std::array kChecks{
     CheckInfo{"inflection-repeated-key", W, "an inflection twice in one .morph table section"},
     CheckInfo{"invalid-utf8", E, "bytes that are not UTF-8"},
     CheckInfo{"keyword-as-identifier", E, "a reserved keyword used as a name"},
-    CheckInfo{"lexical-without-orth", E, "a concrete construction with no constituents and no orth"},
+    CheckInfo{"lexical-without-orth", E,
+              "a concrete construction with no constituents and no orth"},
     CheckInfo{"map-or-situation-dropped", W, "a map or situation definition (dropped by loading)"},
     CheckInfo{"mapping-bad-format", E, "a .mappings line without ` :: `"},
     CheckInfo{"mapping-repeated", W, "an ontology type mapped twice in .mappings"},
@@ -101,7 +102,9 @@ static_assert(sorted_by_id(), "keep kChecks sorted by id");
 
 }  // namespace
 
-std::span<const CheckInfo> check_catalogue() { return kChecks; }
+std::span<const CheckInfo> check_catalogue() {
+  return kChecks;
+}
 
 const CheckInfo* find_check(std::string_view id) {
   auto it = std::lower_bound(kChecks.begin(), kChecks.end(), id,

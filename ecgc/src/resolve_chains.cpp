@@ -374,18 +374,10 @@ std::optional<Type> resolve_type_name(ResolveContext& ctx, const ast::TypeRef& r
     return std::nullopt;
   }
   if (auto t = g.find(home, ref.name)) return t;
-  std::vector<Type> found;
-  for (Lattice l : {Lattice::Map, Lattice::Situation, Lattice::Schema}) {
-    if (auto t = g.find(l, ref.name)) found.push_back(*t);
-  }
-  if (found.size() == 1) return found.front();
+  // Maps and situations are dropped at loading (map-or-situation-dropped), so outside `home`
+  // a name can only be a schema (section 4.2, rule 3): C6 cannot arise.
+  if (auto t = g.find(Lattice::Schema, ref.name)) return t;
   mark_incomplete(ctx);
-  if (found.size() > 1) {
-    ctx.report("ambiguous-type-name", ref.span,
-               std::string(what) + " '" + ref.name +
-                   "' names types in several lattices (schema, map, situation)");
-    return std::nullopt;
-  }
   report_missing(ctx, "undefined-type", ref.span,
                  std::string(what) + " '" + ref.name + "' is not a defined " +
                      (home == Lattice::Construction ? "construction" : "schema") +
