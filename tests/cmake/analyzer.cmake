@@ -1,0 +1,32 @@
+# The analyzer (runtime/lexicon, runtime/analyzer; issue 4): differential tests against the
+# reference analyzer, the golden ICSI comparison, hostile input and `ecg analyze`.
+#
+# The ICSI compRobots grammar is compiled once by the build into build/tests/compRobots.ecgt
+# (never copied into the repository); without ../shared the tests that need it skip.
+set(CONSTRUE_COMP_ROBOTS_PREFS ${CONSTRUE_SHARED_DIR}/ecg-grammars/compRobots.prefs)
+set(CONSTRUE_COMP_ROBOTS_TABLE ${CMAKE_BINARY_DIR}/tests/compRobots.ecgt)
+if(EXISTS ${CONSTRUE_COMP_ROBOTS_PREFS})
+  file(GLOB_RECURSE comp_robots_sources CONFIGURE_DEPENDS
+       ${CONSTRUE_SHARED_DIR}/ecg-grammars/compRobots/* ${CONSTRUE_SHARED_DIR}/ecg-grammars/core/*
+       ${CONSTRUE_SHARED_DIR}/ecg-grammars/research/*)
+  add_custom_command(
+    OUTPUT ${CONSTRUE_COMP_ROBOTS_TABLE}
+    COMMAND ecgc build ${CONSTRUE_COMP_ROBOTS_PREFS} -o ${CONSTRUE_COMP_ROBOTS_TABLE} -w
+    DEPENDS ecgc ${CONSTRUE_COMP_ROBOTS_PREFS} ${comp_robots_sources}
+    COMMENT "ecgc build compRobots (for the analyzer tests)"
+    VERBATIM)
+  add_custom_target(analyzer_test_tables DEPENDS ${CONSTRUE_COMP_ROBOTS_TABLE})
+else()
+  add_custom_target(analyzer_test_tables)
+endif()
+
+construe_add_test(test_analyzer_reference
+  SOURCES test_analyzer_reference.cpp
+  LIBS construe_reference construe_corpus)
+add_dependencies(test_analyzer_reference analyzer_test_tables)
+# The project's grammars join the differential tests when they are built.
+foreach(g en-robot es-robot)
+  if(TARGET grammar_${g})
+    add_dependencies(test_analyzer_reference grammar_${g})
+  endif()
+endforeach()
