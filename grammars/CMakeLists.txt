@@ -23,6 +23,7 @@ foreach(g en-robot es-robot)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${g}/${g}.prefs)
     construe_grammar(${g} ${CMAKE_CURRENT_SOURCE_DIR}/${g}/${g}.prefs
                      ${CMAKE_CURRENT_SOURCE_DIR}/${g}/*
+                     ${CMAKE_CURRENT_SOURCE_DIR}/robot.templates
                      ${CMAKE_SOURCE_DIR}/tokens/${g}*)
   endif()
 endforeach()

@@ -2,7 +2,7 @@
 // {"version": 1, "root": {"path", "group"}, "groups": {NAME: [template...]}, "maps": {...}},
 // where a template is {"for": TYPE|null, "when": [FACT...], "fields": [field...]} and a field
 // {"name": [part...], "const": JSON} or {"name", "sources": [{"path", "conv", "group"}],
-// "list": bool, "map", "default", "required", "accepts"}.
+// "list": bool, "map", "default", "required", "accepts", "skip": [TYPE...]}.
 #include <nlohmann/json.hpp>
 #include <string_view>
 
@@ -307,10 +307,13 @@ class TemplateCompiler {
       if (w[0] == "required") {
         field["required"] = true;
         rest = trim(rest.substr(8));
-      } else if ((w[0] == "map" || w[0] == "accepts") && w.size() >= 2) {
+      } else if ((w[0] == "map" || w[0] == "accepts" || w[0] == "skip") && w.size() >= 2) {
         if (w[0] == "map") {
           field["map"] = std::string(w[1]);
           used_maps_.emplace_back(std::string(w[1]), span());
+        } else if (w[0] == "skip") {
+          check_type(w[1]);
+          field["skip"].push_back(std::string(w[1]));
         } else {
           check_type(w[1]);
           field["accepts"] = std::string(w[1]);

@@ -22,7 +22,8 @@ bool number_agrees(const json& a, const json& b) {
 }  // namespace
 
 bool is_descriptor(const json& j) {
-  return j.is_object() && (j.contains("type") || j.contains("referent") || j.contains("pronoun"));
+  return j.is_object() && (j.contains("type") || j.contains("referent") || j.contains("pronoun") ||
+                           j.contains("anaphoric_one"));
 }
 
 void Discourse::clear() {

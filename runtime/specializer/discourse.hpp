@@ -48,7 +48,7 @@ class Discourse {
   std::string pointer_;
 };
 
-// An object descriptor: an object with a "type", "referent" or "pronoun".
+// An object descriptor: an object with a "type", "referent", "pronoun" or "anaphoric_one".
 bool is_descriptor(const nlohmann::json& j);
 
 }  // namespace construe

@@ -1,5 +1,6 @@
 #include "specializer/specializer.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <optional>
 #include <unordered_map>
@@ -24,6 +25,7 @@ struct Specializer::Program {
     std::optional<json> fallback;
     bool required = false;
     std::string accepts;
+    std::vector<TypeId> skip;  // nodes of exactly these types carry no information
   };
   struct Template {
     std::optional<TypeId> for_type;
@@ -112,6 +114,11 @@ Result<std::unique_ptr<Program>, Error> compile(const Table& t, const json& j) {
           if (fj.contains("default")) f.fallback = fj.at("default");
           if (fj.contains("accepts")) f.accepts = fj.at("accepts").get<std::string>();
           if (fj.contains("map")) f.map = map_index.at(fj.at("map").get<std::string>());
+          for (const json& sk : fj.value("skip", json::array())) {
+            auto type = find_named_type(t, sk.get<std::string>());
+            if (!type) return Error{"a template skips " + sk.get<std::string>() + ", which the table lacks"};
+            f.skip.push_back(*type);
+          }
           for (const json& sj : fj.at("sources")) {
             Program::Source s;
             s.path = sj.at("path").get<std::string>();
@@ -139,21 +146,28 @@ Result<std::unique_ptr<Program>, Error> compile(const Table& t, const json& j) {
   return p;
 }
 
-// Applies the templates to one SemSpec; collects what required fields could not find.
+// Applies the templates to one SemSpec. A template whose required field finds nothing does
+// not apply; the reasons travel up until a field that is not required absorbs them, or to
+// the root, where they become the not_understood n-tuple's `missing`.
 class Run {
  public:
   Run(const Program& p, const SemSpec& s) : p_(p), s_(s) {}
-  std::vector<std::string> missing;
 
-  std::optional<json> apply(std::size_t group, std::uint32_t node, int depth = 0) {
+  std::optional<json> apply(std::size_t group, std::uint32_t node, std::vector<std::string>& why,
+                            int depth = 0) {
     if (depth > 32) return std::nullopt;  // a cycle in the meaning graph: stop
     const Program::Group& g = p_.groups[group];
+    bool any_fit = false;
     for (const Program::Template& tpl : g.templates) {
       if (!fits(tpl, node)) continue;
+      any_fit = true;
       json out = json::object();
-      for (const Program::Field& f : tpl.fields) fill(out, f, node, g.name, depth);
-      return out;
+      std::vector<std::string> missing;
+      for (const Program::Field& f : tpl.fields) fill(out, f, node, g.name, depth, missing);
+      if (missing.empty()) return out;
+      why.insert(why.end(), missing.begin(), missing.end());
     }
+    if (!any_fit) why.push_back("no template '" + g.name + "' fits " + s_.describe(node));
     return std::nullopt;
   }
 
@@ -190,10 +204,11 @@ class Run {
     return m.fallback;
   }
 
-  std::optional<json> convert(const Program::Source& src, std::uint32_t node, int depth) {
+  std::optional<json> convert(const Program::Source& src, std::uint32_t node, int depth,
+                              std::vector<std::string>& why) {
     const SemSpec::Node& n = s_.node(node);
     switch (src.conv) {
-      case Program::Conv::Group: return apply(src.group, node, depth + 1);
+      case Program::Conv::Group: return apply(src.group, node, why, depth + 1);
       case Program::Conv::Name:
         if (n.value) return json(*n.value);
         if (n.type != format::kNone) return json(std::string(s_.type_name(node)));
@@ -215,9 +230,12 @@ class Run {
   }
 
   std::optional<json> value_of(const Program::Field& f, const Program::Source& src, std::uint32_t node,
-                               int depth) {
+                               int depth, std::vector<std::string>& why) {
     for (std::uint32_t target : s_.select(node, src.path)) {
-      std::optional<json> v = convert(src, target, depth);
+      TypeId t = s_.node(target).type;
+      if (std::find(f.skip.begin(), f.skip.end(), t) != f.skip.end() && !s_.node(target).value) continue;
+      std::optional<json> v = convert(src, target, depth, why);
+      if (v && v->is_object() && v->empty()) v.reset();  // a description with nothing in it
       if (v) v = mapped(f, target, std::move(*v));
       if (v) {
         if (!f.accepts.empty() && v->is_object()) (*v)["_accepts"] = f.accepts;
@@ -227,20 +245,22 @@ class Run {
     return std::nullopt;
   }
 
-  void fill(json& out, const Program::Field& f, std::uint32_t node, const std::string& group, int depth) {
+  void fill(json& out, const Program::Field& f, std::uint32_t node, const std::string& group, int depth,
+            std::vector<std::string>& missing) {
     if (f.constant) {
       set_path(out, f.name, *f.constant);
       return;
     }
+    std::vector<std::string> why;
     std::optional<json> value;
     if (f.list) {
       json list = json::array();
       for (const Program::Source& src : f.sources) {
-        if (auto v = value_of(f, src, node, depth)) list.push_back(std::move(*v));
+        if (auto v = value_of(f, src, node, depth, why)) list.push_back(std::move(*v));
       }
       if (!list.empty()) value = std::move(list);
     } else {
-      value = value_of(f, f.sources.front(), node, depth);
+      value = value_of(f, f.sources.front(), node, depth, why);
     }
     if (!value) value = f.fallback;
     if (value) {
@@ -249,6 +269,7 @@ class Run {
       std::string name;
       for (const std::string& part : f.name) name += (name.empty() ? "" : ".") + part;
       missing.push_back(group + "." + name + " (from '" + f.sources.front().path + "' of " + s_.describe(node) + ")");
+      missing.insert(missing.end(), why.begin(), why.end());
     }
   }
 
@@ -293,16 +314,20 @@ json Specializer::specialize(const SemSpec& semspec, std::string_view utterance)
   if (semspec.empty()) return not_understood(utterance, {"an analysis of the utterance"});
   Run run(p, semspec);
   std::optional<json> result;
+  std::vector<std::string> why;
   std::vector<std::uint32_t> roots = semspec.select(SemSpec::root(), p.root_path);
   for (std::uint32_t n : roots) {
-    result = run.apply(p.root_group, n);
+    result = run.apply(p.root_group, n, why);
     if (result) break;
   }
   if (!result) {
-    std::string what = roots.empty() ? "nothing at '" + p.root_path + "'" : semspec.describe(roots.front());
-    return not_understood(utterance, {"a template '" + p.groups[p.root_group].name + "' that fits the meaning (" + what + ")"});
+    if (roots.empty()) why.push_back("nothing at '" + p.root_path + "' of the SemSpec");
+    std::vector<std::string> unique;
+    for (std::string& w : why) {
+      if (std::find(unique.begin(), unique.end(), w) == unique.end()) unique.push_back(std::move(w));
+    }
+    return not_understood(utterance, std::move(unique));
   }
-  if (!run.missing.empty()) return not_understood(utterance, std::move(run.missing));
   if (!utterance.empty()) (*result)["utterance"] = std::string(utterance);
   return *result;
 }

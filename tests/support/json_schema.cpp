@@ -27,6 +27,16 @@ void check(const json& root, const json& schema, const json& v, const std::strin
     check(root, root.at(json::json_pointer(ref.substr(1))), v, at, out);
     return;
   }
+  if (schema.contains("oneOf")) {
+    std::size_t fits = 0;
+    for (const json& alt : schema["oneOf"]) {
+      std::vector<std::string> inner;
+      check(root, alt, v, at, inner);
+      fits += inner.empty() ? 1 : 0;
+    }
+    if (fits != 1) out.push_back(at + ": fits " + std::to_string(fits) + " of the oneOf alternatives, not one");
+    return;
+  }
   if (schema.contains("type") && !has_type(v, schema["type"])) {
     out.push_back(at + ": not of type " + schema["type"].get<std::string>());
     return;
