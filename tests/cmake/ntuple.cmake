@@ -1,0 +1,5 @@
+construe_add_test(test_ntuple_golden
+  SOURCES ${CMAKE_SOURCE_DIR}/tests/test_ntuple_golden.cpp
+  LIBS construe_test_support construe_specializer construe_analyzer)
+# The golden test reads the tables the build installs.
+add_dependencies(test_ntuple_golden grammar_en-robot grammar_es-robot)
