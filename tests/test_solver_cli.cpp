@@ -89,7 +89,7 @@ TEST_CASE("ecg run prints one record per n-tuple, carrying the dialog", "[solver
 }
 
 TEST_CASE("ecg run takes a world file and reports a bad one", "[solver][cli]") {
-  const Ran ok = ecg("-w " + data("worlds/two_rooms.json") + " --ntuple " +
+  const Ran ok = ecg("-w " + data("worlds/narrow_room.json") + " --ntuple " +
                      data("ntuples/how_many_boxes.json"));
   INFO(ok.text);
   CHECK(ok.status == 0);
