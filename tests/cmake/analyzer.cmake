@@ -23,7 +23,12 @@ endif()
 construe_add_test(test_analyzer_reference
   SOURCES test_analyzer_reference.cpp
   LIBS construe_reference construe_corpus)
-add_dependencies(test_analyzer_reference analyzer_test_tables)
+construe_add_test(test_analyzer_icsi
+  SOURCES test_analyzer_icsi.cpp
+  LIBS construe_reference construe_corpus)
+foreach(t test_analyzer_reference test_analyzer_icsi)
+  add_dependencies(${t} analyzer_test_tables)
+endforeach()
 # The project's grammars join the differential tests when they are built.
 foreach(g en-robot es-robot)
   if(TARGET grammar_${g})
