@@ -121,27 +121,21 @@ TEST_CASE("the anaphoric one takes the antecedent's category and the qualifiers 
   CHECK(m["process"]["acted_upon"]["color"] == "red");  // without a world: every qualifier
 }
 
-TEST_CASE("a fragment completes the pending clarification", "[discourse]") {
+TEST_CASE("a clarification fragment passes through for the solver; remember() records the answer",
+          "[discourse]") {
   const construe::Table* t = ontology_table();
   if (!t) return;
-  TwoRedBoxes world;
   Discourse d(*t);
-  json pending = push(box("red"));
-  d.resolve(pending);
-  d.await_clarification(pending, "/process/acted_upon");
-  REQUIRE(d.awaiting());
+  d.resolve(push(box("green")));
   json answer{{"predicate_type", "fragment"}, {"return_type", "none"},
-              {"fragment", {{"type", "one"}, {"anaphoric_one", true}, {"size", "small"}}}};
-  json n = d.resolve(answer, &world);
-  CHECK_FALSE(d.awaiting());
-  CHECK(n["predicate_type"] == "command");
-  CHECK(n["process"]["acted_upon"]["size"] == "small");
-  CHECK(n["process"]["acted_upon"]["color"] == "red");
-  CHECK(world.matching(n["process"]["acted_upon"]) == std::vector<std::string>{"box4"});
-
-  d.await_clarification(pending, "/process/acted_upon");
-  json by_name{{"predicate_type", "fragment"}, {"return_type", "none"},
-               {"fragment", {{"type", "box"}, {"referent", "box3"}}}};
-  json m = d.resolve(by_name, &world);
-  CHECK(m["process"]["acted_upon"]["referent"] == "box3");
+              {"fragment", {{"anaphoric_one", true}, {"size", "small"}, {"_gender", "x"}}}};
+  json n = d.resolve(answer);
+  CHECK(n["fragment"]["anaphoric_one"] == true);  // the solver resolves it against its candidates
+  CHECK_FALSE(n["fragment"].contains("type"));
+  CHECK_FALSE(n["fragment"].contains("_gender"));
+  d.remember(push(box("red", "small")));
+  json it{{"pronoun", "it"}, {"number", "singular"}};
+  json m = d.resolve(push(it));
+  CHECK(m["process"]["acted_upon"]["size"] == "small");
+  CHECK(m["process"]["acted_upon"]["color"] == "red");
 }

@@ -26,17 +26,6 @@ bool is_descriptor(const json& j) {
                            j.contains("anaphoric_one"));
 }
 
-void Discourse::clear() {
-  stack_.clear();
-  pending_.reset();
-  pointer_.clear();
-}
-
-void Discourse::await_clarification(json pending, std::string pointer) {
-  pending_ = std::move(pending);
-  pointer_ = std::move(pointer);
-}
-
 // The antecedent must agree in number and (where the language marks it) gender, and be of a
 // type the pronoun's role accepts (an object that is pushed must be movable).
 bool Discourse::compatible(const json& antecedent, const json& pronoun) const {
@@ -83,55 +72,44 @@ json Discourse::resolve_one(const json& one, const ReferenceQuery* world) const 
   return out;
 }
 
-void Discourse::walk(json& j, const ReferenceQuery* world) {
+void Discourse::push(json descriptor) {
+  stack_.push_back(std::move(descriptor));
+  if (stack_.size() > kMaxReferents) stack_.erase(stack_.begin());
+}
+
+void Discourse::walk(json& j, const ReferenceQuery* world, bool resolve) {
   if (j.is_array()) {
-    for (json& e : j) walk(e, world);
+    for (json& e : j) walk(e, world, resolve);
     return;
   }
   if (!j.is_object()) return;
   for (auto& [key, value] : j.items()) {
     if (!key.empty() && key.front() == '_') continue;
-    walk(value, world);  // nested descriptors (landmarks) first: the head is mentioned last
+    walk(value, world, resolve);  // nested descriptors (landmarks) first: the head is mentioned last
   }
   if (!is_descriptor(j)) return;
-  if (j.contains("pronoun")) {
+  if (resolve && j.contains("pronoun")) {
     if (auto a = antecedent_for(j)) {
       json resolved = *a;
       resolved["pronoun"] = j["pronoun"];
       if (j.contains("_accepts")) resolved["_accepts"] = j["_accepts"];
       j = std::move(resolved);
     }
-  } else if (j.value("anaphoric_one", false)) {
+  } else if (resolve && j.value("anaphoric_one", false)) {
     j = resolve_one(j, world);
   }
-  stack_.push_back(j);
-  if (stack_.size() > kMaxReferents) stack_.erase(stack_.begin());
+  push(j);
 }
 
 json Discourse::resolve(json ntuple, const ReferenceQuery* world) {
-  if (ntuple.value("predicate_type", "") == "fragment" && pending_ && ntuple.contains("fragment")) {
-    json answer = ntuple["fragment"];
-    json completed = *pending_;
-    json::json_pointer at(pointer_);
-    if (completed.contains(at) && completed[at].is_object()) {
-      // The answer narrows the description asked about: it keeps every qualifier of that
-      // description and adds or replaces the answer's ("the small one" after "which red box?"
-      // is the small red box; "box3" names it).
-      json merged = completed[at];
-      for (auto& [key, value] : answer.items()) {
-        if (key == "anaphoric_one" || (key == "type" && value == "one")) continue;
-        merged[key] = value;
-      }
-      completed[at] = std::move(merged);
-      pending_.reset();
-      ntuple = std::move(completed);
-    }
-  } else if (ntuple.value("predicate_type", "") != "fragment") {
-    pending_.reset();
-  }
-  walk(ntuple, world);
+  if (ntuple.value("predicate_type", "") != "fragment") walk(ntuple, world, true);
   strip_internal(ntuple);
   return ntuple;
+}
+
+void Discourse::remember(const json& ntuple) {
+  json copy = ntuple;
+  walk(copy, nullptr, false);
 }
 
 }  // namespace construe

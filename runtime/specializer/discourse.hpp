@@ -1,6 +1,9 @@
 // Discourse state across the utterances of a dialog: a LIFO stack of the object descriptors
-// mentioned so far, used to resolve pronouns and the anaphoric "one", and a pending request
-// the solver asked back about ("which red box?"), which the next fragment completes.
+// mentioned so far, used to resolve pronouns and the anaphoric "one". A clarification
+// answer ("the small one" after "which red box?") is a fragment n-tuple: it passes through
+// unresolved, because the solver, which knows the candidates it asked about, merges it into
+// the pending request (docs/solver.md, "Clarification"); remember() then records the
+// completed request's descriptors.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -25,14 +28,13 @@ class Discourse {
   // `table` gives the ontology for the semantic check of pronoun antecedents.
   explicit Discourse(const Table& table) : table_(&table) {}
 
-  // Resolves the n-tuple's pronouns, anaphoric "one"s and (when a clarification is pending)
-  // fragment answers; records its descriptors as referents; strips internal fields.
+  // Resolves the n-tuple's pronouns and anaphoric "one"s, records its descriptors as
+  // referents and strips internal fields. A fragment is only stripped.
   nlohmann::json resolve(nlohmann::json ntuple, const ReferenceQuery* world = nullptr);
-
-  // The solver asked back about the descriptor at `pointer` (a JSON pointer) of `pending`.
-  void await_clarification(nlohmann::json pending, std::string pointer);
-  bool awaiting() const { return pending_.has_value(); }
-  void clear();
+  // Records the descriptors of an n-tuple that was completed elsewhere (a clarification
+  // answered through the solver), without resolving anything.
+  void remember(const nlohmann::json& ntuple);
+  void clear() { stack_.clear(); }
   // Most recent last.
   const std::vector<nlohmann::json>& referents() const { return stack_; }
 
@@ -40,12 +42,11 @@ class Discourse {
   bool compatible(const nlohmann::json& antecedent, const nlohmann::json& pronoun) const;
   std::optional<nlohmann::json> antecedent_for(const nlohmann::json& pronoun) const;
   nlohmann::json resolve_one(const nlohmann::json& one, const ReferenceQuery* world) const;
-  void walk(nlohmann::json& j, const ReferenceQuery* world);
+  void walk(nlohmann::json& j, const ReferenceQuery* world, bool resolve);
+  void push(nlohmann::json descriptor);
 
   const Table* table_;
   std::vector<nlohmann::json> stack_;
-  std::optional<nlohmann::json> pending_;
-  std::string pointer_;
 };
 
 // An object descriptor: an object with a "type", "referent", "pronoun" or "anaphoric_one".
