@@ -1,0 +1,202 @@
+// A grammar engineer adds a colour, a noun or a motion verb with one token line
+// (grammars/en-robot/README.md and grammars/es-robot/README.md, "Adding a word"): the
+// grammar and its token file are copied to a temporary folder, ONE line is appended to
+// the copied token file, ecgc builds the copy (--Werror) and the analyzer understands a
+// sentence with the new word, which the shipped grammar does not know. Also: `ecgc lint`
+// on both grammars reports no error and no warning.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "analyzer/analyzer.hpp"
+#include "corpus/corpus.hpp"
+#include "table/table.hpp"
+
+namespace fs = std::filesystem;
+using construe::AnalysisResult;
+using construe::Analyzer;
+using construe::Table;
+
+namespace {
+
+const fs::path kSource = CONSTRUE_SOURCE_DIR;
+const fs::path kBinary = CONSTRUE_BINARY_DIR;
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Run {
+  int status = -1;
+  std::string output;
+};
+
+// Runs ecgc with the arguments; stdout and stderr together (through the file `log`).
+Run ecgc(const std::string& args, const fs::path& log) {
+  std::string cmd = "\"" + (kBinary / "bin" / "ecgc").string() + "\" " + args + " > \"" +
+                    log.string() + "\" 2>&1";
+  Run r;
+  r.status = std::system(cmd.c_str());
+  r.output = read_file(log);
+  return r;
+}
+
+// A private copy of grammars/NAME, the files directly in grammars/ and tokens/NAME.tokens,
+// laid out as in the source tree (the prefs file names ../../tokens/NAME.tokens).
+class GrammarCopy {
+ public:
+  explicit GrammarCopy(const std::string& name) : name_(name) {
+    root_ = fs::temp_directory_path() /
+            ("construe-extend-" + name + "-" + std::to_string(std::rand()) + "-" +
+             std::to_string(reinterpret_cast<std::uintptr_t>(this)));
+    fs::remove_all(root_);
+    fs::create_directories(root_ / "grammars");
+    fs::create_directories(root_ / "tokens");
+    fs::copy(kSource / "grammars" / name, root_ / "grammars" / name, fs::copy_options::recursive);
+    // Files the grammars share (the n-tuple templates, robot.templates).
+    for (const fs::directory_entry& e : fs::directory_iterator(kSource / "grammars")) {
+      if (e.is_regular_file()) fs::copy_file(e.path(), root_ / "grammars" / e.path().filename());
+    }
+    fs::copy_file(kSource / "tokens" / (name + ".tokens"), tokens());
+  }
+  ~GrammarCopy() {
+    std::error_code ec;
+    fs::remove_all(root_, ec);
+  }
+  fs::path tokens() const { return root_ / "tokens" / (name_ + ".tokens"); }
+  fs::path prefs() const { return root_ / "grammars" / name_ / (name_ + ".prefs"); }
+  fs::path table() const { return root_ / (name_ + ".ecgt"); }
+  const fs::path& root() const { return root_; }
+
+  void add_token_line(const std::string& line) {
+    std::ofstream out(tokens(), std::ios::app);
+    out << line << "\n";
+  }
+  Run build() {
+    return ecgc("build \"" + prefs().string() + "\" -o \"" + table().string() + "\" --Werror",
+                root_ / "ecgc.log");
+  }
+
+ private:
+  std::string name_;
+  fs::path root_;
+};
+
+// An analysis with the table its SemSpec refers to.
+struct Analysed {
+  std::unique_ptr<Table> table;
+  AnalysisResult result;
+  const AnalysisResult* operator->() const { return &result; }
+};
+
+Analysed analyze(const fs::path& table_file, const std::string& sentence) {
+  auto t = Table::open(table_file.string());
+  REQUIRE(t);
+  Analysed out{std::make_unique<Table>(std::move(t).value()), {}};
+  Analyzer a(*out.table);
+  out.result = a.analyze(sentence);
+  return out;
+}
+
+std::string shipped(const std::string& name) { return (kBinary / "share" / (name + ".ecgt")).string(); }
+
+struct Case {
+  std::string grammar, what, line, sentence;
+  std::vector<std::string> facts;
+};
+
+const std::vector<Case> kCases = {
+    {"en-robot", "a colour", "violet :: ColorAdjType :: self.m.value <-- @violet",
+     "Robot1, push the violet box north!",
+     {"m.content.theme.color = @violet", "m.content.theme.category = @box"}},
+    {"en-robot", "a noun", "crate :: CountNounType :: self.m.category <-- @crate",
+     "which crates are near the red crate?",
+     {"m.content.protagonist.category = @crate", "m.content.protagonist.number = @plural",
+      "m.content.location.landmark.category = @crate", "m.content.location.landmark.color = @red"}},
+    {"en-robot", "a motion verb", "roll :: MotionVerbType :: self.m.actionary <-- @roll",
+     "Robot1, roll slowly to the green box!",
+     {"m.content is Motion", "m.content.actionary = @roll", "m.content.speed = @slow",
+      "m.content.goal.landmark.color = @green"}},
+    {"es-robot", "a colour", "dorado :: ColorAdjType :: self.m.value <-- @gold",
+     "Robot1, empuja la caja dorada al norte!",
+     {"m.content.theme.color = @gold", "m.content.theme.category = @box"}},
+    {"es-robot", "a noun", "cilindro :: CountNounType :: self.m.category <-- @cylinder",
+     "¿cuántos cilindros están cerca del cilindro rojo?",
+     {"m.asked = @how_many", "m.content.protagonist.category = @cylinder",
+      "m.content.location.landmark.category = @cylinder", "m.content.location.landmark.color = @red",
+      "m.content.location.landmark.gender = @masculine"}},
+    {"es-robot", "a motion verb", "rodar :: MotionVerbType :: self.m.actionary <-- @roll",
+     "Robot1, rueda lentamente a la caja verde!",
+     {"m.content is Motion", "m.content.actionary = @roll", "m.content.speed = @slow"}},
+};
+
+}  // namespace
+
+TEST_CASE("one token line adds a colour, a noun or a motion verb", "[grammars][extend]") {
+  for (const Case& c : kCases) {
+    SECTION(c.grammar + ": " + c.what) {
+      // The shipped grammar does not know the word.
+      Analysed before = analyze(shipped(c.grammar), c.sentence);
+      CHECK_FALSE(before->ok);
+      CHECK_FALSE(before->unknown_words.empty());
+
+      GrammarCopy copy(c.grammar);
+      copy.add_token_line(c.line);
+      Run built = copy.build();
+      INFO(built.output);
+      REQUIRE(built.status == 0);
+      Analysed after = analyze(copy.table(), c.sentence);
+      INFO(c.sentence);
+      REQUIRE(after->ok);
+      CHECK(after->unknown_words.empty());
+      for (const std::string& f : c.facts) {
+        auto why = construe::corpus::check_fact(after->analyses.front().semspec, f);
+        INFO(f);
+        CHECK_FALSE(why);
+      }
+    }
+  }
+}
+
+TEST_CASE("Spanish agreement holds for a word added by a token line", "[grammars][extend]") {
+  GrammarCopy copy("es-robot");
+  copy.add_token_line("cilindro :: CountNounType :: self.m.category <-- @cylinder");
+  Run built = copy.build();
+  INFO(built.output);
+  REQUIRE(built.status == 0);
+  CHECK(analyze(copy.table(), "muévete al cilindro rojo")->ok);
+  CHECK_FALSE(analyze(copy.table(), "muévete al cilindro roja")->ok);
+  CHECK_FALSE(analyze(copy.table(), "muévete a la cilindro")->ok);
+}
+
+// The word-form dictionary must list the new word: the lexicon does not retry an unlisted
+// word as its own lemma, so a token line alone leaves such a word unknown, and ecgc warns.
+TEST_CASE("a token line for a word the dictionary lacks is reported", "[grammars][extend]") {
+  GrammarCopy copy("en-robot");
+  copy.add_token_line("teal :: ColorAdjType :: self.m.value <-- @turquoise");
+  Run built = copy.build();
+  CHECK(built.status != 0);
+  CHECK(built.output.find("token-without-morphology") != std::string::npos);
+}
+
+TEST_CASE("ecgc lint: both robot grammars are clean", "[grammars][lint]") {
+  for (const char* g : {"en-robot", "es-robot"}) {
+    fs::path prefs = kSource / "grammars" / g / (std::string(g) + ".prefs");
+    fs::path log = fs::temp_directory_path() /
+                   ("construe-lint-" + std::string(g) + "-" + std::to_string(std::rand()) + ".log");
+    Run r = ecgc("lint --summary \"" + prefs.string() + "\"", log);
+    fs::remove(log);
+    INFO(g << ": " << r.output);
+    CHECK(r.status == 0);
+    CHECK(r.output.find("0 error(s), 0 warning(s)") != std::string::npos);
+  }
+}
