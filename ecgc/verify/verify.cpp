@@ -92,7 +92,8 @@ struct Comparison {
       const ConstructionInfo& x = g.constructions[c];
       const fmt::ConstructionRecord& r = t.construction(c);
       std::string who = "construction " + x.name;
-      if (((r.flags & fmt::kGeneral) != 0) != x.general || ((r.flags & fmt::kLexical) != 0) != x.lexical() ||
+      if (((r.flags & fmt::kGeneral) != 0) != x.general ||
+          ((r.flags & fmt::kLexical) != 0) != x.lexical() ||
           ((r.flags & fmt::kPhrasal) != 0) != x.phrasal()) {
         differ(who + ": kind differs");
       }
@@ -105,16 +106,19 @@ struct Comparison {
       pole(x.form_type, r.form_type, "form");
       pole(x.meaning_type, r.meaning_type, "meaning");
       std::string orth = x.orth ? x.orth->substr(1, x.orth->size() - 2) : "";
-      if ((r.orth == fmt::kNone ? "" : std::string(t.str(r.orth))) != orth) differ(who + ": orth differs");
+      if ((r.orth == fmt::kNone ? "" : std::string(t.str(r.orth))) != orth)
+        differ(who + ": orth differs");
       auto ks = t.constituents(r);
       if (ks.size() != x.constituents.size()) {
         differ(who + ": constituent count differs");
       } else {
         for (std::size_t k = 0; k < ks.size(); ++k) {
           const ConstituentInfo& e = x.constituents[k];
-          std::uint32_t tt = e.type == kNoIndex ? fmt::kNone : type_id(Type{Lattice::Construction, e.type});
+          std::uint32_t tt =
+              e.type == kNoIndex ? fmt::kNone : type_id(Type{Lattice::Construction, e.type});
           if (t.str(ks[k].name) != e.name || ks[k].type != tt ||
-              ((ks[k].flags & fmt::kOptional) != 0) != (e.marker == ast::ConstituentMarker::Optional)) {
+              ((ks[k].flags & fmt::kOptional) != 0) !=
+                  (e.marker == ast::ConstituentMarker::Optional)) {
             differ(who + ": constituent " + e.name + " differs");
           }
         }
@@ -140,13 +144,100 @@ struct Comparison {
     }
   }
 
+  // The orth lookup: every lexical construction the analyzer can use (an instance, not the
+  // unknown-word fallback, not a token parent with orth "*") is found under its orth, and
+  // nothing else is there.
+  void orths() {
+    std::size_t expected = 0;
+    for (std::uint32_t c = 0; c < g.constructions.size(); ++c) {
+      const ConstructionInfo& x = g.constructions[c];
+      bool token_parent = g.general_type_cxn != kNoIndex &&
+                          g.subtype(Type{Lattice::Construction, c},
+                                    Type{Lattice::Construction, g.general_type_cxn});
+      if (!x.lexical() || !x.orth || t.construction(c).nodes_count == 0 || c == g.unknown_word ||
+          token_parent) {
+        continue;
+      }
+      ++expected;
+      std::string orth = x.orth->substr(1, x.orth->size() - 2);
+      auto found = t.orths(orth);
+      if (std::none_of(found.begin(), found.end(),
+                       [&](const fmt::OrthRecord& o) { return o.construction == c; })) {
+        differ("construction " + x.name + " is not found under its orth '" + orth + "'");
+      }
+    }
+    if (t.all_orths().size() != expected) {
+      differ("orth count: grammar " + std::to_string(expected) + ", table " +
+             std::to_string(t.all_orths().size()));
+    }
+  }
+
+  // Every lexical entry belongs to its token (or is a number entry of NumberType), carries
+  // an inflection some word form of its lemma has, and is found by the entry lookup.
+  void entries() {
+    std::set<std::pair<std::string, std::string>> lemma_keys;  // (lemma, inflection key)
+    for (const ast::MorphDictionary& d : project.morphologies) {
+      for (const ast::MorphForm& f : d.forms) {
+        for (const ast::MorphAnalysis& a : f.analyses) {
+          std::string key;
+          for (const std::string& n : a.inflections)
+            key += (key.empty() ? "" : ",") + n;
+          lemma_keys.emplace(a.lemma, key);
+        }
+      }
+    }
+    auto all = t.all_entries();
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      const fmt::LexEntryRecord& e = all[i];
+      std::string lemma(t.str(e.lemma));
+      std::string key =
+          e.inflection == fmt::kNone ? "" : std::string(t.str(t.inflections()[e.inflection].key));
+      std::string who = "lexical entry " + std::to_string(i) + " ('" + lemma + "', " + key + ")";
+      if (e.token != fmt::kNone) {
+        if (e.token >= g.tokens.size() || g.tokens[e.token].lemma != lemma ||
+            g.tokens[e.token].parent != e.construction) {
+          differ(who + " does not match its token");
+        }
+        if (!lemma_keys.contains({lemma, key})) differ(who + ": no word form has this analysis");
+      } else if (e.construction != g.number_type) {
+        differ(who + " has no token and is not a number entry");
+      }
+      auto found = t.entries(lemma, e.inflection);
+      if (std::none_of(found.begin(), found.end(),
+                       [&](const fmt::LexEntryRecord& f) { return &f == &e; })) {
+        differ(who + " is not found by the entry lookup");
+      }
+    }
+  }
+
+  void parameters() {
+    const fmt::ParametersRecord& r = t.parameters();
+    const Parameters& p = g.parameters;
+    auto index = [](std::uint32_t i) { return i == kNoIndex ? fmt::kNone : i; };
+    if (r.beam_size != p.beam_size || r.num_analyses != p.num_analyses ||
+        r.multi_root_penalty != p.multi_root_penalty ||
+        ((r.flags & fmt::kRobust) != 0) != p.robust) {
+      differ("analyzer parameters differ");
+    }
+    if (r.root != index(g.root) || r.unknown_word != index(g.unknown_word) ||
+        r.general_type_cxn != index(g.general_type_cxn)) {
+      differ("ROOT, the unknown-word construction or the token parent differs");
+    }
+    for (std::uint32_t e : {r.number_singular, r.number_plural}) {
+      if (e != fmt::kNone && t.all_entries()[e].construction != g.number_type) {
+        differ("a number entry is not of NumberType");
+      }
+    }
+  }
+
   void forms() {
     std::map<std::string, std::set<std::pair<std::string, std::string>>> expected;
     for (const ast::MorphDictionary& d : project.morphologies) {
       for (const ast::MorphForm& f : d.forms) {
         for (const ast::MorphAnalysis& a : f.analyses) {
           std::string key;
-          for (const std::string& n : a.inflections) key += (key.empty() ? "" : ",") + n;
+          for (const std::string& n : a.inflections)
+            key += (key.empty() ? "" : ",") + n;
           expected[f.form].emplace(a.lemma, key);
         }
       }
@@ -179,6 +270,9 @@ std::vector<std::string> compare_with_table(const Grammar& grammar, const Projec
   c.schemas();
   c.constructions();
   c.tokens();
+  c.orths();
+  c.entries();
+  c.parameters();
   c.forms();
   return std::move(c.diffs);
 }
