@@ -301,7 +301,7 @@ TEST_CASE("stop, not understood and unusable n-tuples", "[solver][commands]") {
   CHECK(run("move_nowhere").outcome.status == solver::Status::error);
 }
 
-TEST_CASE("two identical runs give identical positions", "[solver][commands]") {
+TEST_CASE("two identical solver runs give identical records", "[solver][commands]") {
   const Ran a = run("push_box4_north_3m");
   const Ran b = run("push_box4_north_3m");
   CHECK(solver::world_to_json(a.after) == solver::world_to_json(b.after));
