@@ -3,6 +3,8 @@
 // types narrowed along the lattice.
 #include <algorithm>
 #include <set>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "resolve_internal.hpp"
 
@@ -64,35 +66,50 @@ void add_block_constraints(ResolveContext& ctx, std::vector<ConstraintInfo>& out
   }
 }
 
-// Two constraints are the same member of a definition's constraint set.
-bool same_constraint(const ConstraintInfo& a, const ConstraintInfo& b) {
-  if (a.source == b.source) return true;
-  const ast::Constraint& x = *a.source;
-  const ast::Constraint& y = *b.source;
-  return a.block == b.block && x.op == y.op && x.ignored == y.ignored &&
-         x.lhs.parts == y.lhs.parts && (x.rhs ? y.rhs && x.rhs->parts == y.rhs->parts : !y.rhs) &&
-         (x.value ? y.value && x.value->text == y.value->text : !y.value);
+// What makes two constraints the same member of a definition's constraint set.
+std::string constraint_key(const ConstraintInfo& k) {
+  const ast::Constraint& c = *k.source;
+  std::string key{static_cast<char>('0' + static_cast<int>(k.block)),
+                  static_cast<char>('0' + static_cast<int>(c.op)), c.ignored ? 'i' : '-'};
+  key += c.lhs.text();
+  key += '\n';
+  if (c.rhs) key += c.rhs->text();
+  key += '\n';
+  if (c.value) key += c.value->text;
+  return key;
+}
+
+// The slot a value constraint sets, as overriding compares it: block and chain text.
+std::string override_key(const ConstraintInfo& k) {
+  return std::string(1, static_cast<char>('0' + static_cast<int>(k.block))) + k.source->lhs.text();
 }
 
 // Copies the parent's constraints after the child's own, skipping those already present and
 // value constraints the child overrides by writing the same chain (textually) in the same
-// block.
+// block. Hash sets keep it linear: definitions with many constraints made it quadratic.
 void inherit_constraints(std::vector<ConstraintInfo>& mine, std::size_t own_count,
                          const std::vector<ConstraintInfo>& parent) {
-  for (const ConstraintInfo& c : parent) {
-    bool overridden = false;
-    if (c.overridable()) {
-      std::string text = c.source->lhs.text();
-      for (std::size_t i = 0; i < own_count && !overridden; ++i) {
-        overridden =
-            mine[i].overridable() && mine[i].block == c.block && mine[i].source->lhs.text() == text;
-      }
-    }
-    if (overridden) continue;
-    bool present = std::any_of(mine.begin(), mine.end(),
-                               [&](const ConstraintInfo& m) { return same_constraint(m, c); });
-    if (!present) mine.push_back(c);
+  std::unordered_set<std::string> overrides, present;
+  for (std::size_t i = 0; i < own_count; ++i) {
+    if (mine[i].overridable()) overrides.insert(override_key(mine[i]));
   }
+  for (const ConstraintInfo& m : mine)
+    present.insert(constraint_key(m));
+  for (const ConstraintInfo& c : parent) {
+    if (c.overridable() && overrides.contains(override_key(c))) continue;
+    if (present.insert(constraint_key(c)).second) mine.push_back(c);
+  }
+}
+
+// Position of each name in a list of roles or constituents, kept up to date while merging.
+using NameIndex = std::unordered_map<std::string, std::size_t>;
+
+template <class T>
+NameIndex index_by_name(const std::vector<T>& items) {
+  NameIndex index;
+  for (std::size_t i = 0; i < items.size(); ++i)
+    index.try_emplace(items[i].name, i);
+  return index;
 }
 
 struct MergeSite {
@@ -103,15 +120,16 @@ struct MergeSite {
 
 // Merges an inherited role into `mine` by the rules of section 4.8. `local` holds the names
 // written in the child itself.
-void merge_role(ResolveContext& ctx, std::vector<RoleInfo>& mine, const RoleInfo& inherited,
-                const std::set<std::string, std::less<>>& local, const MergeSite& site) {
+void merge_role(ResolveContext& ctx, std::vector<RoleInfo>& mine, NameIndex& index,
+                const RoleInfo& inherited, const std::set<std::string, std::less<>>& local,
+                const MergeSite& site) {
   const Grammar& g = ctx.grammar;
-  auto it = std::find_if(mine.begin(), mine.end(),
-                         [&](const RoleInfo& r) { return r.name == inherited.name; });
-  if (it == mine.end()) {
+  auto [at, fresh] = index.try_emplace(inherited.name, mine.size());
+  if (fresh) {
     mine.push_back(inherited);
     return;
   }
+  auto it = mine.begin() + static_cast<std::ptrdiff_t>(at->second);
   if (!inherited.type) return;
   if (!it->type) {
     *it = inherited;
@@ -152,16 +170,14 @@ void check_reserved(ResolveContext& ctx, const ast::Name& name, std::string_view
 template <class T>
 void check_unique(ResolveContext& ctx, const std::vector<T>& items, std::string_view what,
                   std::string_view owner) {
+  std::unordered_map<std::string_view, std::size_t> first;
   for (std::size_t i = 0; i < items.size(); ++i) {
-    for (std::size_t j = 0; j < i; ++j) {
-      if (items[i].name == items[j].name) {
-        auto& d = ctx.report("duplicate-definition", items[i].span,
-                             std::string(what) + " '" + items[i].name + "' is declared twice in '" +
-                                 std::string(owner) + "'");
-        d.notes.push_back({items[j].span, "first declaration"});
-        break;
-      }
-    }
+    auto [it, fresh] = first.try_emplace(items[i].name, i);
+    if (fresh) continue;
+    auto& d = ctx.report("duplicate-definition", items[i].span,
+                         std::string(what) + " '" + items[i].name + "' is declared twice in '" +
+                             std::string(owner) + "'");
+    d.notes.push_back({items[it->second].span, "first declaration"});
   }
 }
 
@@ -222,10 +238,11 @@ void inherit_schemas(ResolveContext& ctx, Lattice lattice,
     for (const RoleInfo& r : roles)
       local.insert(r.name);
     MergeSite site{s.name, s.def->name.span, "role"};
+    NameIndex role_index = index_by_name(roles);
     for (std::uint32_t p : s.parents) {
       if (s.cyclic) break;
       for (const RoleInfo& r : list[p].roles)
-        merge_role(ctx, roles, r, local, site);
+        merge_role(ctx, roles, role_index, r, local, site);
       inherit_constraints(constraints, own, list[p].constraints);
     }
     s.roles = std::move(roles);
@@ -313,16 +330,16 @@ std::vector<ConstituentInfo> own_constituents(ResolveContext& ctx, const ast::Bl
 }
 
 // Constituents merge like roles; their types are constructions.
-void merge_constituent(ResolveContext& ctx, std::vector<ConstituentInfo>& mine,
+void merge_constituent(ResolveContext& ctx, std::vector<ConstituentInfo>& mine, NameIndex& index,
                        const ConstituentInfo& inherited,
                        const std::set<std::string, std::less<>>& local, const MergeSite& site) {
   const Grammar& g = ctx.grammar;
-  auto it = std::find_if(mine.begin(), mine.end(),
-                         [&](const ConstituentInfo& k) { return k.name == inherited.name; });
-  if (it == mine.end()) {
+  auto [at, fresh] = index.try_emplace(inherited.name, mine.size());
+  if (fresh) {
     mine.push_back(inherited);
     return;
   }
+  auto it = mine.begin() + static_cast<std::ptrdiff_t>(at->second);
   if (inherited.type == kNoIndex) return;
   if (it->type == kNoIndex) {
     *it = inherited;
@@ -394,6 +411,7 @@ void inherit_constructions(ResolveContext& ctx, const std::vector<std::uint32_t>
       local_evokes.insert(e.name);
     MergeSite csite{c.name, def.name.span, "constituent"};
     MergeSite esite{c.name, def.name.span, "evoked element"};
+    NameIndex constituent_index = index_by_name(constituents), evoke_index = index_by_name(evokes);
 
     for (std::uint32_t p : c.parents) {
       if (c.cyclic) break;
@@ -402,10 +420,10 @@ void inherit_constructions(ResolveContext& ctx, const std::vector<std::uint32_t>
       form.push_back({parent.form_type, parent.name});
       mean.push_back({parent.meaning_type, parent.name});
       for (const auto& k : parent.constituents) {
-        merge_constituent(ctx, constituents, k, local_constituents, csite);
+        merge_constituent(ctx, constituents, constituent_index, k, local_constituents, csite);
       }
       for (const auto& e : parent.evokes)
-        merge_role(ctx, evokes, e, local_evokes, esite);
+        merge_role(ctx, evokes, evoke_index, e, local_evokes, esite);
       inherit_constraints(constraints, own, parent.constraints);
     }
     c.constructional_type = effective_pole(ctx, cons, c, "constructional");

@@ -102,13 +102,18 @@ void report_cycles(ResolveContext& ctx, Lattice l, const std::vector<bool>& orde
   Grammar& g = ctx.grammar;
   auto lists = parent_lists(g, l);
   std::vector<bool> reported(lists.size(), false);
+  // Allocated once and reset along each path: per start node it made many cycles quadratic.
+  std::vector<int> position(lists.size(), -1);
+  std::vector<std::uint32_t> path;
   for (std::uint32_t start = 0; start < lists.size(); ++start) {
     if (ordered[start] || reported[start]) continue;
-    // Walk parents inside the unordered set until a node repeats: that closes a cycle.
-    std::vector<std::uint32_t> path;
-    std::vector<int> position(lists.size(), -1);
+    for (std::uint32_t x : path)
+      position[x] = -1;
+    // Walk parents inside the unordered set until a node repeats: that closes a cycle. A node
+    // seen on an earlier walk leads only to a cycle reported already.
+    path.clear();
     std::uint32_t at = start;
-    while (position[at] < 0) {
+    while (position[at] < 0 && !reported[at]) {
       position[at] = static_cast<int>(path.size());
       path.push_back(at);
       std::uint32_t next = at;
@@ -176,11 +181,23 @@ std::vector<std::uint32_t> close_lattice(ResolveContext& ctx, Lattice l) {
   }
   if (order.size() < n) report_cycles(ctx, l, ordered);
 
-  // Ancestors by search over parent edges, which also covers members of cycles.
+  // Ancestors: in topological order each type's set is its parents' sets plus itself, one
+  // pass of word-wide unions (a search per type was quadratic in the depth of a hierarchy).
+  // Members of cycles, which Kahn's algorithm leaves out, get theirs by search.
   auto& anc = g.ancestors[static_cast<int>(l)];
   anc.assign(n, TypeSet{});
+  for (std::uint32_t i : order) {
+    TypeSet& mine = anc[i];
+    mine.insert(i);
+    for (std::uint32_t p : *lists[i]) {
+      const TypeSet& up = anc[p];
+      if (up.bits.size() > mine.bits.size()) mine.bits.resize(up.bits.size(), 0);
+      for (std::size_t w = 0; w < up.bits.size(); ++w)
+        mine.bits[w] |= up.bits[w];
+    }
+  }
   for (std::uint32_t i = 0; i < n; ++i) {
-    anc[i].bits.assign((n + 63) / 64, 0);
+    if (ordered[i]) continue;
     std::vector<std::uint32_t> stack{i};
     while (!stack.empty()) {
       std::uint32_t x = stack.back();
