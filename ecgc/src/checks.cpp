@@ -76,6 +76,7 @@ constexpr std::array kChecks{
     CheckInfo{"token-value-not-subtype", E, "a token's type is not a subtype of the parent's"},
     CheckInfo{"token-without-morphology", W, "a token lemma no .ecgmorph form leads to"},
     CheckInfo{"too-many-constituents", E, "more constituents than the table can order (64)"},
+    CheckInfo{"too-many-definitions", E, "more types in one lattice than ecgc handles (16384)"},
     CheckInfo{"two-extraposed", E, "two extraposed constituents in one construction"},
     CheckInfo{"type-clash-in-binding", E, "an identification of incompatible types"},
     CheckInfo{"undefined-type", E, "a reference to a type that is not defined"},

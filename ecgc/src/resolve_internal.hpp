@@ -41,11 +41,22 @@ struct ResolveContext {
   // declarations are being resolved, if any.
   TypeSet incomplete[5];
   std::optional<Type> resolving;
+  bool over_limit[5] = {};  // too-many-definitions reported for that lattice
 
   Diagnostic& report(std::string_view check, Span span, std::string message) {
     return diags.report(check, span, std::move(message));
   }
 };
+
+// The most types one lattice may hold. Every type keeps the set of its ancestors as a bitset
+// over the lattice (and the construction table stores them so), which grows with the square
+// of the count: 16384 types take 32 MB, 100,000 would take over a gigabyte. The published
+// grammars have fewer than 500 per lattice.
+inline constexpr std::size_t kMaxDefinitions = 16384;
+
+// Whether another type fits in lattice `l`; reports too-many-definitions at `span` the first
+// time one does not.
+bool room_for_definition(ResolveContext& ctx, Lattice l, Span span);
 
 // A file checked on its own has no ontology to check its @types against: they are then
 // taken as untyped instead of each being reported.

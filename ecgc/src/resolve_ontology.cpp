@@ -36,6 +36,10 @@ void resolve_ontology(ResolveContext& ctx) {
   std::vector<const ast::OntologyType*> declared(g.ontology.size(), nullptr);
   for (const ast::OntologyFile& file : ctx.project.ontologies) {
     for (const ast::OntologyType& t : file.types) {
+      if (!index.contains(t.name.text) &&
+          !room_for_definition(ctx, Lattice::Ontology, t.name.span)) {
+        continue;
+      }
       auto [it, inserted] =
           index.try_emplace(t.name.text, static_cast<std::uint32_t>(g.ontology.size()));
       if (inserted) {

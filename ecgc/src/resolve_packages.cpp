@@ -156,6 +156,7 @@ Lattice lattice_of(ast::DefinitionKind k) {
 void add_definition(ResolveContext& ctx, const ast::Definition& d) {
   Grammar& g = ctx.grammar;
   Lattice l = lattice_of(d.kind);
+  if (!g.find(l, d.name.text) && !room_for_definition(ctx, l, d.name.span)) return;
   auto [it, inserted] =
       g.index[static_cast<int>(l)].try_emplace(d.name.text, static_cast<std::uint32_t>(0));
   if (!inserted) {
@@ -219,6 +220,19 @@ void select_definitions(ResolveContext& ctx) {
     }
   }
   ctx.grammar.packages.assign(wanted.begin(), wanted.end());
+}
+
+bool room_for_definition(ResolveContext& ctx, Lattice l, Span span) {
+  if (ctx.grammar.lattice_size(l) < kMaxDefinitions) return true;
+  bool& reported = ctx.over_limit[static_cast<int>(l)];
+  if (!reported) {
+    ctx.report("too-many-definitions", span,
+               "more than " + std::to_string(kMaxDefinitions) + " " + std::string(lattice_name(l)) +
+                   " definitions: ecgc keeps an ancestor set per type, which grows with the "
+                   "square of their number; this one and every later one are ignored");
+    reported = true;
+  }
+  return false;
 }
 
 void add_where_defined_note(ResolveContext& ctx, Diagnostic& d, std::string_view name) {
