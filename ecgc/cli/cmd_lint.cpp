@@ -3,6 +3,7 @@
 #include <chrono>
 #include <iostream>
 #include <optional>
+#include <sstream>
 
 #include "commands.hpp"
 #include "ecgc/checks.hpp"
@@ -27,11 +28,14 @@ int finish(Diagnostics& diags, const SourceManager& sources, const OutputOptions
   if (out.json) {
     print_json(std::cout, diags, sources);
   } else {
-    print_text(std::cerr, diags, sources);
+    // Composed first and written at once: std::cerr is unbuffered, and a garbage file's
+    // thousands of diagnostics took seconds as separate writes.
+    std::ostringstream text;
+    print_text(text, diags, sources);
     if (!diags.items().empty() || out.summary) {
-      std::cerr << diags.error_count() << " error(s), " << diags.warning_count()
-                << " warning(s)\n";
+      text << diags.error_count() << " error(s), " << diags.warning_count() << " warning(s)\n";
     }
+    std::cerr << text.str() << std::flush;
   }
   return diags.has_errors() ? 1 : 0;
 }
@@ -90,18 +94,23 @@ int run_stats(Args args) {
   Grammar g = resolve(*project, diags);
   double resolve_ms = ms_since(t1);
   std::size_t general = 0, concrete = 0;
-  for (const auto& c : g.constructions) (c.general ? general : concrete)++;
+  for (const auto& c : g.constructions)
+    (c.general ? general : concrete)++;
   std::size_t forms = 0, analyses = 0;
   for (const auto& d : project->morphologies) {
     forms += d.forms.size();
-    for (const auto& f : d.forms) analyses += f.analyses.size();
+    for (const auto& f : d.forms)
+      analyses += f.analyses.size();
   }
   std::size_t token_entries = 0;
-  for (const auto& t : project->tokens) token_entries += t.entries.size();
+  for (const auto& t : project->tokens)
+    token_entries += t.entries.size();
   std::size_t files = 0;
-  for (const auto& grp : project->groups) files += grp.files.size();
+  for (const auto& grp : project->groups)
+    files += grp.files.size();
   std::size_t builtin = 0;
-  for (const auto& o : g.ontology) builtin += o.builtin ? 1 : 0;
+  for (const auto& o : g.ontology)
+    builtin += o.builtin ? 1 : 0;
   std::cout << "packages              " << g.packages.size() << " selected\n"
             << "grammar files         " << files << " in " << project->groups.size()
             << " import paths\n"
@@ -124,8 +133,8 @@ int run_stats(Args args) {
 
 int run_checks(Args) {
   for (const CheckInfo& c : check_catalogue()) {
-    std::cout << c.id << "  " << (c.severity == Severity::Error ? "error  " : "warning")
-              << "  " << c.summary << '\n';
+    std::cout << c.id << "  " << (c.severity == Severity::Error ? "error  " : "warning") << "  "
+              << c.summary << '\n';
   }
   return 0;
 }

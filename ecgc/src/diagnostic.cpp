@@ -19,30 +19,53 @@ Diagnostic& Diagnostics::report(std::string_view check, Span span, std::string m
   return items_.back();
 }
 
-bool Diagnostics::has_errors() const { return error_count() > 0; }
-
-std::size_t Diagnostics::error_count() const {
-  return static_cast<std::size_t>(std::count_if(
-      items_.begin(), items_.end(), [](const Diagnostic& d) { return d.severity == Severity::Error; }));
+bool Diagnostics::has_errors() const {
+  return error_count() > 0;
 }
 
-std::size_t Diagnostics::warning_count() const { return items_.size() - error_count(); }
+std::size_t Diagnostics::error_count() const {
+  return static_cast<std::size_t>(
+      std::count_if(items_.begin(), items_.end(),
+                    [](const Diagnostic& d) { return d.severity == Severity::Error; }));
+}
+
+std::size_t Diagnostics::warning_count() const {
+  return items_.size() - error_count();
+}
 
 void Diagnostics::sort_and_dedupe(const SourceManager& sources) {
-  auto key = [&](const Diagnostic& d) {
+  // Keys computed once: a line and column cost a scan of the line, and a comparison sort
+  // asks for each key many times (slow with many diagnostics on one very long line).
+  using Key = std::tuple<std::string_view, std::uint32_t, std::uint32_t, std::string_view,
+                         std::string_view>;
+  std::vector<Key> keys;
+  keys.reserve(items_.size());
+  for (const Diagnostic& d : items_) {
     LineCol lc = sources.line_col(d.span);
-    return std::make_tuple(std::string(sources.path(d.span.file)), lc.line, lc.column, d.check,
-                           d.message);
-  };
-  std::stable_sort(items_.begin(), items_.end(),
-                   [&](const Diagnostic& a, const Diagnostic& b) { return key(a) < key(b); });
-  auto same = [&](const Diagnostic& a, const Diagnostic& b) { return key(a) == key(b); };
-  items_.erase(std::unique(items_.begin(), items_.end(), same), items_.end());
+    keys.emplace_back(sources.path(d.span.file), lc.line, lc.column, d.check, d.message);
+  }
+  std::vector<std::size_t> order(items_.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+    order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return keys[a] < keys[b]; });
+  // Decide before moving anything: the keys view the diagnostics' strings.
+  std::vector<bool> duplicate(order.size(), false);
+  for (std::size_t k = 1; k < order.size(); ++k)
+    duplicate[k] = keys[order[k]] == keys[order[k - 1]];
+  std::vector<Diagnostic> sorted;
+  sorted.reserve(items_.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    if (!duplicate[k]) sorted.push_back(std::move(items_[order[k]]));
+  }
+  items_ = std::move(sorted);
 }
 
 namespace {
 
-std::string_view severity_name(Severity s) { return s == Severity::Error ? "error" : "warning"; }
+std::string_view severity_name(Severity s) {
+  return s == Severity::Error ? "error" : "warning";
+}
 
 // Reproduces the leading whitespace of `line` up to `column` so that tabs line up.
 std::string caret_line(std::string_view line, std::uint32_t column, std::uint32_t width) {
@@ -55,7 +78,8 @@ std::string caret_line(std::string_view line, std::uint32_t column, std::uint32_
     ++col;
   }
   out.push_back('^');
-  for (std::uint32_t i = 1; i < width; ++i) out.push_back('~');
+  for (std::uint32_t i = 1; i < width; ++i)
+    out.push_back('~');
   return out;
 }
 
@@ -77,8 +101,8 @@ void print_excerpt(std::ostream& out, const SourceManager& sources, const Span& 
   LineCol lc = sources.line_col(span);
   std::string_view line = sources.line_text(span.file, lc.line);
   if (line.size() > 300) return;  // a pathological line: the location is enough
-  out << "  " << line << '\n' << "  " << caret_line(line, lc.column, span_width(sources, span))
-      << '\n';
+  out << "  " << line << '\n'
+      << "  " << caret_line(line, lc.column, span_width(sources, span)) << '\n';
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // the intent is clear (blocks out of order, a missing ':' between a constituent and its
 // type): it reports the problem and reads on, so that one run shows every independent error.
 // Anything else ends the current definition; reading resumes at the next definition keyword.
+#include <algorithm>
 #include <charconv>
 #include <string>
 
@@ -20,9 +21,16 @@ using ast::DefinitionKind;
 // Which part of a definition body is being read, to report blocks out of order.
 enum class Part { Start, Evokes, Roles, Constituents, Constraints };
 
+// Quotes source text for a message, shortening the rare giant token (a 10 MB line).
 std::string quoted(std::string_view s) {
+  constexpr std::size_t kLongest = 80;
+  if (s.size() > kLongest) return "'" + std::string(s.substr(0, kLongest - 20)) + "...'";
   return "'" + std::string(s) + "'";
 }
+
+// More steps than any grammar writes; beyond it a chain is garbage, and splitting it into
+// millions of parts would only cost time and memory.
+constexpr std::size_t kMaxChainSteps = 256;
 
 class GrammarParser {
  public:
@@ -89,8 +97,21 @@ class GrammarParser {
     return std::string(token_description(t.kind)) + " " + quoted(t.text);
   }
 
+  // Reports a syntax error, up to a limit per file: a file of garbage (binary, a truncated
+  // dump) would otherwise bury the output under one error per definition attempt.
+  void report(std::string_view check, Span span, std::string message) {
+    if (++errors_ > kMaxSyntaxErrorsPerFile) {
+      if (errors_ == kMaxSyntaxErrorsPerFile + 1) {
+        diags_.report(check, span,
+                      "too many syntax errors in this file; later ones are not reported");
+      }
+      return;
+    }
+    diags_.report(check, span, std::move(message));
+  }
+
   bool fail(std::string_view check, const Token& at, std::string message) {
-    diags_.report(check, at.span, std::move(message));
+    report(check, at.span, std::move(message));
     if (current_) current_->damaged = true;
     return false;
   }
@@ -165,17 +186,20 @@ class GrammarParser {
       const Token& dot = next();
       const Token& after = peek();
       if (after.kind == Tok::Ident || after.kind == Tok::Chain || is_keyword(after.kind)) {
-        diags_.report("bad-slot-chain", Span{dot.span.file, out.span.begin, after.span.end},
-                      "blanks around '.' in slot chain " +
-                          quoted(text + "." + std::string(after.text)) +
-                          "; write it without blanks");
+        report("bad-slot-chain", Span{dot.span.file, out.span.begin, after.span.end},
+               "blanks around '.' in slot chain " + quoted(text + "." + std::string(after.text)) +
+                   "; write it without blanks");
         next();
         text += "." + std::string(after.text);
         out.span.end = after.span.end;
       } else {
-        diags_.report("bad-slot-chain", dot.span, "slot chain " + quoted(text) + " ends with '.'");
+        report("bad-slot-chain", dot.span, "slot chain " + quoted(text) + " ends with '.'");
       }
       if (current_) current_->damaged = true;
+    }
+    if (static_cast<std::size_t>(std::count(text.begin(), text.end(), '.')) >= kMaxChainSteps) {
+      return fail("bad-slot-chain", first,
+                  "a slot chain of more than " + std::to_string(kMaxChainSteps) + " steps");
     }
     if (!parse_chain_text(text, out.parts)) {
       return fail("bad-slot-chain", first, "malformed slot chain " + quoted(text));
@@ -285,9 +309,9 @@ class GrammarParser {
     if (!accept(Tok::RBracket)) return unexpected(peek(), "']' to close the annotation");
     c.annotation_span.end = last_end_;
     if (c.probabilities.size() > 2) {
-      diags_.report("bad-annotation", c.annotation_span,
-                    "an annotation holds one or two probabilities ([local] or [local, "
-                    "non-local]); the ICSI analyzer refuses three");
+      report("bad-annotation", c.annotation_span,
+             "an annotation holds one or two probabilities ([local] or [local, "
+             "non-local]); the ICSI analyzer refuses three");
       if (current_) current_->damaged = true;
     }
     return true;
@@ -313,9 +337,9 @@ class GrammarParser {
             "expected ':' and a construction type after constituent " + quoted(c.name.text));
       }
       // `det TheWord`: the intent is clear, so report and read on.
-      diags_.report("missing-token", Span{c.name.span.file, c.name.span.end, peek().span.begin},
-                    "missing ':' between constituent " + quoted(c.name.text) + " and its type " +
-                        quoted(peek().text));
+      report("missing-token", Span{c.name.span.file, c.name.span.end, peek().span.begin},
+             "missing ':' between constituent " + quoted(c.name.text) + " and its type " +
+                 quoted(peek().text));
       if (current_) current_->damaged = true;
     }
     if (!parse_name(c.type, "a construction type")) return false;
@@ -419,9 +443,9 @@ class GrammarParser {
     Part part = Part::Start;
     auto enter = [&](Part p, const Token& t, std::string_view what) {
       if (p < part || (p == part && p != Part::Evokes)) {
-        diags_.report("block-order", t.span,
-                      std::string(what) + " out of order in " + std::string(where) +
-                          " (the order is evokes, roles or constituents, constraints)");
+        report("block-order", t.span,
+               std::string(what) + " out of order in " + std::string(where) +
+                   " (the order is evokes, roles or constituents, constraints)");
         if (current_) current_->damaged = true;
       }
       if (p > part) part = p;
@@ -500,9 +524,9 @@ class GrammarParser {
                                                   : 0;
       if (block == 0) break;
       if (block <= last_block) {
-        diags_.report("block-order", t.span,
-                      quoted(t.text) + " block out of order in construction " + d.name.text +
-                          " (the order is constructional, form, meaning, each at most once)");
+        report("block-order", t.span,
+               quoted(t.text) + " block out of order in construction " + d.name.text +
+                   " (the order is constructional, form, meaning, each at most once)");
         d.damaged = true;
       }
       last_block = std::max(last_block, block);
@@ -588,7 +612,10 @@ class GrammarParser {
     return false;
   }
 
+  static constexpr std::size_t kMaxSyntaxErrorsPerFile = 100;
+
   std::vector<Token> tokens_;
+  std::size_t errors_ = 0;
   std::size_t pos_ = 0;
   std::uint32_t last_end_ = 0;
   Diagnostics& diags_;

@@ -245,6 +245,7 @@ class Lexer {
       return;
     }
     pos_ += n;
+    if (errors_ > kMaxLexErrorsPerFile) return;  // past the limit: skip without a message
     std::string what;
     if (cp == 0xFEFF) {
       what = "a byte-order mark (U+FEFF); save the file as UTF-8 without BOM";
