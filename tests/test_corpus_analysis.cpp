@@ -7,6 +7,7 @@
 // solver and world expectations belong to later stages and are not checked here.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <sstream>
@@ -119,10 +120,16 @@ Outcome run_corpus(const std::string& name) {
     }
     std::vector<std::string> item_failures;
     for (const corpus::Turn& turn : item.turns) {
-      auto t0 = std::chrono::steady_clock::now();
-      AnalysisResult r = analyzer.analyze(turn.utterance);
-      out.microseconds +=
-          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+      // The analysis time of an utterance: the best of three runs (the machine may be busy).
+      AnalysisResult r;
+      double best = 0;
+      for (int run = 0; run < 3; ++run) {
+        auto t0 = std::chrono::steady_clock::now();
+        r = analyzer.analyze(turn.utterance);
+        double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+        best = run == 0 ? us : std::min(best, us);
+      }
+      out.microseconds += best;
       ++out.utterances;
       for (const corpus::Expectation& e : turn.expect) {
         std::string why = check(table, r, e);
@@ -147,15 +154,19 @@ Outcome run_corpus(const std::string& name) {
 
 void report(const std::string& name, const Outcome& o) {
   std::ostringstream s;
+  const double mean = o.utterances ? o.microseconds / static_cast<double>(o.utterances) : 0.0;
   s << name << ": " << o.items << " items, " << o.utterances << " utterances, " << o.skipped
     << " skipped, " << o.expected_failures << " expected failures, " << o.failures.size()
-    << " failures; " << (o.utterances ? o.microseconds / static_cast<double>(o.utterances) : 0.0)
-    << " us per utterance";
+    << " failures; " << mean << " us per utterance";
   for (const std::string& f : o.failures) s << "\n  " << f;
   INFO(s.str());
   CHECK(o.items > 0);
   CHECK(o.failures.empty());
   WARN(s.str().substr(0, s.str().find('\n')));
+#if defined(NDEBUG) && !defined(__SANITIZE_ADDRESS__)
+  // The speed goal of the robot grammars (optimised builds only): well under 100 us.
+  CHECK(mean < 100.0);
+#endif
 }
 
 }  // namespace
