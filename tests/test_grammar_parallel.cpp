@@ -214,6 +214,12 @@ TEST_CASE("the canonical meaning ignores form but not content", "[grammars][para
   CHECK(meaning(en, "is the box red?") == meaning(es, "es roja la caja?"));
   CHECK(meaning(en, "push it north") == meaning(es, "la empuja al norte"));
   CHECK(meaning(en, "push it north") == meaning(es, "lo empuja al norte"));
+  // The indirect request is the caused-motion command, in both languages.
+  CHECK(meaning(en, "I want the red box moved North") == meaning(en, "move the red box North"));
+  CHECK(meaning(es, "quiero la caja roja movida al norte") == meaning(es, "mueve la caja roja al norte"));
+  // Politeness and punctuation are form.
+  CHECK(meaning(en, "Robot1, please push box1 north!") == meaning(en, "Robot1, push box1 north"));
+  CHECK(meaning(es, "¡Robot1, empuja box1 al norte!") == meaning(es, "Robot1, por favor empuja box1 al norte."));
   // ... but content does.
   CHECK(meaning(en, "push it north") != meaning(en, "push it south"));
   CHECK(meaning(en, "push the red box north") != meaning(es, "empuja la caja azul al norte"));
