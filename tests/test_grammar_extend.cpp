@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -35,6 +36,12 @@ std::string read_file(const fs::path& p) {
   return s.str();
 }
 
+// Distinct per process and call: ctest may run the test cases in parallel.
+std::string unique_suffix() {
+  static std::random_device device;
+  return std::to_string(device()) + "-" + std::to_string(device());
+}
+
 struct Run {
   int status = -1;
   std::string output;
@@ -55,9 +62,7 @@ Run ecgc(const std::string& args, const fs::path& log) {
 class GrammarCopy {
  public:
   explicit GrammarCopy(const std::string& name) : name_(name) {
-    root_ = fs::temp_directory_path() /
-            ("construe-extend-" + name + "-" + std::to_string(std::rand()) + "-" +
-             std::to_string(reinterpret_cast<std::uintptr_t>(this)));
+    root_ = fs::temp_directory_path() / ("construe-extend-" + name + "-" + unique_suffix());
     fs::remove_all(root_);
     fs::create_directories(root_ / "grammars");
     fs::create_directories(root_ / "tokens");
@@ -192,7 +197,7 @@ TEST_CASE("ecgc lint: both robot grammars are clean", "[grammars][lint]") {
   for (const char* g : {"en-robot", "es-robot"}) {
     fs::path prefs = kSource / "grammars" / g / (std::string(g) + ".prefs");
     fs::path log = fs::temp_directory_path() /
-                   ("construe-lint-" + std::string(g) + "-" + std::to_string(std::rand()) + ".log");
+                   ("construe-lint-" + std::string(g) + "-" + unique_suffix() + ".log");
     Run r = ecgc("lint --summary \"" + prefs.string() + "\"", log);
     fs::remove(log);
     INFO(g << ": " << r.output);
