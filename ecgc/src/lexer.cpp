@@ -93,9 +93,9 @@ constexpr std::size_t kMaxLexErrorsPerFile = 50;
 
 class Lexer {
  public:
-  // `counting` lexers only look for the definitions an open comment hides: they ignore an
-  // unterminated comment of their own instead of scanning its rest again (which made a file
-  // of many `/*` quadratic and recursed once per `/*`).
+  // `counting` lexers only look for the definitions an open comment hides: they read on
+  // after an unterminated `/*` of their own instead of scanning its rest again (which made a
+  // file of many `/*` quadratic and recursed once per `/*`).
   Lexer(FileId file, std::string_view text, Diagnostics& diags, bool counting = false)
       : file_(file), text_(text), diags_(diags), counting_(counting) {}
 
@@ -151,6 +151,7 @@ class Lexer {
   void skip_block_comment() {
     std::size_t start = pos_;
     pos_ += 2;
+    if (counting_ && start > unclosed_from_) return;  // no `*/` follows: known already
     while (pos_ < text_.size()) {
       if (at("*/")) {
         pos_ += 2;
@@ -162,11 +163,17 @@ class Lexer {
       }
       ++pos_;
     }
-    if (!counting_) report_unterminated_comment(start);
+    if (!counting_) {
+      report_unterminated_comment(start);
+    } else {
+      pos_ = start + 2;  // counting what an open comment hides: read on past a second `/*`
+      unclosed_from_ = start;
+    }
   }
 
   // An open comment hides everything after it; say how much, and whether definitions hide
   // there (then the grammar silently loses them, which the ICSI reader does not report).
+  // Reported past the per-file limit too: it is at most one, and the one that matters.
   void report_unterminated_comment(std::size_t start) {
     std::string_view rest = text_.substr(start);
     std::size_t lines = static_cast<std::size_t>(std::count(rest.begin(), rest.end(), '\n'));
@@ -182,13 +189,15 @@ class Lexer {
       if (begins_definition(inner_text, t)) ++definitions;
     }
     if (definitions > 0) {
-      error("unterminated-comment", start, start + 2,
-            "unterminated block comment swallows the rest of the file (" + std::to_string(lines) +
-                " lines, " + std::to_string(definitions) +
-                " definitions would be lost); close it with '*/'");
+      diags_.report("unterminated-comment", span(start, start + 2),
+                    "unterminated block comment swallows the rest of the file (" +
+                        std::to_string(lines) + (lines == 1 ? " line, " : " lines, ") +
+                        std::to_string(definitions) +
+                        (definitions == 1 ? " definition" : " definitions") +
+                        " would be lost); close it with '*/'");
     } else {
-      error("unterminated-comment-at-eof", start, start + 2,
-            "block comment is never closed; it runs to the end of the file");
+      diags_.report("unterminated-comment-at-eof", span(start, start + 2),
+                    "block comment is never closed; it runs to the end of the file");
     }
   }
 
@@ -373,6 +382,7 @@ class Lexer {
   std::string_view text_;
   Diagnostics& diags_;
   bool counting_ = false;
+  std::size_t unclosed_from_ = std::string_view::npos;  // counting: no `*/` after this `/*`
   std::size_t pos_ = 0;
   std::size_t errors_ = 0;
 };

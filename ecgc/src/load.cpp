@@ -432,7 +432,10 @@ std::optional<Project> load_project(const std::string& prefs_path, Diagnostics& 
   std::string text;
   if (!read_file(prefs_path, text)) return std::nullopt;
   std::optional<Project> project(std::in_place);
-  FileId file = project->sources.add(prefs_path, std::move(text));
+  // Normal paths (no `..`, no `./`), like the files the prefs file names: diagnostics are
+  // sorted by path, and `a/../b.prefs` would sort apart from the files beside it.
+  FileId file =
+      project->sources.add(fs::path(prefs_path).lexically_normal().string(), std::move(text));
   project->prefs = parse_prefs(file, project->sources, diags);
   ProjectLoader(*project, diags).run();
   return project;
