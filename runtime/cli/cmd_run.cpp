@@ -1,19 +1,21 @@
 // `ecg run`: runs requests against a box world and prints one JSON record per request
-// (reply, status, ntuple, actions, world). Today the requests are n-tuples:
+// (reply, status, ntuple, actions, world). The requests are sentences or n-tuples:
 //
+//   ecg run [-t TABLE|--lang en|es] [-w WORLD.json] [--seed N] [--pretty] [SENTENCE ...]
 //   ecg run [-w WORLD.json] [--seed N] [--pretty] --ntuple FILE.json
 //
-// FILE holds one n-tuple, a JSON array of them, or JSON lines ("-" reads stdin). They
-// run in order against one world, so a clarification question is answered by the next
-// n-tuple (a fragment). Sentences will come through the analyzer and the specializer and
-// then take the same path: solver::run_ntuple() per utterance.
+// Sentences come from the arguments or one per line of standard input; they go through a
+// dialog session (analyzer, specializer, solver), so a clarification question is answered
+// by the next line. FILE holds one n-tuple, a JSON array of them, or JSON lines ("-" reads
+// stdin), run in order against one world, a fragment answering a clarification.
 #include <boost/program_options.hpp>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
-#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "dialog/session.hpp"
 #include "solver/run_loop.hpp"
 #include "world/sim_world.hpp"
 #include "world/world_file.hpp"
@@ -23,12 +25,6 @@ namespace construe::cli {
 namespace {
 
 namespace po = boost::program_options;
-
-std::filesystem::path executable_dir() {
-  std::error_code ec;
-  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? std::filesystem::path() : exe.parent_path();
-}
 
 bool read_text(const std::string& path, std::string& text) {
   std::ostringstream out;
@@ -62,27 +58,55 @@ std::optional<world::SimWorld> open_world(const std::string& file) {
 }
 
 void print_usage(std::ostream& out, const po::options_description& opts) {
-  out << "usage: ecg run [-w WORLD.json] [--seed N] [--pretty] --ntuple FILE.json\n\n"
-      << "Runs n-tuples (one, a JSON array, or JSON lines; '-' for stdin) in order against\n"
-      << "one box world and prints one JSON record per n-tuple.\n\n"
+  out << "usage: ecg run [-t TABLE|--lang en|es] [-w WORLD.json] [--seed N] [--pretty] [SENTENCE ...]\n"
+      << "       ecg run [-w WORLD.json] [--seed N] [--pretty] --ntuple FILE.json\n\n"
+      << "Runs sentences (the arguments, or one per line of standard input) or n-tuples (one,\n"
+      << "a JSON array, or JSON lines; '-' for stdin) in order against one box world and\n"
+      << "prints one JSON record per request.\n\n"
       << opts;
 }
 
 }  // namespace
 
+// Sentences through a dialog session; one record each.
+int run_sentences(const std::vector<std::string>& sentences, const TableOptions& table_opts,
+                  std::unique_ptr<world::SimWorld> sim, std::uint64_t seed, int indent) {
+  auto table = open_table(table_opts, "run");
+  if (!table) return 2;
+  dialog::Options options;
+  options.seed = seed;
+  auto session = dialog::Session::create(*table, std::move(sim), options);
+  if (!session) {
+    std::cerr << "ecg run: " << session.error().message << '\n';
+    return 2;
+  }
+  bool any_error = false;
+  for (const std::string& s : sentences) {
+    nlohmann::json record = session.value().say(s).record();
+    any_error = any_error || record.at("status") == "error";
+    std::cout << record.dump(indent) << '\n' << std::flush;
+  }
+  return any_error ? 1 : 0;
+}
+
 int run_run(Args args) {
   po::options_description opts("options");
-  opts.add_options()("help,h", "print this help")(
-      "world,w", po::value<std::string>()->default_value(""),
-      "world file (default: the seed scene, share/worlds/default.json)")(
-      "ntuple", po::value<std::string>(), "file of n-tuples")(
+  TableOptions table_opts;
+  opts.add_options()("help,h", "print this help");
+  add_table_options(opts, table_opts);
+  opts.add_options()("world,w", po::value<std::string>()->default_value(""),
+                     "world file (default: the seed scene, share/worlds/default.json)")(
+      "ntuple", po::value<std::string>(), "file of n-tuples instead of sentences")(
       "seed", po::value<std::uint64_t>()->default_value(1),
       "seed of the generator that picks among indefinite matches")(
-      "pretty", "indent each record (one record is then several lines)");
+      "pretty", "indent each record (one record is then several lines)")(
+      "sentence", po::value<std::vector<std::string>>(), "sentences (else standard input)");
+  po::positional_options_description pos;
+  pos.add("sentence", -1);
   po::variables_map vm;
   try {
     std::vector<std::string> words(args.begin(), args.end());
-    po::store(po::command_line_parser(words).options(opts).run(), vm);
+    po::store(po::command_line_parser(words).options(opts).positional(pos).run(), vm);
     po::notify(vm);
   } catch (const po::error& e) {
     std::cerr << "ecg run: " << e.what() << '\n';
@@ -93,9 +117,15 @@ int run_run(Args args) {
     print_usage(std::cout, opts);
     return 0;
   }
+  auto sim = open_world(vm["world"].as<std::string>());
+  if (!sim) return 2;
+  const int indent = vm.count("pretty") ? 2 : -1;
+  const std::uint64_t seed = vm["seed"].as<std::uint64_t>();
   if (!vm.count("ntuple")) {
-    std::cerr << "ecg run: --ntuple FILE is required (sentences are not supported yet)\n";
-    return 2;
+    std::vector<std::string> given;
+    if (vm.count("sentence")) given = vm["sentence"].as<std::vector<std::string>>();
+    return run_sentences(read_sentences(given, std::cin), table_opts,
+                         std::make_unique<world::SimWorld>(std::move(*sim)), seed, indent);
   }
   const std::string file = vm["ntuple"].as<std::string>();
   std::string text;
@@ -109,10 +139,7 @@ int run_run(Args args) {
               << '\n';
     return 2;
   }
-  auto sim = open_world(vm["world"].as<std::string>());
-  if (!sim) return 2;
-  solver::Session session(vm["seed"].as<std::uint64_t>());
-  const int indent = vm.count("pretty") ? 2 : -1;
+  solver::Session session(seed);
   bool any_error = false;
   solver::run_ntuples(ntuples.value(), *sim, session, [&](const nlohmann::json& record) {
     any_error = any_error || record.at("status") == "error";

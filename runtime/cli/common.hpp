@@ -11,6 +11,8 @@
 
 #include "analyzer/analyzer.hpp"
 #include "cli/commands.hpp"
+#include "specializer/discourse.hpp"
+#include "specializer/specializer.hpp"
 #include "table/table.hpp"
 
 namespace construe::cli {
@@ -40,15 +42,6 @@ nlohmann::json tree_json(const Table& t, const AnalysisResult& r, const Analysis
 // One JSON record for an analysed sentence (the shape `ecg analyze` prints, docs/analyzer.md).
 nlohmann::json analysis_json(const Table& t, std::string_view input, const AnalysisResult& r);
 
-}  // namespace construe::cli
-
-namespace construe {
-class Specializer;
-class Discourse;
-class ReferenceQuery;
-}  // namespace construe
-
-namespace construe::cli {
 
 // Analysis, specialization and discourse resolution of one sentence; a sentence with no
 // complete analysis gives a not_understood n-tuple naming the unknown words. The analysis is

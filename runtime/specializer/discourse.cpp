@@ -9,6 +9,7 @@ using nlohmann::json;
 namespace {
 
 constexpr std::size_t kMaxReferents = 64;
+constexpr const char* kMostGeneralType = "object";
 
 // The qualifiers an anaphoric "one" may take over from its antecedent, in the order they are
 // tried (docs/ntuple.md: the fewest that make the description unique win).
@@ -56,17 +57,26 @@ std::optional<json> Discourse::antecedent_for(const json& pronoun) const {
 }
 
 // "the small one": the antecedent's category plus the new qualifiers, then the antecedent's
-// qualifiers one by one until exactly one object fits (all of them without a world).
+// qualifiers one by one until exactly one object fits (all of them without a world). The
+// antecedent is the most recent description that is not a proper name or a pronoun and,
+// when the world is known, whose category with the new qualifiers fits something.
 json Discourse::resolve_one(const json& one, const ReferenceQuery* world) const {
   const json* antecedent = nullptr;
   for (auto it = stack_.rbegin(); it != stack_.rend() && !antecedent; ++it) {
-    if (it->contains("type")) antecedent = &*it;
+    if (!it->contains("type") || it->contains("referent") || it->contains("pronoun")) continue;
+    if (world && *world) {
+      json probe = one;
+      probe["type"] = (*it)["type"];
+      probe.erase("anaphoric_one");
+      if ((*world)(probe).empty()) continue;
+    }
+    antecedent = &*it;
   }
   json out = one;
   if (!antecedent) return out;
-  if (!out.contains("type") || out["type"] == "one") out["type"] = (*antecedent)["type"];
+  if (!out.contains("type") || out["type"] == kMostGeneralType) out["type"] = (*antecedent)["type"];
   for (const char* q : kQualifiers) {
-    if (world && world->matching(out).size() == 1) break;
+    if (world && *world && (*world)(out).size() == 1) break;
     if (!out.contains(q) && antecedent->contains(q)) out[q] = (*antecedent)[q];
   }
   return out;
@@ -101,9 +111,22 @@ void Discourse::walk(json& j, const ReferenceQuery* world, bool resolve) {
   push(j);
 }
 
+// A descriptor still without a category after resolution (a pronoun with no antecedent, a
+// fragment "the small one") is of the most general type, as the n-tuple requires one.
+void give_every_descriptor_a_type(json& j) {
+  if (j.is_array()) {
+    for (json& e : j) give_every_descriptor_a_type(e);
+    return;
+  }
+  if (!j.is_object()) return;
+  for (auto& [key, value] : j.items()) give_every_descriptor_a_type(value);
+  if (is_descriptor(j) && !j.contains("type")) j["type"] = kMostGeneralType;
+}
+
 json Discourse::resolve(json ntuple, const ReferenceQuery* world) {
   if (ntuple.value("predicate_type", "") != "fragment") walk(ntuple, world, true);
   strip_internal(ntuple);
+  give_every_descriptor_a_type(ntuple);
   return ntuple;
 }
 

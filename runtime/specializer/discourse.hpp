@@ -6,6 +6,7 @@
 // completed request's descriptors.
 #pragma once
 
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -15,13 +16,10 @@
 
 namespace construe {
 
-// The narrow view of the world the discourse needs for "one": which objects fit a
-// descriptor. The solver implements it; the specializer never sees the solver's internals.
-class ReferenceQuery {
- public:
-  virtual ~ReferenceQuery() = default;
-  virtual std::vector<std::string> matching(const nlohmann::json& descriptor) const = 0;
-};
+// The narrow view of the world the discourse needs for "one": the names of the objects a
+// descriptor fits. The solver provides one (solver::make_reference_query, the same type);
+// the specializer never sees the solver's internals.
+using ReferenceQuery = std::function<std::vector<std::string>(const nlohmann::json& descriptor)>;
 
 class Discourse {
  public:
