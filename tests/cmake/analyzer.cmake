@@ -26,7 +26,15 @@ construe_add_test(test_analyzer_reference
 construe_add_test(test_analyzer_icsi
   SOURCES test_analyzer_icsi.cpp
   LIBS construe_reference construe_corpus)
-foreach(t test_analyzer_reference test_analyzer_icsi)
+construe_add_test(test_analyzer_limits
+  SOURCES test_analyzer_limits.cpp
+  LIBS construe_analyzer)
+# Runs build/bin/ecg itself, so it needs the tool built first.
+construe_add_test(test_analyzer_cli
+  SOURCES test_analyzer_cli.cpp
+  LIBS construe_analyzer nlohmann_json::nlohmann_json)
+add_dependencies(test_analyzer_cli ecg)
+foreach(t test_analyzer_reference test_analyzer_icsi test_analyzer_limits test_analyzer_cli)
   add_dependencies(${t} analyzer_test_tables)
 endforeach()
 # The project's grammars join the differential tests when they are built.
