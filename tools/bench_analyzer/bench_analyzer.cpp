@@ -1,0 +1,157 @@
+// bench_analyzer TABLE SENTENCES [--reps N] [--warmup N] [--each]: how fast the analyzer is.
+// SENTENCES is a corpus (a .corpus file or a folder of them, docs/corpus.md: every
+// utterance), a .prefs file (its EXAMPLE_SENTENCES), or a text file with one sentence per
+// line. After `warmup` passes over the sentences it times `reps` passes, every analysis
+// on its own, and prints the median and 95th percentile time per sentence, sentences per
+// second, and the process's peak resident memory (getrusage). --each adds the median of
+// every sentence.
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "analyzer/analyzer.hpp"
+#include "corpus/corpus.hpp"
+#include "table/table.hpp"
+
+namespace {
+
+using construe::Result;
+
+std::string trim(const std::string& s) {
+  std::size_t b = s.find_first_not_of(" \t\r"), e = s.find_last_not_of(" \t\r");
+  return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+}
+
+// The EXAMPLE_SENTENCES ::== ... ; block of a prefs file.
+std::vector<std::string> prefs_examples(const std::string& path) {
+  std::vector<std::string> out;
+  std::ifstream in(path);
+  bool inside = false;
+  for (std::string line; std::getline(in, line);) {
+    std::string t = trim(line);
+    if (!inside) {
+      inside = t.rfind("EXAMPLE_SENTENCES", 0) == 0;
+    } else if (t == ";") {
+      break;
+    } else if (!t.empty() && t.rfind("//", 0) != 0) {
+      out.push_back(t);
+    }
+  }
+  return out;
+}
+
+Result<std::vector<std::string>, construe::Error> read_sentences(const std::string& path) {
+  namespace fs = std::filesystem;
+  if (fs::is_directory(path) || path.ends_with(".corpus")) {
+    auto corpus = construe::corpus::read_corpus(path);
+    if (!corpus) return construe::failure(corpus.error());
+    std::vector<std::string> out;
+    for (const auto& item : corpus.value().items) {
+      for (const auto& turn : item.turns)
+        out.push_back(turn.utterance);
+    }
+    return out;
+  }
+  if (!fs::exists(path)) return construe::failure(construe::Error{path + ": no such file"});
+  if (path.ends_with(".prefs")) return prefs_examples(path);
+  std::vector<std::string> out;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    if (!trim(line).empty()) out.push_back(trim(line));
+  }
+  return out;
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  auto i = static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5);
+  return v[std::min(i, v.size() - 1)];
+}
+
+int usage() {
+  std::fprintf(stderr, "usage: bench_analyzer TABLE SENTENCES [--reps N] [--warmup N] [--each]\n");
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) return usage();
+  int reps = 200, warmup = 20;
+  bool each = false;
+  for (int i = 3; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "--reps" && i + 1 < argc) {
+      reps = std::atoi(argv[++i]);
+    } else if (a == "--warmup" && i + 1 < argc) {
+      warmup = std::atoi(argv[++i]);
+    } else if (a == "--each") {
+      each = true;
+    } else {
+      return usage();
+    }
+  }
+  auto table = construe::Table::open(argv[1]);
+  if (!table) {
+    std::fprintf(stderr, "bench_analyzer: %s\n", table.error().message.c_str());
+    return 2;
+  }
+  auto sentences = read_sentences(argv[2]);
+  if (!sentences || sentences.value().empty()) {
+    std::fprintf(stderr, "bench_analyzer: %s\n",
+                 sentences ? "no sentences" : sentences.error().message.c_str());
+    return 2;
+  }
+  const std::vector<std::string>& s = sentences.value();
+  construe::Analyzer analyzer(table.value());
+  std::size_t complete = 0, partial = 0, failed = 0;
+  for (const std::string& x : s) {
+    construe::AnalysisResult r = analyzer.analyze(x);
+    complete += r.ok;
+    partial += r.partial;
+    failed += !r.ok && !r.partial;
+  }
+  for (int w = 0; w < warmup; ++w) {
+    for (const std::string& x : s)
+      analyzer.analyze(x);
+  }
+  std::vector<std::vector<double>> per(s.size());
+  std::vector<double> all;
+  all.reserve(s.size() * static_cast<std::size_t>(reps));
+  double total_us = 0;
+  for (int rep = 0; rep < reps; ++rep) {
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      auto t0 = std::chrono::steady_clock::now();
+      construe::AnalysisResult r = analyzer.analyze(s[i]);
+      double us =
+          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+      per[i].push_back(us);
+      all.push_back(us);
+      total_us += us;
+    }
+  }
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  std::printf("table      %s\nsentences  %zu from %s (%zu complete, %zu partial, %zu none)\n",
+              argv[1], s.size(), argv[2], complete, partial, failed);
+  std::printf("runs       %d warm-up + %d timed passes, %zu analyses\n", warmup, reps, all.size());
+  std::printf("median     %.1f us per sentence\np95        %.1f us\nmean       %.1f us\n",
+              percentile(all, 0.5), percentile(all, 0.95),
+              total_us / static_cast<double>(all.size()));
+  std::printf("throughput %.0f sentences per second\npeak RSS   %.1f MB\n",
+              1e6 * static_cast<double>(all.size()) / total_us,
+              static_cast<double>(ru.ru_maxrss) / 1024.0);
+  if (each) {
+    for (std::size_t i = 0; i < s.size(); ++i)
+      std::printf("%10.1f us  %s\n", percentile(per[i], 0.5), s[i].c_str());
+  }
+  return 0;
+}
