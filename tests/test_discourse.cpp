@@ -31,21 +31,18 @@ json push(json object) {
 }
 
 // A world of two red boxes, one small, and a blue one: which descriptors fit.
-class TwoRedBoxes : public construe::ReferenceQuery {
- public:
-  std::vector<std::string> matching(const json& d) const override {
-    std::vector<std::string> out;
-    struct Obj {
-      const char *name, *color, *size;
-    };
-    for (Obj o : {Obj{"box3", "red", "big"}, Obj{"box4", "red", "small"}, Obj{"box1", "blue", "big"}}) {
-      if (d.contains("color") && d["color"] != o.color) continue;
-      if (d.contains("size") && d["size"] != o.size) continue;
-      out.emplace_back(o.name);
-    }
-    return out;
+std::vector<std::string> two_red_boxes(const json& d) {
+  std::vector<std::string> out;
+  struct Obj {
+    const char *name, *color, *size;
+  };
+  for (Obj o : {Obj{"box3", "red", "big"}, Obj{"box4", "red", "small"}, Obj{"box1", "blue", "big"}}) {
+    if (d.contains("color") && d["color"] != o.color) continue;
+    if (d.contains("size") && d["size"] != o.size) continue;
+    out.emplace_back(o.name);
   }
-};
+  return out;
+}
 
 }  // namespace
 
@@ -106,14 +103,14 @@ TEST_CASE("the anaphoric one takes the antecedent's category and the qualifiers 
           "[discourse]") {
   const construe::Table* t = ontology_table();
   if (!t) return;
-  TwoRedBoxes world;
+  construe::ReferenceQuery world = two_red_boxes;
   Discourse d(*t);
   d.resolve(push(box("red")));
-  json one{{"type", "one"}, {"anaphoric_one", true}, {"size", "small"}, {"givenness", "definite"}};
+  json one{{"anaphoric_one", true}, {"size", "small"}, {"givenness", "definite"}};
   json n = d.resolve(push(one), &world);
   CHECK(n["process"]["acted_upon"]["type"] == "box");
   CHECK(n["process"]["acted_upon"]["size"] == "small");
-  CHECK(world.matching(n["process"]["acted_upon"]).size() == 1);
+  CHECK(world(n["process"]["acted_upon"]).size() == 1);
 
   Discourse no_world(*t);
   no_world.resolve(push(box("red")));
@@ -131,7 +128,7 @@ TEST_CASE("a clarification fragment passes through for the solver; remember() re
               {"fragment", {{"anaphoric_one", true}, {"size", "small"}, {"_gender", "x"}}}};
   json n = d.resolve(answer);
   CHECK(n["fragment"]["anaphoric_one"] == true);  // the solver resolves it against its candidates
-  CHECK_FALSE(n["fragment"].contains("type"));
+  CHECK(n["fragment"]["type"] == "object");  // the most general type, which the solver narrows
   CHECK_FALSE(n["fragment"].contains("_gender"));
   d.remember(push(box("red", "small")));
   json it{{"pronoun", "it"}, {"number", "singular"}};
