@@ -148,6 +148,69 @@ void report_cycles(ResolveContext& ctx, Lattice l, const std::vector<bool>& orde
   }
 }
 
+// Ancestor sets of the types Kahn's algorithm could not order: the members of cycles and the
+// types below them. Tarjan's algorithm (iterative: a cycle may be long) finishes each strongly
+// connected component after every component its parents lie in, so each component's set is
+// its members plus its members' parents' sets, shared by all members. A search per member
+// was quadratic in the length of a cycle.
+void close_cycles(const std::vector<std::vector<std::uint32_t>*>& lists,
+                  const std::vector<bool>& ordered, std::vector<TypeSet>& anc) {
+  const auto n = static_cast<std::uint32_t>(lists.size());
+  constexpr std::uint32_t kUnvisited = 0xffffffffu;
+  std::vector<std::uint32_t> index(n, kUnvisited), low(n, 0);
+  std::vector<bool> on_stack(n, false);
+  std::vector<std::uint32_t> members;                        // Tarjan's stack
+  std::vector<std::pair<std::uint32_t, std::size_t>> calls;  // node, next parent to visit
+  std::uint32_t next_index = 0;
+  for (std::uint32_t root = 0; root < n; ++root) {
+    if (ordered[root] || index[root] != kUnvisited) continue;
+    calls.emplace_back(root, 0);
+    while (!calls.empty()) {
+      auto& [v, next] = calls.back();
+      if (next == 0 && index[v] == kUnvisited) {
+        index[v] = low[v] = next_index++;
+        members.push_back(v);
+        on_stack[v] = true;
+      }
+      const std::vector<std::uint32_t>& parents = *lists[v];
+      if (next < parents.size()) {
+        std::uint32_t p = parents[next++];
+        if (ordered[p]) continue;
+        if (index[p] == kUnvisited) {
+          calls.emplace_back(p, 0);  // invalidates v and next: they are not used again here
+        } else if (on_stack[p]) {
+          low[v] = std::min(low[v], index[p]);
+        }
+        continue;
+      }
+      std::uint32_t done = v;
+      calls.pop_back();
+      if (!calls.empty()) low[calls.back().first] = std::min(low[calls.back().first], low[done]);
+      if (low[done] != index[done]) continue;
+      // `done` roots a component: its members are on the stack above it.
+      std::size_t at = members.size();
+      while (members[--at] != done) {
+      }
+      auto first = members.begin() + static_cast<std::ptrdiff_t>(at);
+      TypeSet set;
+      for (auto it = first; it != members.end(); ++it) {
+        set.insert(*it);
+        for (std::uint32_t p : *lists[*it]) {
+          const TypeSet& up = anc[p];
+          if (up.bits.size() > set.bits.size()) set.bits.resize(up.bits.size(), 0);
+          for (std::size_t w = 0; w < up.bits.size(); ++w)
+            set.bits[w] |= up.bits[w];
+        }
+      }
+      for (auto it = first; it != members.end(); ++it) {
+        on_stack[*it] = false;
+        anc[*it] = set;
+      }
+      members.erase(first, members.end());
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<std::uint32_t> close_lattice(ResolveContext& ctx, Lattice l) {
@@ -183,7 +246,8 @@ std::vector<std::uint32_t> close_lattice(ResolveContext& ctx, Lattice l) {
 
   // Ancestors: in topological order each type's set is its parents' sets plus itself, one
   // pass of word-wide unions (a search per type was quadratic in the depth of a hierarchy).
-  // Members of cycles, which Kahn's algorithm leaves out, get theirs by search.
+  // Members of cycles (and what is below them), which Kahn's algorithm leaves out, get theirs
+  // by strongly connected component.
   auto& anc = g.ancestors[static_cast<int>(l)];
   anc.assign(n, TypeSet{});
   for (std::uint32_t i : order) {
@@ -196,18 +260,7 @@ std::vector<std::uint32_t> close_lattice(ResolveContext& ctx, Lattice l) {
         mine.bits[w] |= up.bits[w];
     }
   }
-  for (std::uint32_t i = 0; i < n; ++i) {
-    if (ordered[i]) continue;
-    std::vector<std::uint32_t> stack{i};
-    while (!stack.empty()) {
-      std::uint32_t x = stack.back();
-      stack.pop_back();
-      if (anc[i].contains(x)) continue;
-      anc[i].insert(x);
-      for (std::uint32_t p : *lists[x])
-        stack.push_back(p);
-    }
-  }
+  close_cycles(lists, ordered, anc);
   return order;
 }
 
