@@ -144,7 +144,7 @@ TEST_CASE("icsi: compRobots.prefs", "[files][icsi]") {
   const std::string g = files_test::shared_grammars();
   Loaded l = load(g + "/compRobots.prefs");
   const ecgc::Project& p = *l.project;
-  // Each of these is justified: see docs/lint-files.md ("On the ICSI projects").
+  // Each of these is justified: see docs/lint.md ("On the ICSI projects").
   CHECK(l.reader_diagnostics ==
         Strings{"prefs-repeated-setting compRobots.prefs:57", "mapping-repeated robot.mappings:23",
                 "mapping-repeated robot.mappings:24", "inflection-repeated-key core.morph:12",

@@ -1,0 +1,155 @@
+// The ecgc binary as a process (build/bin/ecgc, from CONSTRUE_BINARY_DIR): exit statuses,
+// the text format (`path:line:col: error|warning: message [id]`, the line, a caret), JSON
+// output, sorting, and recovery after a syntax error.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+#include <regex>
+
+#include "test_ecgc_lint_support.hpp"
+
+using namespace lint_test;
+
+namespace {
+
+const fs::path kFiles = kLintDir / "files";
+const std::regex kHeader(R"(^(.+):(\d+):(\d+): (error|warning): (.+) \[([a-z0-9-]+)\]$)");
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line))
+    out.push_back(line);
+  return out;
+}
+
+// Three independent errors in three definitions, and a good one between them.
+const char* kThreeErrors =
+    "package lint\n"
+    "schema Thing\n"
+    "  roles\n"
+    "    category: Thnig\n"  // undefined type
+    "schema Good\n"
+    "  roles\n"
+    "    x\n"
+    "schema Place\n"
+    "  roles\n"
+    "    region\n"
+    "  constraints\n"
+    "    region <-- 3\n"  // a number
+    "schema Item\n"
+    "  roles\n"
+    "    size\n"
+    "  constraints\n"
+    "    size # \"big\"\n";  // '#' with a string
+
+}  // namespace
+
+TEST_CASE("cli: exit status 0 without errors, 1 with errors, 2 for unusable arguments",
+          "[lint][cli]") {
+  files_test::TempDir tmp;
+  REQUIRE(fs::exists(ecgc_binary()));
+  CHECK(run_ecgc({"lint", (kLintDir / "projects/base/project.prefs").string()}, tmp).status == 0);
+  // Warnings only: still 0.
+  Run warned = run_ecgc({"check-file", (kFiles / "nested-comment.grm").string()}, tmp);
+  CHECK(warned.status == 0);
+  CHECK(warned.err.find(": warning: ") != std::string::npos);
+  CHECK(run_ecgc({"check-file", (kFiles / "unknown-role.grm").string()}, tmp).status == 1);
+  CHECK(
+      run_ecgc({"lint", (kLintDir / "projects/missing-root/project.prefs").string()}, tmp).status ==
+      1);
+  // -Werror turns the warning into an error.
+  CHECK(
+      run_ecgc({"check-file", "--Werror", (kFiles / "nested-comment.grm").string()}, tmp).status ==
+      1);
+
+  CHECK(run_ecgc({}, tmp).status == 2);
+  CHECK(run_ecgc({"frobnicate"}, tmp).status == 2);
+  CHECK(run_ecgc({"lint"}, tmp).status == 2);
+  CHECK(run_ecgc({"lint", "--no-such-option", "x.prefs"}, tmp).status == 2);
+  Run missing = run_ecgc({"lint", (tmp.path() / "absent.prefs").string()}, tmp);
+  CHECK(missing.status == 2);
+  CHECK(missing.err.find("cannot read") != std::string::npos);
+  CHECK(run_ecgc({"check-file", tmp.path().string()}, tmp).status == 2);  // a folder
+  CHECK(run_ecgc({"stats", (tmp.path() / "absent.prefs").string()}, tmp).status == 2);
+  CHECK(run_ecgc({"lint", "--help"}, tmp).status == 0);
+}
+
+TEST_CASE("cli: text diagnostics with the line and a caret, sorted by file and line",
+          "[lint][cli]") {
+  files_test::TempDir tmp;
+  std::string grm = tmp.write("three.grm", kThreeErrors);
+  Run r = run_ecgc({"check-file", grm}, tmp);
+  CHECK(r.status == 1);
+  CHECK(r.out.empty());  // diagnostics go to stderr
+  std::vector<std::string> lines = lines_of(r.err);
+  std::vector<std::pair<std::string, int>> where;
+  std::vector<std::string> checks;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    std::smatch m;
+    if (!std::regex_match(lines[i], m, kHeader)) continue;
+    where.emplace_back(m[1].str(), std::stoi(m[2].str()));
+    checks.push_back(m[6].str());
+    CHECK(m[1].str() == grm);
+    // The offending line, indented by two, then a caret under the column.
+    REQUIRE(i + 2 < lines.size());
+    std::string source = lines_of(kThreeErrors)[static_cast<std::size_t>(std::stoi(m[2])) - 1];
+    CHECK(lines[i + 1] == "  " + source);
+    std::size_t column = std::stoul(m[3].str());
+    CHECK(lines[i + 2].find('^') == column + 1);
+  }
+  // Three independent errors, each reported: the parser does not stop at the first.
+  CHECK(checks == Strings{"undefined-type", "bad-number", "bad-filler"});
+  CHECK(std::is_sorted(where.begin(), where.end()));
+  CHECK(lines.back() == "3 error(s), 0 warning(s)");
+}
+
+TEST_CASE("cli: --format=json gives parseable objects with every field", "[lint][cli]") {
+  files_test::TempDir tmp;
+  std::string grm = tmp.write("three.grm", kThreeErrors);
+  Run r = run_ecgc({"check-file", "--format=json", grm}, tmp);
+  CHECK(r.status == 1);
+  nlohmann::json all = nlohmann::json::parse(r.out);  // throws (and fails) if malformed
+  REQUIRE(all.is_array());
+  REQUIRE(all.size() == 3);
+  std::vector<int> lines;
+  for (const auto& d : all) {
+    for (const char* key : {"file", "line", "column", "severity", "check", "message"}) {
+      INFO(key);
+      CHECK(d.contains(key));
+    }
+    CHECK(d["file"] == grm);
+    CHECK(d["severity"] == "error");
+    CHECK(d["column"].get<int>() >= 1);
+    lines.push_back(d["line"].get<int>());
+  }
+  CHECK(lines == std::vector<int>{4, 12, 17});
+  CHECK(all[0]["check"] == "undefined-type");
+
+  // A project: several files, sorted by file then line.
+  Run p = run_ecgc({"lint", "--format=json",
+                    (kLintDir / "projects/file-without-package/project.prefs").string()},
+                   tmp);
+  CHECK(p.status == 0);
+  nlohmann::json pj = nlohmann::json::parse(p.out);
+  REQUIRE(pj.size() == 1);
+  CHECK(pj[0]["check"] == "file-without-package");
+  CHECK(pj[0]["severity"] == "warning");
+  CHECK(std::string(pj[0]["file"]).ends_with("grammar/b.grm"));
+}
+
+TEST_CASE("cli: garbage files give diagnostics and a clean exit", "[lint][cli][garbage]") {
+  files_test::TempDir tmp;
+  std::string bytes;
+  for (int i = 0; i < 20000; ++i)
+    bytes += static_cast<char>((i * 7919) & 0xff);
+  Run binary = run_ecgc({"check-file", tmp.write("binary.grm", bytes)}, tmp);
+  CHECK(binary.status == 1);
+  CHECK(binary.err.find(" error: ") != std::string::npos);
+  Run json = run_ecgc({"check-file", "--format=json", tmp.write("binary.grm", bytes)}, tmp);
+  CHECK(json.status == 1);
+  CHECK(nlohmann::json::parse(json.out).size() > 0);  // still valid JSON
+  Run empty = run_ecgc({"check-file", tmp.write("empty.grm", "")}, tmp);
+  CHECK(empty.status == 0);
+  CHECK(empty.err.empty());
+}
