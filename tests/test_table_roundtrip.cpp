@@ -341,3 +341,43 @@ TEST_CASE("round trip: the comparison reports a damaged table", "[table][roundtr
     }));
   }
 }
+
+// The number entries (NumberType with Singular and Plural) are named by the parameters
+// number_singular and number_plural, also when an inflection does not admit NumberType and
+// its entry is left uninflected.
+TEST_CASE("lowering: the number entries behind number_singular and number_plural",
+          "[table][lowering]") {
+  auto key_of = [](const Table& t, std::uint32_t entry) {
+    std::uint32_t i = t.all_entries()[entry].inflection;
+    return i == fmt::kNone ? std::string("(uninflected)")
+                           : std::string(t.str(t.inflections()[i].key));
+  };
+  SECTION("both inflections admit NumberType") {
+    Table t = load(built(tiny_prefs()).bytes);
+    const fmt::ParametersRecord& p = t.parameters();
+    REQUIRE((p.number_singular != fmt::kNone && p.number_plural != fmt::kNone));
+    CHECK(key_of(t, p.number_singular) == "Singular");
+    CHECK(key_of(t, p.number_plural) == "Plural");
+  }
+  SECTION("Plural does not admit NumberType") {
+    std::string dir = scratch_dir("numbers");
+    fs::copy(fs::path(tiny_prefs()).parent_path(), dir, fs::copy_options::recursive);
+    std::ofstream(dir + "/tiny.morph", std::ios::trunc)
+        << "Constructional\nSingular :: self.features.number, @singular :: CountNounType, "
+           "NumberType\n"
+           "Plural :: self.features.number, @plural :: CountNounType\nPositive :: , :: "
+           "AdjectiveType\n"
+           "Meaning\nSingular :: , :: CountNounType, NumberType\nPlural :: , :: CountNounType\n"
+           "Positive :: , :: AdjectiveType\n";
+    std::unique_ptr<Built> b = build(dir + "/tiny.prefs");
+    INFO(b->messages);
+    REQUIRE(b->ok);
+    Table t = load(b->bytes);
+    const fmt::ParametersRecord& p = t.parameters();
+    REQUIRE((p.number_singular != fmt::kNone && p.number_plural != fmt::kNone));
+    CHECK(p.number_singular != p.number_plural);
+    CHECK(key_of(t, p.number_singular) == "Singular");
+    CHECK(key_of(t, p.number_plural) == "(uninflected)");
+    CHECK(t.construction_name(t.all_entries()[p.number_plural].construction) == "NumberType");
+  }
+}

@@ -129,6 +129,7 @@ struct Entry {
   std::uint32_t construction, token;
   Fs fs;
   std::uint32_t value_node = fmt::kNone;
+  std::uint32_t* number_slot = nullptr;  // number entries: the parameter that names them
 };
 
 void lower_entries(Lowering& L, const Lexicon& lex, std::uint32_t& number_singular,
@@ -173,18 +174,17 @@ void lower_entries(Lowering& L, const Lexicon& lex, std::uint32_t& number_singul
     Fs fs = b.compact(root);
     Entry e{"", infl ? lex.key_index(key) : fmt::kNone, g.number_type, fmt::kNone, std::move(fs)};
     e.value_node = e.fs.path({"m", "value"}).value_or(fmt::kNone);
+    e.number_slot = out;  // set below, once entries are sorted
     entries.push_back(std::move(e));
-    *out = 0;  // fixed below, once entries are sorted
   }
   std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
     return std::tie(a.lemma, a.inflection) < std::tie(b.lemma, b.inflection);
   });
   for (std::uint32_t i = 0; i < entries.size(); ++i) {
     const Entry& e = entries[i];
-    if (e.lemma.empty() && e.token == fmt::kNone) {
-      const std::string& key = e.inflection == fmt::kNone ? std::string() : lex.keys[e.inflection];
-      (key == "Plural" ? number_plural : number_singular) = i;
-    }
+    // By the slot the entry was made for, not by its inflection: without a Plural that
+    // admits NumberType, the plural entry is uninflected like any other.
+    if (e.number_slot) *e.number_slot = i;
     std::uint32_t nodes = L.emit_fs(e.fs);
     L.w.add(fmt::SectionId::LexEntries,
             fmt::LexEntryRecord{L.w.intern(e.lemma), e.inflection, e.construction, e.token, nodes,

@@ -4,10 +4,14 @@
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <bit>
 #include <cerrno>
 #include <cstring>
 
 namespace construe {
+
+// Fields are read in place, and the format is little-endian (docs/table-format.md).
+static_assert(std::endian::native == std::endian::little, "the table format is little-endian");
 
 struct Table::Storage {
   std::vector<std::byte> owned;
@@ -41,6 +45,8 @@ Result<Table, Error> Table::open(const std::string& path) {
   auto storage = std::make_shared<Storage>();
   auto size = static_cast<std::size_t>(st.st_size);
   if (size > 0) {
+    // MAP_POPULATE: the checksum reads every page anyway; mapping them all in one call is
+    // cheaper than a page fault per 64 KiB.
     void* p = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
     if (p == MAP_FAILED) {
       int e = errno;
