@@ -23,12 +23,16 @@ std::vector<std::string> lines_of(const std::string& text) {
   return out;
 }
 
-// Three independent errors in three definitions, and a good one between them.
+// Three independent syntax errors in three definitions, and a good one between them: the
+// parser recovers at each next definition.
 const char* kThreeErrors =
     "package lint\n"
     "schema Thing\n"
     "  roles\n"
-    "    category: Thnig\n"  // undefined type
+    "    category\n"
+    "    owner\n"
+    "  constraints\n"
+    "    category owner\n"  // no operator
     "schema Good\n"
     "  roles\n"
     "    x\n"
@@ -41,7 +45,7 @@ const char* kThreeErrors =
     "  roles\n"
     "    size\n"
     "  constraints\n"
-    "    size # \"big\"\n";  // '#' with a string
+    "    size # big\n";  // '#' takes an @type or a string
 
 }  // namespace
 
@@ -99,7 +103,7 @@ TEST_CASE("cli: text diagnostics with the line and a caret, sorted by file and l
     CHECK(lines[i + 2].find('^') == column + 1);
   }
   // Three independent errors, each reported: the parser does not stop at the first.
-  CHECK(checks == Strings{"undefined-type", "bad-number", "bad-filler"});
+  CHECK(checks == Strings{"missing-token", "bad-number", "unexpected-token"});
   CHECK(std::is_sorted(where.begin(), where.end()));
   CHECK(lines.back() == "3 error(s), 0 warning(s)");
 }
@@ -123,8 +127,8 @@ TEST_CASE("cli: --format=json gives parseable objects with every field", "[lint]
     CHECK(d["column"].get<int>() >= 1);
     lines.push_back(d["line"].get<int>());
   }
-  CHECK(lines == std::vector<int>{4, 12, 17});
-  CHECK(all[0]["check"] == "undefined-type");
+  CHECK(lines == std::vector<int>{7, 15, 20});
+  CHECK(all[0]["check"] == "missing-token");
 
   // A project: several files, sorted by file then line.
   Run p = run_ecgc({"lint", "--format=json",

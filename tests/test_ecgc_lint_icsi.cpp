@@ -95,6 +95,16 @@ TEST_CASE("icsi: ecgc lint and stats through the binary", "[lint][icsi][cli]") {
   CHECK(research.status == 1);
   CHECK(research.err.find("package 'motion' named in PACKAGE_NAME is not defined") !=
         std::string::npos);
+  // Text diagnostics of several files, sorted by file and then line.
+  std::vector<std::pair<std::string, int>> where;
+  std::istringstream lines(research.err);
+  std::regex header(R"(^(.+):(\d+):(\d+): (error|warning): .* \[[a-z0-9-]+\]$)");
+  for (std::string line; std::getline(lines, line);) {
+    std::smatch m;
+    if (std::regex_match(line, m, header)) where.emplace_back(m[1].str(), std::stoi(m[2].str()));
+  }
+  CHECK(where.size() == read_expected(kLintDir / "icsi/research.expected").size());
+  CHECK(std::is_sorted(where.begin(), where.end()));
 
   Run stats = run_ecgc({"stats", (kGrammars / "compRobots.prefs").string()}, tmp);
   CHECK(stats.status == 0);

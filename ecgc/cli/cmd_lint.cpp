@@ -1,6 +1,7 @@
 // lint, check-file, stats and checks: the front end without code generation.
 #include <boost/program_options.hpp>
 #include <chrono>
+#include <ctime>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -83,6 +84,7 @@ int run_stats(Args args) {
   add_output_options(opts, out);
   if (int rc = parse_command(args, opts, "prefs", prefs); rc >= 0) return rc;
   Diagnostics diags;
+  std::clock_t cpu0 = std::clock();
   auto t0 = Clock::now();
   std::optional<Project> project = load_project(prefs, diags);
   double load_ms = ms_since(t0);
@@ -93,6 +95,8 @@ int run_stats(Args args) {
   auto t1 = Clock::now();
   Grammar g = resolve(*project, diags);
   double resolve_ms = ms_since(t1);
+  // Processor time too: on a busy machine the wall-clock figures mostly measure waiting.
+  double cpu_ms = 1000.0 * static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   std::size_t general = 0, concrete = 0;
   for (const auto& c : g.constructions)
     (c.general ? general : concrete)++;
@@ -125,7 +129,7 @@ int run_stats(Args args) {
             << g.word_forms.size() << " relevant to the grammar\n"
             << "inflections           " << g.inflections.size() << '\n'
             << "time: load+parse " << load_ms << " ms, resolve+check " << resolve_ms
-            << " ms, total " << load_ms + resolve_ms << " ms\n"
+            << " ms, total " << load_ms + resolve_ms << " ms (processor " << cpu_ms << " ms)\n"
             << "diagnostics           " << diags.error_count() << " error(s), "
             << diags.warning_count() << " warning(s) (ecgc lint shows them)\n";
   return diags.has_errors() ? 1 : 0;
