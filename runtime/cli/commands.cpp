@@ -10,6 +10,7 @@ int run_version(Args args);
 int run_analyze(Args args);
 int run_ntuple(Args args);
 int run_run(Args args);
+int run_chat(Args args);
 
 namespace {
 
@@ -18,6 +19,7 @@ constexpr std::array kCommands{
     Command{"ntuple", "sentences to n-tuples (JSON), sharing discourse state", run_ntuple},
     Command{"version", "print the version of ecg and of the table format", run_version},
     Command{"run", "run n-tuples against a box world; print one JSON record each", run_run},
+    Command{"chat", "talk to the robot: a dialog on the terminal, or a script replayed", run_chat},
 };
 
 }  // namespace

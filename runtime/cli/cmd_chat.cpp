@@ -1,0 +1,126 @@
+// `ecg chat`: talk to the robot. On a terminal the lines are read with libedit (editing,
+// history); otherwise (a pipe, --script FILE) the dialog is replayed and printed as a
+// transcript, or as one JSON record per line with --json. The loop itself is
+// dialog::Chat; this file is options and printing.
+//
+//   ecg chat [-t TABLE|--lang en|es] [-w WORLD] [--seed N] [--script FILE] [--json]
+//            [--svg DIR] [--html FILE]
+#include <unistd.h>
+
+#include <fstream>
+#include <iostream>
+
+#include "cli/common.hpp"
+#include "dialog/chat.hpp"
+#include "dialog/line_reader.hpp"
+#include "world/world_file.hpp"
+
+namespace construe::cli {
+namespace po = boost::program_options;
+
+namespace {
+
+struct ChatArgs {
+  TableOptions table;
+  std::string world, script, svg, html;
+  std::uint64_t seed = 1;
+  bool json = false;
+};
+
+void print_event(const dialog::ChatEvent& ev, bool echo, bool json) {
+  using Kind = dialog::ChatEvent::Kind;
+  if (json) {
+    if (ev.kind != Kind::comment) std::cout << ev.record.dump() << '\n';
+  } else if (ev.kind == Kind::comment) {
+    if (echo) std::cout << ev.text << '\n';
+  } else {
+    if (echo) std::cout << "you: " << ev.line << '\n';
+    if (ev.kind == Kind::turn) std::cout << ev.speaker << ": ";
+    std::cout << ev.text;
+    if (ev.text.empty() || ev.text.back() != '\n') std::cout << '\n';
+  }
+  std::cout << std::flush;
+}
+
+int talk(dialog::Chat& chat, dialog::LineReader& reader, bool interactive, bool json) {
+  if (interactive) std::cout << chat.banner() << std::flush;
+  while (!chat.finished()) {
+    std::optional<std::string> line = reader.read("you: ");
+    if (!line) break;
+    print_event(chat.handle(*line), !interactive, json);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int run_chat(Args args) {
+  ChatArgs a;
+  po::options_description opts("options");
+  opts.add_options()("help,h", "show this help");
+  add_table_options(opts, a.table);
+  opts.add_options()("world,w", po::value<std::string>(&a.world),
+                     "world file (default: the seed scene, share/worlds/default.json)")(
+      "seed", po::value<std::uint64_t>(&a.seed)->default_value(1),
+      "seed of the generator that picks among indefinite matches")(
+      "script", po::value<std::string>(&a.script), "replay the dialog in FILE ('-': stdin)")(
+      "json", po::bool_switch(&a.json), "print one JSON record per line instead of a transcript")(
+      "svg", po::value<std::string>(&a.svg),
+      "write a picture of the room after each command to DIR")(
+      "html", po::value<std::string>(&a.html),
+      "write an HTML transcript with analyses and pictures");
+  std::vector<std::string> positional;
+  const char* usage =
+      "ecg chat [-t TABLE|--lang en|es] [-w WORLD] [--seed N] [--script FILE] [--json]\n"
+      "                [--svg DIR] [--html FILE]\n"
+      "Talk to the robot (:help inside lists the commands). Without a terminal, or with\n"
+      "--script, the lines are replayed and printed as a transcript.";
+  if (int rc = parse_args(args, opts, positional, usage); rc >= 0) return rc;
+  if (!positional.empty()) {
+    std::cerr << "ecg chat: unexpected argument '" << positional.front()
+              << "' (a dialog goes in a script: --script FILE)\n";
+    return 2;
+  }
+  dialog::ChatConfig config;
+  config.lang = a.table.lang;
+  config.table = a.table.table;
+  config.default_table = default_table_path;
+  config.world = a.world.empty() ? world::default_world_path(executable_dir())
+                                 : std::filesystem::path(a.world);
+  config.seed = a.seed;
+  config.svg_dir = a.svg;
+  config.html_file = a.html;
+  if (config.table.empty() && config.lang != "en" && config.lang != "es") {
+    std::cerr << "ecg chat: --lang must be en or es (or give a table with -t)\n";
+    return 2;
+  }
+  auto chat = dialog::Chat::create(std::move(config));
+  if (!chat) {
+    std::cerr << "ecg chat: " << chat.error().message << '\n';
+    return 2;
+  }
+  std::ifstream file;
+  std::unique_ptr<dialog::LineReader> reader;
+  const bool interactive = a.script.empty() && isatty(0) && isatty(1);
+  if (interactive) {
+    reader = dialog::terminal_reader();
+  } else if (a.script.empty() || a.script == "-") {
+    reader = dialog::stream_reader(std::cin);
+  } else {
+    file.open(a.script, std::ios::binary);
+    if (!file) {
+      std::cerr << "ecg chat: cannot open the script " << a.script << '\n';
+      return 2;
+    }
+    reader = dialog::stream_reader(file);
+  }
+  const int rc = talk(chat.value(), *reader, interactive, a.json);
+  if (!a.svg.empty()) {
+    std::cerr << "ecg chat: " << chat.value().pictures().size() << " pictures in " << a.svg << '\n';
+  }
+  if (!a.html.empty())
+    std::cerr << "ecg chat: the transcript with analyses is in " << a.html << '\n';
+  return rc;
+}
+
+}  // namespace construe::cli

@@ -1,0 +1,139 @@
+#include "dialog/explain.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <sstream>
+
+namespace construe::dialog {
+
+namespace {
+
+std::string words_of(const AnalysisResult& r, std::uint32_t begin, std::uint32_t end) {
+  std::string w;
+  for (std::uint32_t i = begin; i < end && i < r.tokens.size(); ++i) {
+    w += (i > begin ? " " : "") + r.tokens[i].text;
+  }
+  return w;
+}
+
+void tree_lines(std::ostream& o, const Table& t, const AnalysisResult& r, const Analysis& a,
+                std::uint32_t node, int depth) {
+  const ConstructNode& n = a.tree[node];
+  o << std::string(2 * static_cast<std::size_t>(depth) + 2, ' ');
+  if (!n.role.empty()) o << n.role << ": ";
+  o << t.construction_name(n.construction) << " [" << n.begin << "," << n.end << ") \""
+    << words_of(r, n.begin, n.end) << '"';
+  if (n.candidate >= 0) {
+    const LexicalCandidate& c = r.candidates[static_cast<std::size_t>(n.candidate)];
+    if (c.unknown) o << " (unknown word)";
+    if (!c.value.empty()) o << " = " << c.value;
+  }
+  if (!n.omitted.empty()) {
+    o << " (left out:";
+    for (const std::string& s : n.omitted)
+      o << ' ' << s;
+    o << ')';
+  }
+  o << '\n';
+  for (std::uint32_t c : n.children)
+    tree_lines(o, t, r, a, c, depth + 1);
+}
+
+std::string fixed(double v, int digits) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*f", digits,
+                std::abs(v) < 0.5 * std::pow(10, -digits) ? 0.0 : v);
+  return buf;
+}
+
+std::string pad(std::string s, std::size_t width) {
+  // Column widths count characters, not bytes (names may hold accented letters).
+  std::size_t chars = 0;
+  for (unsigned char c : s)
+    chars += (c & 0xC0) != 0x80;
+  if (chars < width) s.append(width - chars, ' ');
+  return s;
+}
+
+}  // namespace
+
+std::string tree_text(const Table& table, const AnalysisResult& r) {
+  if (r.analyses.empty()) return "  (no analysis)\n";
+  const Analysis& best = r.analyses.front();
+  std::ostringstream o;
+  for (std::uint32_t root : best.roots)
+    tree_lines(o, table, r, best, root, 0);
+  return o.str();
+}
+
+std::string semspec_text(const SemSpec& s) {
+  if (s.empty()) return "  (empty)\n";
+  std::ostringstream o;
+  std::vector<bool> seen(s.size(), false);
+  std::deque<std::uint32_t> todo{SemSpec::root()};
+  seen[SemSpec::root()] = true;
+  while (!todo.empty()) {
+    const std::uint32_t n = todo.front();
+    todo.pop_front();
+    const SemSpec::Node& node = s.node(n);
+    if (node.roles.empty() && n != SemSpec::root()) continue;  // shown as a filler already
+    o << "  " << s.describe(n) << '\n';
+    for (const auto& [role, target] : node.roles) {
+      o << "      " << s.role_name(role) << ": " << s.describe(target) << '\n';
+      if (!seen[target]) {
+        seen[target] = true;
+        todo.push_back(target);
+      }
+    }
+  }
+  return o.str();
+}
+
+std::string why_text(const Table& table, const Turn& turn) {
+  std::ostringstream o;
+  const AnalysisResult& r = turn.analysis;
+  o << "analysis of \"" << turn.input << "\": ";
+  if (r.ok) {
+    o << "complete";
+  } else if (r.partial) {
+    o << "partial (nothing spans the whole utterance)";
+  } else {
+    o << "none";
+  }
+  if (!r.analyses.empty()) o << ", cost " << fixed(r.analyses.front().cost, 2);
+  o << '\n';
+  for (const std::string& m : unknown_word_messages(r))
+    o << "  " << m << '\n';
+  if (!r.error.empty()) o << "  " << r.error << '\n';
+  if (!r.analyses.empty()) {
+    o << "construction tree (token spans [begin,end)):\n" << tree_text(table, r);
+    o << "SemSpec:\n" << semspec_text(r.analyses.front().semspec);
+  }
+  const nlohmann::json& nt = turn.outcome.ntuple.is_object() ? turn.outcome.ntuple : turn.ntuple;
+  o << "n-tuple:\n" << nt.dump(2) << '\n';
+  return o.str();
+}
+
+std::string heading_text(double yaw) {
+  static const char* kPoints[] = {"east", "northeast", "north", "northwest",
+                                  "west", "southwest", "south", "southeast"};
+  double deg = std::fmod(world::degrees(yaw), 360.0);
+  if (deg < 0) deg += 360.0;
+  const int point = static_cast<int>(std::lround(deg / 45.0)) % 8;
+  return fixed(deg, 0) + "° (" + kPoints[point] + ")";
+}
+
+std::string world_table(const std::vector<world::ObjectInfo>& objects) {
+  std::ostringstream o;
+  o << pad("name", 10) << pad("type", 8) << pad("colour", 8) << pad("size", 7) << pad("x", 8)
+    << pad("y", 8) << "heading\n";
+  for (const world::ObjectInfo& obj : objects) {
+    o << pad(obj.name, 10) << pad(obj.type, 8) << pad(obj.color.empty() ? "-" : obj.color, 8)
+      << pad(fixed(obj.size, 2), 7) << pad(fixed(obj.pose.x, 2), 8) << pad(fixed(obj.pose.y, 2), 8)
+      << heading_text(obj.pose.yaw) << '\n';
+  }
+  return o.str();
+}
+
+}  // namespace construe::dialog

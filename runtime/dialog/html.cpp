@@ -1,0 +1,141 @@
+#include "dialog/html.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "dialog/explain.hpp"
+#include "dialog/scene_svg.hpp"
+
+namespace construe::dialog {
+
+namespace {
+
+constexpr std::string_view kStyle = R"(
+body { font-family: system-ui, "DejaVu Sans", Helvetica, Arial, sans-serif; max-width: 1000px;
+       margin: 2em auto; padding: 0 1em; color: #222; line-height: 1.4; }
+h1 { font-size: 1.5em; }
+.comment { color: #666; font-style: italic; margin: 1.5em 0 0.5em; }
+.turn, .command, .scene { border-top: 1px solid #ddd; padding: 0.6em 0; }
+.you b { color: #1d4f91; }
+.robot b { color: #2a6b2a; }
+.status { font-size: 0.8em; color: #888; margin-left: 0.5em; }
+pre { background: #f6f6f3; padding: 0.6em; overflow-x: auto; font-size: 0.85em; }
+details { margin: 0.3em 0; }
+summary { cursor: pointer; color: #555; }
+.graph svg, .picture svg { max-width: 100%; height: auto; }
+.note { color: #8a5a00; font-size: 0.9em; }
+)";
+
+std::string h(std::string_view s) {
+  return xml_escape(s);
+}
+
+// Cuts what comes before the <svg element (the XML prolog and doctype of dot's output).
+std::string svg_element(const std::string& text) {
+  const std::size_t at = text.find("<svg");
+  return at == std::string::npos ? std::string() : text.substr(at);
+}
+
+std::string speaker_line(std::string_view speaker, std::string_view text, std::string_view cls,
+                         std::string_view status = {}) {
+  std::string out = "<div class=\"" + std::string(cls) + "\"><b>" + h(speaker) + ":</b> " + h(text);
+  if (!status.empty()) out += "<span class=\"status\">" + h(status) + "</span>";
+  return out + "</div>\n";
+}
+
+}  // namespace
+
+bool have_dot() {
+  static const bool found = std::system("command -v dot >/dev/null 2>&1") == 0;
+  return found;
+}
+
+std::optional<std::string> dot_to_svg(std::string_view dot) {
+  if (!have_dot()) return std::nullopt;
+  std::string path = (std::filesystem::temp_directory_path() / "construe-dot-XXXXXX").string();
+  const int fd = mkstemp(path.data());
+  if (fd < 0) return std::nullopt;
+  const bool written = write(fd, dot.data(), dot.size()) == static_cast<ssize_t>(dot.size());
+  close(fd);
+  std::string out;
+  if (written) {
+    // The path is ours (mkstemp: letters and digits), so quoting it is enough.
+    if (FILE* p = popen(("dot -Tsvg '" + path + "' 2>/dev/null").c_str(), "r")) {
+      char buf[4096];
+      std::size_t n;
+      while ((n = std::fread(buf, 1, sizeof buf, p)) > 0)
+        out.append(buf, n);
+      if (pclose(p) != 0) out.clear();
+    }
+  }
+  std::filesystem::remove(path);
+  std::string svg = svg_element(out);
+  if (svg.empty()) return std::nullopt;
+  return svg;
+}
+
+HtmlTranscript::HtmlTranscript(std::string title) : title_(std::move(title)), dot_(have_dot()) {}
+
+void HtmlTranscript::add_comment(std::string_view text) {
+  sections_.push_back("<p class=\"comment\">" + h(text) + "</p>\n");
+}
+
+void HtmlTranscript::add_command(std::string_view line, std::string_view output) {
+  std::string s = "<div class=\"command\">" + speaker_line("you", line, "you");
+  if (!output.empty()) s += "<pre>" + h(output) + "</pre>";
+  sections_.push_back(s + "</div>\n");
+}
+
+void HtmlTranscript::add_scene(std::string_view heading, std::string_view scene) {
+  sections_.push_back("<div class=\"scene\"><p>" + h(heading) + "</p><div class=\"picture\">" +
+                      std::string(scene) + "</div></div>\n");
+}
+
+void HtmlTranscript::add_turn(const Table& table, const Turn& turn, std::string_view speaker,
+                              std::string_view scene) {
+  std::ostringstream s;
+  s << "<div class=\"turn\">" << speaker_line("you", turn.input, "you")
+    << speaker_line(speaker, turn.outcome.reply, "robot", solver::to_string(turn.outcome.status));
+  s << "<details><summary>analysis</summary>";
+  if (turn.analysis.analyses.empty()) {
+    s << "<pre>" << h(why_text(table, turn)) << "</pre>";
+  } else {
+    const SemSpec& semspec = turn.analysis.analyses.front().semspec;
+    s << "<p>Construction tree (token spans [begin,end)):</p><pre>"
+      << h(tree_text(table, turn.analysis)) << "</pre><p>SemSpec:</p>";
+    std::optional<std::string> graph = dot_ ? dot_to_svg(semspec.to_dot(turn.input)) : std::nullopt;
+    if (graph) {
+      s << "<div class=\"graph\">" << *graph << "</div>";
+    } else {
+      s << "<p class=\"note\">Graphviz <code>dot</code> was not found, so the SemSpec graph is "
+        << "omitted; here it is as text.</p><pre>" << h(semspec_text(semspec)) << "</pre>";
+    }
+  }
+  const nlohmann::json& nt = turn.outcome.ntuple.is_object() ? turn.outcome.ntuple : turn.ntuple;
+  s << "<p>n-tuple:</p><pre>" << h(nt.dump(2)) << "</pre></details>";
+  if (!scene.empty()) s << "<div class=\"picture\">" << scene << "</div>";
+  s << "</div>\n";
+  sections_.push_back(s.str());
+}
+
+std::string HtmlTranscript::page() const {
+  std::string out =
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + h(title_) +
+      "</title>\n<style>" + std::string(kStyle) + "</style>\n</head>\n<body>\n<h1>" + h(title_) +
+      "</h1>\n";
+  if (!dot_) {
+    out +=
+        "<p class=\"note\">Graphviz (dot) is not installed: SemSpec graphs are shown as "
+        "text.</p>\n";
+  }
+  for (const std::string& s : sections_)
+    out += s;
+  return out + "</body>\n</html>\n";
+}
+
+}  // namespace construe::dialog
