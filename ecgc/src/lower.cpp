@@ -100,6 +100,11 @@ void find_reached_constituents(Lowering& L) {
 void instantiate_all(Lowering& L) {
   const Grammar& g = L.g;
   L.instances.resize(g.constructions.size());
+  struct Failure {
+    std::string why;
+    const ConstraintInfo* failed = nullptr;
+  };
+  std::vector<std::optional<Failure>> failures(g.constructions.size());
   for (std::uint32_t c = 0; c < g.constructions.size(); ++c) {
     const ConstructionInfo& x = g.constructions[c];
     if (x.constituents.size() > fmt::kMaxConstituents) {
@@ -109,20 +114,26 @@ void instantiate_all(Lowering& L) {
                          std::to_string(fmt::kMaxConstituents));
       continue;
     }
-    std::string why;
-    const ConstraintInfo* failed = nullptr;
-    L.instances[c] = instantiate(g, c, why, &failed);
-    if (L.instances[c]) continue;
+    Failure f;
+    L.instances[c] = instantiate(g, c, f.why, &f.failed);
+    if (!L.instances[c]) failures[c] = std::move(f);
+  }
+  // Reported once all are tried, and only where the failure starts: a construction whose
+  // parent already fails inherits the contradiction.
+  for (std::uint32_t c = 0; c < g.constructions.size(); ++c) {
+    if (!failures[c]) continue;
+    const ConstructionInfo& x = g.constructions[c];
     bool parent_failed = std::any_of(x.parents.begin(), x.parents.end(),
                                      [&](std::uint32_t p) { return !L.instances[p]; });
     if (parent_failed || x.def->damaged) continue;
-    bool here = failed && failed->written_in == c;
+    const Failure& f = *failures[c];
+    bool here = f.failed && f.failed->written_in == c;
     auto& d = L.diags.report(
-        "constraints-do-not-unify", here ? failed->source->span : x.def->name.span,
-        "the constraints of '" + x.name + "' contradict each other: " + why +
-            (failed ? " (applying '" + failed->source->lhs.text() + " ...')" : "") +
+        "constraints-do-not-unify", here ? f.failed->source->span : x.def->name.span,
+        "the constraints of '" + x.name + "' contradict each other: " + f.why +
+            (f.failed ? " (applying '" + f.failed->source->lhs.text() + " ...')" : "") +
             "; no instance of it can ever be built");
-    if (failed && !here) d.notes.push_back({failed->source->span, "the constraint applied"});
+    if (f.failed && !here) d.notes.push_back({f.failed->source->span, "the constraint applied"});
   }
 }
 
