@@ -1,0 +1,41 @@
+// Every n-tuple the specializer emits for the robot corpora fits docs/ntuple.schema.json,
+// and none is not_understood where the analysis is complete (the templates cover the
+// grammars' meanings).
+#include <catch2/catch.hpp>
+
+#include "analyzer/analyzer.hpp"
+#include "corpus/corpus.hpp"
+#include "specializer/discourse.hpp"
+#include "specializer/specializer.hpp"
+#include "support/json_schema.hpp"
+
+namespace {
+
+void check_corpus(const std::string& lang) {
+  auto table = construe::Table::open(std::string(CONSTRUE_BINARY_DIR) + "/share/" + lang + "-robot.ecgt");
+  REQUIRE(table);
+  auto specializer = construe::Specializer::create(table.value());
+  REQUIRE(specializer);
+  auto corpus = construe::corpus::read_corpus(std::string(CONSTRUE_SOURCE_DIR) + "/corpora/" + lang + "-robot");
+  REQUIRE(corpus);
+  construe::Analyzer analyzer(table.value());
+  std::size_t checked = 0;
+  for (const auto& item : corpus.value().items) {
+    construe::Discourse discourse(table.value());
+    for (const auto& turn : item.turns) {
+      auto r = analyzer.analyze(turn.utterance);
+      if (!r.ok) continue;
+      nlohmann::json n = discourse.resolve(specializer.value().specialize(r.analyses.front().semspec, turn.utterance));
+      INFO(item.file << ":" << turn.line << ": " << turn.utterance << "\n" << n.dump(2));
+      CHECK(construe::testing::validate(construe::testing::ntuple_schema(), n).empty());
+      CHECK(n["predicate_type"] != "not_understood");
+      ++checked;
+    }
+  }
+  CHECK(checked >= (lang == "en" ? 200u : 150u));
+}
+
+}  // namespace
+
+TEST_CASE("the English corpus gives schema-valid n-tuples", "[ntuple][schema]") { check_corpus("en"); }
+TEST_CASE("the Spanish corpus gives schema-valid n-tuples", "[ntuple][schema]") { check_corpus("es"); }
