@@ -28,7 +28,7 @@ void check_corpus(const std::string& lang) {
       nlohmann::json n = discourse.resolve(specializer.value().specialize(r.analyses.front().semspec, turn.utterance));
       INFO(item.file << ":" << turn.line << ": " << turn.utterance << "\n" << n.dump(2));
       CHECK(construe::testing::validate(construe::testing::ntuple_schema(), n).empty());
-      CHECK(n["predicate_type"] != "not_understood");
+      CHECK(n.value("predicate_type", std::string()) != "not_understood");
       ++checked;
     }
   }
