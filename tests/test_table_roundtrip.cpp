@@ -381,3 +381,18 @@ TEST_CASE("lowering: the number entries behind number_singular and number_plural
     CHECK(t.construction_name(t.all_entries()[p.number_plural].construction) == "NumberType");
   }
 }
+
+// The fuzz target's seed (tools/fuzz/corpus/table/tiny.ecgt) must stay a valid table of
+// the current format, equal to the tiny grammar: rebuild it after a format change with
+//   ecgc build tests/data/table/tiny/tiny.prefs -o tools/fuzz/corpus/table/tiny.ecgt
+TEST_CASE("round trip: the committed fuzz seed is the tiny grammar's current table",
+          "[table][roundtrip]") {
+  std::string seed = std::string(CONSTRUE_SOURCE_DIR) + "/tools/fuzz/corpus/table/tiny.ecgt";
+  auto t = Table::open(seed);
+  INFO((t ? std::string() : t.error().message) << "\nrebuild the seed (see the comment above)");
+  REQUIRE(t);
+  const Built& b = built(tiny_prefs());
+  std::vector<std::string> diffs = ecgc::compare_with_table(b.grammar, b.project, t.value());
+  INFO(joined(diffs));
+  CHECK(diffs.empty());
+}

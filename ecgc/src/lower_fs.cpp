@@ -165,7 +165,7 @@ bool FsBuilder::unify(std::uint32_t a, std::uint32_t b) {
     ny.parent = rx;
     for (const auto& [role, target] : ny.arcs) {
       auto it = std::find_if(nx.arcs.begin(), nx.arcs.end(),
-                             [&](const auto& arc) { return arc.first == role; });
+                             [&r = role](const auto& arc) { return arc.first == r; });
       if (it == nx.arcs.end()) {
         nx.arcs.emplace_back(role, target);
       } else {

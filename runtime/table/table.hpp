@@ -16,8 +16,6 @@
 
 namespace construe {
 
-namespace format = construe::format;
-
 using StringId = std::uint32_t;
 using TypeId = std::uint32_t;
 using ConstructionIndex = std::uint32_t;

@@ -21,6 +21,12 @@
 
 #include "table/table.hpp"
 
+// The checks fold conditions with `&` on purpose: no short-circuit, so no branch per
+// condition in the per-record loops.
+#if defined(__clang__)
+#pragma clang diagnostic ignored "-Wbitwise-instead-of-logical"
+#endif
+
 namespace construe {
 
 namespace {
