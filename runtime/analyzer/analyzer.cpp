@@ -10,15 +10,17 @@ namespace construe {
 using analysis::kNone;
 
 struct Analyzer::Workspace {
-  explicit Workspace(const Table& t) : atoms(t) {}
+  explicit Workspace(const Table& t) : atoms(t), memory(t, atoms) {}
   analysis::AtomPool atoms;
+  analysis::DeriverMemory memory;  // reused by every analysis: no growing it anew each time
   analysis::Chart chart, robust_chart;
 };
 
 Analyzer::Analyzer(const Table& table, AnalyzerOptions options)
     : table_(&table), options_(options), work_(std::make_unique<Workspace>(table)) {
   if (options_.num_analyses <= 0) options_.num_analyses = table.parameters().num_analyses;
-  if (options_.multi_root_penalty == 0) options_.multi_root_penalty = table.parameters().multi_root_penalty;
+  if (options_.multi_root_penalty == 0)
+    options_.multi_root_penalty = table.parameters().multi_root_penalty;
   if (options_.multi_root_penalty > 0) options_.multi_root_penalty = -options_.multi_root_penalty;
 }
 
@@ -36,13 +38,15 @@ SemSpec semspec_of(const Table& t, const analysis::Graph& g, const analysis::Ato
     out.type = n.type;
     out.flags = n.flags;
     if (n.atom != kNone) out.value = std::string(atoms.str(n.atom));
-    for (const analysis::Arc& a : analysis::arcs_of(g, i)) out.roles.emplace_back(a.role, a.target);
+    for (const analysis::Arc& a : analysis::arcs_of(g, i))
+      out.roles.emplace_back(a.role, a.target);
   }
   return SemSpec(t, std::move(nodes));
 }
 
 Analysis make_analysis(const Table& t, analysis::Deriver& d, std::uint32_t item,
-                       const analysis::Deriver::Derivation& derivation, const analysis::AtomPool& atoms) {
+                       const analysis::Deriver::Derivation& derivation,
+                       const analysis::AtomPool& atoms) {
   Analysis a;
   a.cost = derivation.score;
   a.roots.push_back(d.tree(item, derivation, a.tree));
@@ -89,9 +93,10 @@ AnalysisResult Analyzer::analyze(const std::vector<Token>& tokens) {
   result.error = analysis::build_chart(ctx, lex, false, w.chart);
   const auto n = static_cast<std::uint32_t>(tokens.size());
   if (result.error.empty()) {
-    analysis::Deriver deriver(ctx, w.chart, w.atoms);
+    analysis::Deriver deriver(ctx, w.chart, w.atoms, w.memory);
     std::uint32_t root = analysis::find_root(w.chart, t, 0, n);
-    for (std::uint32_t k = 0; root != kNone && k < static_cast<std::uint32_t>(options_.num_analyses); ++k) {
+    for (std::uint32_t k = 0;
+         root != kNone && k < static_cast<std::uint32_t>(options_.num_analyses); ++k) {
       const analysis::Deriver::Derivation* d = deriver.get(root, k);
       if (!d) break;
       result.analyses.push_back(make_analysis(t, deriver, root, *d, w.atoms));
@@ -101,8 +106,9 @@ AnalysisResult Analyzer::analyze(const std::vector<Token>& tokens) {
     result.stats.unifications += deriver.unifications();
     result.stats.failed_unifications += deriver.failures();
     if (!result.ok && deriver.budget_exhausted()) {
-      result.error = "the analysis stopped at its limit of " + std::to_string(options_.max_unifications) +
-                     " unifications or " + std::to_string(options_.timeout_ms) + " ms";
+      result.error = "the analysis stopped at its limit of " +
+                     std::to_string(options_.max_unifications) + " unifications or " +
+                     std::to_string(options_.timeout_ms) + " ms";
     }
   }
   result.stats.items += w.chart.items.size();
@@ -116,7 +122,7 @@ AnalysisResult Analyzer::analyze(const std::vector<Token>& tokens) {
     if (!error.empty()) {
       result.error = error;
     } else {
-      analysis::Deriver deriver(ctx, w.robust_chart, w.atoms);
+      analysis::Deriver deriver(ctx, w.robust_chart, w.atoms, w.memory);
       struct Best {
         double score = analysis::kImpossible;
         std::uint32_t from = kNone, item = kNone;  // item kNone: the word is skipped
@@ -154,7 +160,8 @@ AnalysisResult Analyzer::analyze(const std::vector<Token>& tokens) {
         for (const auto& [start, item] : cover) {
           const analysis::Deriver::Derivation* d = deriver.get(item, 0);
           a.roots.push_back(deriver.tree(item, *d, a.tree));
-          a.root_semspecs.push_back(semspec_of(t, deriver.arena().view(deriver.replay(item, *d)), w.atoms));
+          a.root_semspecs.push_back(
+              semspec_of(t, deriver.arena().view(deriver.replay(item, *d)), w.atoms));
         }
         // The meaning of the widest root stands for the whole.
         std::size_t widest = 0;

@@ -11,8 +11,55 @@ std::size_t ItemKeyHash::operator()(const ItemKey& k) const noexcept {
   std::uint64_t h = k.cxn;
   h = h * 0x9E3779B97F4A7C15ull ^ (std::uint64_t{k.begin} << 32 | k.end);
   h = h * 0x9E3779B97F4A7C15ull ^ k.filled;
-  h = h * 0x9E3779B97F4A7C15ull ^ (k.closed + (k.active ? 0x5bd1e995u : 0u) + (std::uint64_t{k.last} << 56));
+  h = h * 0x9E3779B97F4A7C15ull ^
+      (k.closed + (k.active ? 0x5bd1e995u : 0u) + (std::uint64_t{k.last} << 56));
   return static_cast<std::size_t>(h ^ (h >> 29));
+}
+
+namespace {
+
+bool same_key(const ItemKey& k, const Item& x) {
+  return x.cxn == k.cxn && x.begin == k.begin && x.end == k.end && x.filled == k.filled &&
+         x.closed == k.closed && x.active == k.active && x.last == k.last;
+}
+
+ItemKey key_of(const Item& x) {
+  return ItemKey{x.cxn, x.begin, x.end, x.filled, x.closed, x.active, x.last};
+}
+
+}  // namespace
+
+std::uint32_t ItemIndex::find(const ItemKey& k, const std::vector<Item>& items) const {
+  if (table_.empty()) return kNone;
+  const std::size_t mask = table_.size() - 1;
+  for (std::size_t i = ItemKeyHash{}(k)&mask;; i = (i + 1) & mask) {
+    const Entry& e = table_[i];
+    if (e.generation != generation_) return kNone;
+    if (same_key(k, items[e.id])) return e.id;
+  }
+}
+
+void ItemIndex::insert(const ItemKey& k, std::uint32_t id, const std::vector<Item>& items) {
+  if ((count_ + 1) * 2 > table_.size()) grow(items);
+  const std::size_t mask = table_.size() - 1;
+  std::size_t i = ItemKeyHash{}(k)&mask;
+  while (table_[i].generation == generation_)
+    i = (i + 1) & mask;
+  table_[i] = Entry{id, generation_};
+  ++count_;
+}
+
+// Doubles the table and puts the current generation's entries back.
+void ItemIndex::grow(const std::vector<Item>& items) {
+  std::vector<Entry> old;
+  old.swap(table_);
+  table_.assign(std::max<std::size_t>(64, old.size() * 2), Entry{});
+  const std::uint32_t live = generation_;
+  generation_ = 1;
+  count_ = 0;
+  for (const Entry& e : old) {
+    if (e.generation == live) insert(key_of(items[e.id]), e.id, items);
+  }
 }
 
 namespace {
@@ -23,14 +70,26 @@ bool has(std::span<const std::uint64_t> bits, std::uint32_t i) {
   return i / 64 < bits.size() && ((bits[i / 64] >> (i % 64)) & 1u) != 0;
 }
 void merge(Bits& into, std::span<const std::uint64_t> from) {
-  for (std::size_t w = 0; w < into.size() && w < from.size(); ++w) into[w] |= from[w];
+  for (std::size_t w = 0; w < into.size() && w < from.size(); ++w)
+    into[w] |= from[w];
 }
-std::uint64_t low_bits(std::size_t n) { return n >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1; }
+std::uint64_t low_bits(std::size_t n) {
+  return n >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1;
+}
 
 class ChartBuilder {
  public:
-  ChartBuilder(const SearchContext& ctx, const Lexicalized& lex, bool roots_everywhere, Chart& chart)
-      : ctx_(ctx), t_(ctx.table), lex_(lex), roots_everywhere_(roots_everywhere), chart_(chart) {}
+  ChartBuilder(const SearchContext& ctx, const Lexicalized& lex, bool roots_everywhere,
+               Chart& chart)
+      : ctx_(ctx),
+        t_(ctx.table),
+        lex_(lex),
+        roots_everywhere_(roots_everywhere),
+        chart_(chart),
+        predict_(chart.scratch.predict),
+        actives_ending_(chart.scratch.actives_ending),
+        pending_(chart.scratch.pending),
+        heap_(chart.scratch.heap) {}
 
   std::string run() {
     const auto n = static_cast<std::uint32_t>(lex_.by_start.size());
@@ -45,12 +104,19 @@ class ChartBuilder {
     for (const format::ConstituentRecord& k : t_.constituents(t_.construction(root))) {
       merge(root_predict, t_.predictions(k));
     }
-    predict_.assign(n + 1, Bits(words, 0));
+    // The per-position and per-cell lists keep their capacity from earlier analyses.
+    predict_.resize(std::max<std::size_t>(predict_.size(), n + 1));
     for (std::uint32_t i = 0; i <= n; ++i) {
+      predict_[i].assign(words, 0);
       if (i == 0 || roots_everywhere_) merge(predict_[i], root_predict);
     }
-    actives_ending_.assign(n + 1, {});
-    pending_.assign(std::size_t{n + 1} * (n + 1), {});
+    actives_ending_.resize(std::max<std::size_t>(actives_ending_.size(), n + 1));
+    for (std::uint32_t i = 0; i <= n; ++i)
+      actives_ending_[i].clear();
+    const std::size_t cells = std::size_t{n + 1} * (n + 1);
+    pending_.resize(std::max(pending_.size(), cells));
+    for (std::size_t c = 0; c < cells; ++c)
+      pending_[c].clear();
     for (std::uint32_t j = 1; j <= n; ++j) {
       add_lexical_items(j);
       for (std::uint32_t i = j; i-- > 0;) {
@@ -64,7 +130,8 @@ class ChartBuilder {
                  " ms (--timeout)";
         }
       }
-      for (std::uint32_t a : actives_ending_[j]) predict_from(a, predict_[j]);
+      for (std::uint32_t a : actives_ending_[j])
+        predict_from(a, predict_[j]);
     }
     return "";
   }
@@ -86,7 +153,8 @@ class ChartBuilder {
   double omission_cost(const format::ConstructionRecord& c, std::uint64_t set) const {
     double cost = 0;
     auto ks = t_.constituents(c);
-    for (std::uint64_t s = set; s != 0; s &= s - 1) cost += ks[static_cast<std::size_t>(std::countr_zero(s))].omit_cost;
+    for (std::uint64_t s = set; s != 0; s &= s - 1)
+      cost += ks[static_cast<std::size_t>(std::countr_zero(s))].omit_cost;
     return cost;
   }
 
@@ -125,13 +193,16 @@ class ChartBuilder {
   // Whether `target` is among the items `from` is built from within its own span (a unary
   // chain); an edge closing such a loop would make analyses infinitely many.
   bool reaches(std::uint32_t from, std::uint32_t target) {
-    std::vector<std::uint32_t> stack{from};
-    std::unordered_set<std::uint32_t> seen;
+    std::vector<std::uint32_t>& stack = chart_.scratch.stack;
+    std::vector<std::uint32_t>& seen = chart_.scratch.seen;  // a unary chain: a few items
+    stack.assign(1, from);
+    seen.clear();
     while (!stack.empty()) {
       std::uint32_t x = stack.back();
       stack.pop_back();
       if (x == target) return true;
-      if (!seen.insert(x).second) continue;
+      if (std::find(seen.begin(), seen.end(), x) != seen.end()) continue;
+      seen.push_back(x);
       const Item& ix = chart_.items[x];
       for (std::uint32_t e = ix.edges; e != kNone; e = chart_.edges[e].next) {
         const Edge& edge = chart_.edges[e];
@@ -144,9 +215,10 @@ class ChartBuilder {
   }
 
   void add_edge(const ItemKey& key, Edge edge, double score) {
-    auto [it, fresh] = chart_.index.try_emplace(key, static_cast<std::uint32_t>(chart_.items.size()));
-    std::uint32_t id = it->second;
+    std::uint32_t id = chart_.index.find(key, chart_.items);
+    const bool fresh = id == kNone;
     if (fresh) {
+      id = static_cast<std::uint32_t>(chart_.items.size());
       Item item;
       item.cxn = key.cxn;
       item.begin = key.begin;
@@ -156,6 +228,7 @@ class ChartBuilder {
       item.closed = key.closed;
       item.last = key.last;
       chart_.items.push_back(item);
+      chart_.index.insert(key, id, chart_.items);
       pending_[cell(key.begin, key.end)].push_back(id);
     } else if (chart_.items[id].done) {
       bool same_cell_tail = edge.kind == EdgeKind::Project || edge.kind == EdgeKind::Complete;
@@ -179,7 +252,8 @@ class ChartBuilder {
     cur_begin_ = i;
     cur_end_ = j;
     heap_.clear();
-    for (std::uint32_t id : pending_[cell(i, j)]) heap_.emplace_back(chart_.items[id].inside, id);
+    for (std::uint32_t id : pending_[cell(i, j)])
+      heap_.emplace_back(chart_.items[id].inside, id);
     std::make_heap(heap_.begin(), heap_.end());
     std::size_t passives = 0, actives = 0;
     while (!heap_.empty()) {
@@ -237,7 +311,8 @@ class ChartBuilder {
         double w = omission_cost(c, omitted) + k.local_cost + k.expansion_cost;
         std::uint64_t bit = std::uint64_t{1} << r;
         std::uint8_t last = ctx_.options.strict_meets ? static_cast<std::uint8_t>(r) : 0xff;
-        add_edge(ItemKey{a.cxn, a.begin, child.end, a.filled | bit, a.closed | omitted | bit, true, last},
+        add_edge(ItemKey{a.cxn, a.begin, child.end, a.filled | bit, a.closed | omitted | bit, true,
+                         last},
                  Edge{EdgeKind::Extend, kNone, actives[x], p, c.constituents_begin + r, w, kNone},
                  a.inside + child.inside + w);
       }
@@ -264,8 +339,9 @@ class ChartBuilder {
       const std::uint32_t r = q - owner.constituents_begin;
       std::uint64_t bit = std::uint64_t{1} << r;
       std::uint8_t last = ctx_.options.strict_meets ? static_cast<std::uint8_t>(r) : 0xff;
-      add_edge(ItemKey{k.construction, child.begin, child.end, bit, k.predecessors | bit, true, last},
-               Edge{EdgeKind::Project, kNone, p, kNone, q, w, kNone}, child.inside + w);
+      add_edge(
+          ItemKey{k.construction, child.begin, child.end, bit, k.predecessors | bit, true, last},
+          Edge{EdgeKind::Project, kNone, p, kNone, q, w, kNone}, child.inside + w);
     }
   }
 
@@ -274,10 +350,10 @@ class ChartBuilder {
   const Lexicalized& lex_;
   bool roots_everywhere_;
   Chart& chart_;
-  std::vector<Bits> predict_;
-  std::vector<std::vector<std::uint32_t>> actives_ending_;
-  std::vector<std::vector<std::uint32_t>> pending_;
-  std::vector<std::pair<double, std::uint32_t>> heap_;
+  std::vector<Bits>& predict_;
+  std::vector<std::vector<std::uint32_t>>& actives_ending_;
+  std::vector<std::vector<std::uint32_t>>& pending_;
+  std::vector<std::pair<double, std::uint32_t>>& heap_;
   std::uint32_t cur_begin_ = kNone, cur_end_ = kNone;
 };
 
@@ -288,9 +364,9 @@ std::string build_chart(const SearchContext& ctx, const Lexicalized& lex, bool r
   return ChartBuilder(ctx, lex, roots_everywhere, chart).run();
 }
 
-std::uint32_t find_root(const Chart& chart, const Table& t, std::uint32_t begin, std::uint32_t end) {
-  auto it = chart.index.find(ItemKey{t.parameters().root, begin, end, 0, 0, false});
-  return it == chart.index.end() ? kNone : it->second;
+std::uint32_t find_root(const Chart& chart, const Table& t, std::uint32_t begin,
+                        std::uint32_t end) {
+  return chart.index.find(ItemKey{t.parameters().root, begin, end, 0, 0, false}, chart.items);
 }
 
 }  // namespace construe::analysis

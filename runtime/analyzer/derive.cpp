@@ -9,8 +9,19 @@
 
 namespace construe::analysis {
 
-Deriver::Deriver(const SearchContext& ctx, Chart& chart, AtomPool& atoms)
-    : ctx_(ctx), chart_(chart), atoms_(atoms), unifier_(ctx.table, atoms) {
+Deriver::Deriver(const SearchContext& ctx, Chart& chart, AtomPool& atoms, DeriverMemory& memory)
+    : ctx_(ctx),
+      chart_(chart),
+      atoms_(atoms),
+      unifier_(memory.unifier),
+      arena_(memory.arena),
+      slots_(memory.slots),
+      unifications0_(memory.unifier.unifications()),
+      failures0_(memory.unifier.failures()) {
+  arena_.clear();
+  const std::size_t used = std::min(slots_.size(), chart.items.size());
+  for (std::size_t i = 0; i < used; ++i)
+    slots_[i].clear();
   slots_.resize(chart.items.size());
 }
 
@@ -35,9 +46,8 @@ double Deriver::estimate(const Edge& e, std::uint32_t r1, std::uint32_t r2) {
   return score;
 }
 
-void Deriver::push(Slot& slot, const Edge& e, std::uint32_t e_index, std::uint32_t r1, std::uint32_t r2) {
-  std::uint64_t key = (std::uint64_t{e_index} << 40) | (std::uint64_t{r1} << 20) | r2;
-  if (r1 >= (1u << 20) || r2 >= (1u << 20) || !slot.seen.insert(key).second) return;
+void Deriver::push(Slot& slot, const Edge& e, std::uint32_t e_index, std::uint32_t r1,
+                   std::uint32_t r2) {
   slot.heap.push_back(Candidate{estimate(e, r1, r2), e_index, r1, r2});
   std::push_heap(slot.heap.begin(), slot.heap.end());
 }
@@ -80,7 +90,8 @@ bool Deriver::combine(const Edge& e, const GraphRef* a, const GraphRef* b, bool 
       const format::ConstructionRecord& owner = t.construction(k.construction);
       Graph parent = table_graph(t, owner.nodes_begin, owner.nodes_count);
       Graph child = arena_.view(*a);
-      std::span<const StringId> drop = restrict ? drop_for(e.constituent) : std::span<const StringId>();
+      std::span<const StringId> drop =
+          restrict ? drop_for(e.constituent) : std::span<const StringId>();
       return k.slot_node != kNone && unifier_.unify(parent, k.slot_node, child, drop, arena_, out);
     }
     case EdgeKind::Extend: {
@@ -88,7 +99,8 @@ bool Deriver::combine(const Edge& e, const GraphRef* a, const GraphRef* b, bool 
       Graph parent = arena_.view(*a);
       std::uint32_t slot = follow(parent, 0, k.name);
       Graph child = arena_.view(*b);
-      std::span<const StringId> drop = restrict ? drop_for(e.constituent) : std::span<const StringId>();
+      std::span<const StringId> drop =
+          restrict ? drop_for(e.constituent) : std::span<const StringId>();
       return slot != kNone && unifier_.unify(parent, slot, child, drop, arena_, out);
     }
     case EdgeKind::Complete: {
@@ -105,12 +117,18 @@ bool Deriver::combine(const Edge& e, const GraphRef* a, const GraphRef* b, bool 
 }
 
 GraphRef Deriver::replay(std::uint32_t item, const Derivation& d) {
-  (void)item;
+  // Analyses share most of their parts: each part's full structure is built once (the
+  // inputs of a unification stay intact in the arena, so it can be reused).
+  Slot& slot = slots_[item];
+  const auto rank = static_cast<std::size_t>(&d - slot.list.data());
+  if (rank < slot.full.size() && slot.full[rank].node_count != 0) return slot.full[rank];
   const Edge& e = chart_.edges[d.edge];
   GraphRef a, b, out;
   if (e.kind != EdgeKind::Lexical) a = replay(e.tail1, slots_[e.tail1].list[d.rank1]);
   if (e.kind == EdgeKind::Extend) b = replay(e.tail2, slots_[e.tail2].list[d.rank2]);
-  if (!combine(e, &a, &b, false, out)) return d.fs;
+  if (!combine(e, &a, &b, false, out)) out = d.fs;
+  if (slot.full.size() <= rank) slot.full.resize(rank + 1);
+  slot.full[rank] = out;
   return out;
 }
 
@@ -119,7 +137,7 @@ const Deriver::Derivation* Deriver::get(std::uint32_t item, std::uint32_t k) {
   while (slots_[item].list.size() <= k) {
     Slot& slot = slots_[item];
     if (slot.heap.empty()) return nullptr;
-    if (unifier_.unifications() >= ctx_.options.max_unifications || ctx_.timed_out()) {
+    if (unifications() >= ctx_.options.max_unifications || ctx_.timed_out()) {
       budget_exhausted_ = true;
       return nullptr;
     }
@@ -149,8 +167,10 @@ const Deriver::Derivation* Deriver::get(std::uint32_t item, std::uint32_t k) {
     }
     GraphRef fs;
     bool ok = build(e, d1 ? &*d1 : nullptr, d2 ? &*d2 : nullptr, fs);
-    if (e.kind != EdgeKind::Lexical) push(here, e, c.edge, c.rank1 + 1, c.rank2);
+    // The next candidates of this edge. Every pair of ranks has one predecessor, (r1, r2 - 1)
+    // or, in the first column, (r1 - 1, 0), so no candidate is queued twice.
     if (e.kind == EdgeKind::Extend) push(here, e, c.edge, c.rank1, c.rank2 + 1);
+    if (e.kind != EdgeKind::Lexical && c.rank2 == 0) push(here, e, c.edge, c.rank1 + 1, 0);
     if (ok) here.list.push_back(Derivation{actual, fs, c.edge, c.rank1, c.rank2});
   }
   return &slots_[item].list[k];
@@ -165,7 +185,8 @@ void Deriver::collect(std::uint32_t item, const Derivation& d, std::vector<Const
     return;
   }
   // A finished instance: walk its chain of active derivations back to the first constituent.
-  std::vector<std::pair<std::uint32_t, std::pair<std::uint32_t, std::uint32_t>>> children;  // (constituent, (passive, rank))
+  std::vector<std::pair<std::uint32_t, std::pair<std::uint32_t, std::uint32_t>>>
+      children;  // (constituent, (passive, rank))
   const Derivation* a = &slots_[e.tail1].list[d.rank1];
   std::uint32_t a_item = e.tail1;
   while (true) {
@@ -199,7 +220,8 @@ void Deriver::collect(std::uint32_t item, const Derivation& d, std::vector<Const
   (void)item;
 }
 
-std::uint32_t Deriver::tree(std::uint32_t item, const Derivation& d, std::vector<ConstructNode>& tree) const {
+std::uint32_t Deriver::tree(std::uint32_t item, const Derivation& d,
+                            std::vector<ConstructNode>& tree) const {
   const Item& it = chart_.items[item];
   ConstructNode root;
   root.construction = it.cxn;

@@ -80,7 +80,8 @@ bool Unifier::merge_types(Slot& into, const Slot& other) const {
   const std::uint32_t a = into.type, b = other.type;
   if (table_.types()[a].lattice != table_.types()[b].lattice) return false;
   const bool a_neg = into.flags & format::kNegated, b_neg = other.flags & format::kNegated;
-  const bool a_uni = into.flags & format::kUnidirectional, b_uni = other.flags & format::kUnidirectional;
+  const bool a_uni = into.flags & format::kUnidirectional,
+             b_uni = other.flags & format::kUnidirectional;
   if (a_neg || b_neg) {
     if (a_neg && b_neg) return true;
     std::uint32_t excluded = a_neg ? a : b, filler = a_neg ? b : a;
@@ -186,40 +187,51 @@ void Unifier::emit(std::uint32_t root, std::span<const StringId> drop_roles, Are
   index_[root] = 0;
   out_nodes_.clear();
   out_arcs_.clear();
+  // Numbers the target's representative on first sight (breadth first) and writes the arc.
+  auto add_arc = [&](StringId role, std::uint32_t target) {
+    std::uint32_t t = find(target);
+    if (index_[t] == kNone) {
+      index_[t] = static_cast<std::uint32_t>(order_.size());
+      order_.push_back(t);
+    }
+    out_arcs_.push_back(Arc{role, index_[t]});
+  };
   for (std::size_t i = 0; i < order_.size(); ++i) {
     const std::uint32_t rep = order_[i];
     const Origin o = origin_[rep];
-    scratch_arcs_.clear();
-    for (const Arc& arc : arcs_of(*o.graph, o.node)) scratch_arcs_.push_back(Arc{arc.role, o.base + arc.target});
-    bool extras = false;
-    for (std::uint32_t e = slots_[rep].extra_arcs; e != kNone; e = extra_[e].next) {
-      scratch_arcs_.push_back(Arc{extra_[e].role, extra_[e].target});
-      extras = true;
-    }
-    if (extras) {
-      std::sort(scratch_arcs_.begin(), scratch_arcs_.end(),
-                [](const Arc& x, const Arc& y) { return x.role < y.role; });
+    const Slot& slot = slots_[rep];
+    const auto arcs_begin = static_cast<std::uint32_t>(out_arcs_.size());
+    std::span<const Arc> arcs = arcs_of(*o.graph, o.node);
+    if (slot.extra_arcs != kNone || i == 0) {
+      // Merged-in arcs or the root's restriction: gather, drop, sort by role.
+      scratch_arcs_.clear();
+      for (const Arc& arc : arcs)
+        scratch_arcs_.push_back(Arc{arc.role, o.base + arc.target});
+      for (std::uint32_t e = slot.extra_arcs; e != kNone; e = extra_[e].next) {
+        scratch_arcs_.push_back(Arc{extra_[e].role, extra_[e].target});
+      }
+      if (slot.extra_arcs != kNone) {
+        std::sort(scratch_arcs_.begin(), scratch_arcs_.end(),
+                  [](const Arc& x, const Arc& y) { return x.role < y.role; });
+      }
+      for (const Arc& arc : scratch_arcs_) {
+        if (i == 0 && std::binary_search(drop_roles.begin(), drop_roles.end(), arc.role)) continue;
+        add_arc(arc.role, arc.target);
+      }
+    } else {
+      for (const Arc& arc : arcs)
+        add_arc(arc.role, o.base + arc.target);  // already sorted
     }
     Node n{};
-    n.type = slots_[rep].type;
-    n.atom = slots_[rep].atom;
-    n.flags = slots_[rep].flags;
-    n.arcs_begin = static_cast<std::uint32_t>(out_arcs_.size());
-    std::uint16_t count = 0;
-    for (const Arc& arc : scratch_arcs_) {
-      if (i == 0 && std::binary_search(drop_roles.begin(), drop_roles.end(), arc.role)) continue;
-      std::uint32_t t = find(arc.target);
-      if (index_[t] == kNone) {
-        index_[t] = static_cast<std::uint32_t>(order_.size());
-        order_.push_back(t);
-      }
-      out_arcs_.push_back(Arc{arc.role, index_[t]});
-      ++count;
-    }
-    n.arcs_count = count;
+    n.type = slot.type;
+    n.atom = slot.atom;
+    n.flags = slot.flags;
+    n.arcs_begin = arcs_begin;
+    n.arcs_count = static_cast<std::uint16_t>(out_arcs_.size() - arcs_begin);
     out_nodes_.push_back(n);
   }
-  for (std::uint32_t rep : order_) index_[rep] = kNone;
+  for (std::uint32_t rep : order_)
+    index_[rep] = kNone;
   result.nodes_begin = static_cast<std::uint32_t>(out.nodes_.size());
   result.arcs_begin = static_cast<std::uint32_t>(out.arcs_.size());
   result.node_count = static_cast<std::uint32_t>(out_nodes_.size());

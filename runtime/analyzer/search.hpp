@@ -3,8 +3,6 @@
 
 #include <chrono>
 #include <cstdint>
-#include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
 #include "analyzer/analyzer.hpp"
@@ -13,7 +11,7 @@
 namespace construe::analysis {
 
 // Named costs of the search, beyond those of the grammar (which come from the table).
-inline constexpr double kImpossible = -1e299;     // at or below: never (log of 0)
+inline constexpr double kImpossible = -1e299;      // at or below: never (log of 0)
 inline constexpr double kSkippedWordCost = -30.0;  // a word no root covers in a partial cover
 
 enum class EdgeKind : std::uint8_t { Lexical, Project, Extend, Complete };
@@ -25,7 +23,7 @@ struct Item {
   ConstructionIndex cxn = kNone;
   std::uint32_t begin = 0, end = 0;
   bool active = false;
-  bool done = false;  // taken off its cell's agenda: its inside score is final
+  bool done = false;         // taken off its cell's agenda: its inside score is final
   std::uint8_t last = 0xff;  // the constituent filled last (kept only for strict meets)
   std::uint64_t filled = 0, closed = 0;
   double inside = kImpossible;  // best score of any analysis it packs
@@ -57,12 +55,49 @@ struct ItemKeyHash {
   std::size_t operator()(const ItemKey& k) const noexcept;
 };
 
+// The chart's items by key: open addressing over item ids, the keys read from the items
+// themselves. Clearing is O(1) (a new generation), so that one long sentence does not make
+// every later short one pay for its table.
+class ItemIndex {
+ public:
+  std::uint32_t find(const ItemKey& k, const std::vector<Item>& items) const;
+  // Records item `id`, whose key is `k` and which is not in the index yet.
+  void insert(const ItemKey& k, std::uint32_t id, const std::vector<Item>& items);
+  void clear() {
+    if (++generation_ == 0) {  // wrapped around: old entries could look current
+      table_.assign(table_.size(), Entry{});
+      generation_ = 1;
+    }
+    count_ = 0;
+  }
+
+ private:
+  struct Entry {
+    std::uint32_t id = kNone, generation = 0;
+  };
+  void grow(const std::vector<Item>& items);
+  std::vector<Entry> table_;
+  std::size_t count_ = 0;
+  std::uint32_t generation_ = 1;
+};
+
+// What building a chart needs besides the chart, kept between analyses for its capacity.
+struct ChartScratch {
+  std::vector<std::vector<std::uint64_t>> predict;  // per position: constructions that may start
+  std::vector<std::vector<std::uint32_t>> actives_ending;  // per position
+  std::vector<std::vector<std::uint32_t>> pending;         // per cell: items created in it
+  std::vector<std::pair<double, std::uint32_t>> heap;
+  std::vector<std::uint32_t> stack;  // for the unary-loop test
+  std::vector<std::uint32_t> seen;
+};
+
 struct Chart {
   std::vector<Item> items;
   std::vector<Edge> edges;
-  std::unordered_map<ItemKey, std::uint32_t, ItemKeyHash> index;
+  ItemIndex index;
   std::vector<LexicalCandidate> candidates;
   std::uint32_t words = 0;
+  ChartScratch scratch;
   void clear() {
     items.clear();
     edges.clear();
@@ -87,43 +122,66 @@ std::string build_chart(const SearchContext& ctx, const Lexicalized& lex, bool r
 // The passive ROOT item over [begin, end), if the chart has one.
 std::uint32_t find_root(const Chart& chart, const Table& t, std::uint32_t begin, std::uint32_t end);
 
-// Analyses drawn best-first from the chart, with their feature structures.
-class Deriver {
- public:
-  Deriver(const SearchContext& ctx, Chart& chart, AtomPool& atoms);
-  // The k-th best analysis of an item that unifies, or nullptr.
+// One chart item's analyses while they are drawn: the ones found (best first) and the
+// candidates still queued.
+struct DerivationSlot {
   struct Derivation {
     double score;
     GraphRef fs;
     std::uint32_t edge;
     std::uint32_t rank1, rank2;
   };
+  struct Candidate {
+    double score;
+    std::uint32_t edge, rank1, rank2;
+    bool operator<(const Candidate& o) const { return score < o.score; }
+  };
+  bool started = false;
+  std::vector<Derivation> list;
+  std::vector<Candidate> heap;
+  std::vector<GraphRef> full;  // replay's unrestricted structures by rank; node_count 0: not yet
+  void clear() {
+    started = false;
+    list.clear();
+    heap.clear();
+    full.clear();
+  }
+};
+
+// The memory a Deriver works in, kept from one analysis to the next (the Analyzer's
+// workspace) so that a sentence does not pay for growing it again.
+struct DeriverMemory {
+  DeriverMemory(const Table& t, const AtomPool& atoms) : unifier(t, atoms) {}
+  Unifier unifier;
+  Arena arena;
+  std::vector<DerivationSlot> slots;
+};
+
+// Analyses drawn best-first from the chart, with their feature structures.
+class Deriver {
+ public:
+  // Clears `memory` (keeping its capacity) and works in it.
+  Deriver(const SearchContext& ctx, Chart& chart, AtomPool& atoms, DeriverMemory& memory);
+  using Derivation = DerivationSlot::Derivation;
+  // The k-th best analysis of an item that unifies, or nullptr.
   const Derivation* get(std::uint32_t item, std::uint32_t k);
   const Arena& arena() const { return arena_; }
   Graph graph(const Derivation& d) const { return arena_.view(d.fs); }
   bool budget_exhausted() const { return budget_exhausted_; }
-  std::size_t unifications() const { return unifier_.unifications(); }
-  std::size_t failures() const { return unifier_.failures(); }
+  std::size_t unifications() const { return unifier_.unifications() - unifications0_; }
+  std::size_t failures() const { return unifier_.failures() - failures0_; }
   // The derivation's full feature structure: rebuilt without the restriction that drops
   // finished constituents, so that every construction's meaning is in it (the SemSpec).
   // Falls back to the restricted structure should a unification fail (it cannot: the
   // restriction only drops what no later unification reaches).
   GraphRef replay(std::uint32_t item, const Derivation& d);
   // The construction tree of a derivation, appended to `tree` (returns its root's index).
-  std::uint32_t tree(std::uint32_t item, const Derivation& d, std::vector<ConstructNode>& tree) const;
+  std::uint32_t tree(std::uint32_t item, const Derivation& d,
+                     std::vector<ConstructNode>& tree) const;
 
  private:
-  struct Candidate {
-    double score;
-    std::uint32_t edge, rank1, rank2;
-    bool operator<(const Candidate& o) const { return score < o.score; }
-  };
-  struct Slot {
-    bool started = false;
-    std::vector<Derivation> list;
-    std::vector<Candidate> heap;
-    std::unordered_set<std::uint64_t> seen;
-  };
+  using Slot = DerivationSlot;
+  using Candidate = DerivationSlot::Candidate;
   void start(std::uint32_t item);
   void push(Slot& slot, const Edge& e, std::uint32_t e_index, std::uint32_t r1, std::uint32_t r2);
   double estimate(const Edge& e, std::uint32_t r1, std::uint32_t r2);
@@ -137,10 +195,11 @@ class Deriver {
   const SearchContext& ctx_;
   Chart& chart_;
   AtomPool& atoms_;
-  Unifier unifier_;
-  Arena arena_;
-  std::vector<Slot> slots_;
+  Unifier& unifier_;
+  Arena& arena_;
+  std::vector<Slot>& slots_;
   std::vector<StringId> drop_;
+  std::uint64_t unifications0_ = 0, failures0_ = 0;
   bool budget_exhausted_ = false;
 };
 

@@ -143,8 +143,9 @@ int main(int argc, char** argv) {
   std::printf("table      %s\nsentences  %zu from %s (%zu complete, %zu partial, %zu none)\n",
               argv[1], s.size(), argv[2], complete, partial, failed);
   std::printf("runs       %d warm-up + %d timed passes, %zu analyses\n", warmup, reps, all.size());
-  std::printf("median     %.1f us per sentence\np95        %.1f us\nmean       %.1f us\n",
-              percentile(all, 0.5), percentile(all, 0.95),
+  std::printf("median     %.1f us per sentence\np95        %.1f us\np99        %.1f us\n",
+              percentile(all, 0.5), percentile(all, 0.95), percentile(all, 0.99));
+  std::printf("max        %.1f us\nmean       %.1f us\n", percentile(all, 1.0),
               total_us / static_cast<double>(all.size()));
   std::printf("throughput %.0f sentences per second\npeak RSS   %.1f MB\n",
               1e6 * static_cast<double>(all.size()) / total_us,
