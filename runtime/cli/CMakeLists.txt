@@ -10,3 +10,5 @@ foreach(lib construe_table construe_lexicon construe_analyzer construe_semspec
     target_link_libraries(ecg PRIVATE ${lib})
   endif()
 endforeach()
+# The corpus tools (tools/ is added after runtime/, so these are linked by name).
+target_link_libraries(ecg PRIVATE construe_corpus construe_store construe_eval construe_coverage)
