@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <deque>
 #include <sstream>
 
 namespace construe::dialog {
@@ -56,6 +55,60 @@ std::string pad(std::string s, std::size_t width) {
   return s;
 }
 
+// The type a schema declares for one of its roles, if it declares one.
+std::optional<TypeId> declared_type(const SemSpec& s, std::uint32_t node, StringId role) {
+  const TypeId t = s.node(node).type;
+  if (t == format::kNone) return std::nullopt;
+  for (const format::SchemaRecord& schema : s.table().schemas()) {
+    if (schema.type != t) continue;
+    for (const format::RoleRecord& r : s.table().roles(schema)) {
+      if (r.name == role && r.type != format::kNone) return r.type;
+    }
+  }
+  return std::nullopt;
+}
+
+// Whether a filler says anything: a string, an ontology type more specific than the role's
+// declared one, or a schema with such a filler somewhere inside. Constructions are form.
+bool informative(const SemSpec& s, std::uint32_t parent, StringId role, std::uint32_t n,
+                 int depth) {
+  const SemSpec::Node& node = s.node(n);
+  if (node.value) return true;
+  const std::string_view lattice = s.lattice(n);
+  if (lattice == "ontology") return declared_type(s, parent, role) != node.type;
+  if (lattice != "schema" || depth > 12) return false;
+  for (const auto& [r, target] : node.roles) {
+    if (informative(s, n, r, target, depth + 1)) return true;
+  }
+  return false;
+}
+
+std::string label(const SemSpec& s, std::uint32_t n) {
+  const SemSpec::Node& node = s.node(n);
+  if (node.value) return "\"" + *node.value + "\"";
+  if (s.lattice(n) == "ontology") return "@" + std::string(s.type_name(n));
+  return std::string(s.type_name(n)) + " #" + std::to_string(n);
+}
+
+// The meaning below a node as an indented tree; a node met again is named, not repeated.
+void meaning_lines(std::ostream& o, const SemSpec& s, std::uint32_t n, int depth,
+                   std::vector<bool>& shown) {
+  for (const auto& [role, target] : s.node(n).roles) {
+    if (!informative(s, n, role, target, 0)) continue;
+    o << std::string(2 * static_cast<std::size_t>(depth), ' ') << s.role_name(role) << ": "
+      << label(s, target);
+    if (s.lattice(target) == "schema" && shown[target]) {
+      o << " (as above)\n";
+      continue;
+    }
+    o << '\n';
+    if (s.lattice(target) == "schema") {
+      shown[target] = true;
+      meaning_lines(o, s, target, depth + 1, shown);
+    }
+  }
+}
+
 }  // namespace
 
 std::string tree_text(const Table& table, const AnalysisResult& r) {
@@ -70,23 +123,10 @@ std::string tree_text(const Table& table, const AnalysisResult& r) {
 std::string semspec_text(const SemSpec& s) {
   if (s.empty()) return "  (empty)\n";
   std::ostringstream o;
-  std::vector<bool> seen(s.size(), false);
-  std::deque<std::uint32_t> todo{SemSpec::root()};
-  seen[SemSpec::root()] = true;
-  while (!todo.empty()) {
-    const std::uint32_t n = todo.front();
-    todo.pop_front();
-    const SemSpec::Node& node = s.node(n);
-    if (node.roles.empty() && n != SemSpec::root()) continue;  // shown as a filler already
-    o << "  " << s.describe(n) << '\n';
-    for (const auto& [role, target] : node.roles) {
-      o << "      " << s.role_name(role) << ": " << s.describe(target) << '\n';
-      if (!seen[target]) {
-        seen[target] = true;
-        todo.push_back(target);
-      }
-    }
-  }
+  std::vector<bool> shown(s.size(), false);
+  shown[SemSpec::root()] = true;
+  o << "  " << s.type_name(SemSpec::root()) << '\n';
+  meaning_lines(o, s, SemSpec::root(), 2, shown);
   return o.str();
 }
 
@@ -108,7 +148,8 @@ std::string why_text(const Table& table, const Turn& turn) {
   if (!r.error.empty()) o << "  " << r.error << '\n';
   if (!r.analyses.empty()) {
     o << "construction tree (token spans [begin,end)):\n" << tree_text(table, r);
-    o << "SemSpec:\n" << semspec_text(r.analyses.front().semspec);
+    o << "SemSpec (the meaning; roles left at their declared type are not shown):\n"
+      << semspec_text(r.analyses.front().semspec);
   }
   const nlohmann::json& nt = turn.outcome.ntuple.is_object() ? turn.outcome.ntuple : turn.ntuple;
   o << "n-tuple:\n" << nt.dump(2) << '\n';

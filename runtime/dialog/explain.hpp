@@ -12,7 +12,9 @@ namespace construe::dialog {
 // The construction tree of the best analysis: one line per construction with its role in
 // the parent, its token span [begin, end) and its words, indented by depth.
 std::string tree_text(const Table& table, const AnalysisResult& r);
-// The SemSpec's schema instances reachable from the root, each with its role fillers.
+// The SemSpec's meaning as an indented tree from the root: schema instances and the role
+// fillers that say something (a string, or a type more specific than the role declares);
+// constructions are left out (they are the form, shown by the tree).
 std::string semspec_text(const SemSpec& s);
 // What `:why` prints: the tree, the SemSpec and the n-tuple, or why there is no analysis.
 std::string why_text(const Table& table, const Turn& turn);
