@@ -1,0 +1,244 @@
+// `ecg chat` as a process (build/bin/ecg): the seed dialog through a pipe, each reply and
+// the world it leaves; bad turns that keep the session going; --json records; :save then
+// --script gives the same transcript; --svg and --html files; clear failures.
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+struct Ran {
+  int status = -1;
+  std::string out, err;
+};
+
+fs::path temp(const std::string& what) {
+  return fs::temp_directory_path() / ("ecg_chat_test_" + std::to_string(getpid()) + "_" + what);
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path source(const std::string& rel) {
+  return fs::path(CONSTRUE_SOURCE_DIR) / rel;
+}
+
+// Runs `ecg chat ARGS` with `input` piped to its standard input.
+Ran chat(const std::string& args, const std::string& input = "") {
+  const fs::path exe = fs::path(CONSTRUE_BINARY_DIR) / "bin" / "ecg";
+  REQUIRE(fs::exists(exe));
+  const fs::path in = temp("in"), out = temp("out"), err = temp("err");
+  std::ofstream(in, std::ios::binary) << input;
+  const std::string command = "cat " + in.string() + " | " + exe.string() + " chat " + args +
+                              " > " + out.string() + " 2> " + err.string();
+  Ran r;
+  const int raw = std::system(command.c_str());
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  fs::remove(in);
+  fs::remove(out);
+  fs::remove(err);
+  return r;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);)
+    lines.push_back(l);
+  return lines;
+}
+
+std::vector<json> records(const std::string& text) {
+  std::vector<json> out;
+  for (const std::string& l : lines_of(text))
+    out.push_back(json::parse(l));
+  return out;
+}
+
+const json& object_in(const json& world, const std::string& name) {
+  for (const json& o : world.at("objects")) {
+    if (o.at("name") == name) return o;
+  }
+  FAIL("no object " << name);
+  throw std::logic_error("unreachable");
+}
+
+void check_at(const json& world, const std::string& name, double x, double y, double tol = 0.05) {
+  const json& o = object_in(world, name);
+  INFO(name << " at " << o.at("x") << ", " << o.at("y"));
+  CHECK(std::abs(o.at("x").get<double>() - x) < tol);
+  CHECK(std::abs(o.at("y").get<double>() - y) < tol);
+}
+
+const std::string kSeed = "corpora/demo/seed-dialog.txt";
+
+}  // namespace
+
+TEST_CASE("ecg chat: the seed dialog through a pipe, reply by reply", "[dialog][cli]") {
+  const Ran r = chat("", slurp(source(kSeed)));
+  CHECK(r.status == 0);
+  CHECK(r.err.empty());
+  const std::vector<std::string> got = lines_of(r.out);
+  const std::vector<std::string> want =
+      lines_of(slurp(source("tests/data/dialog/seed-transcript.txt")));
+  // The rows of a :world table are compared up to the size column: positions come from
+  // the physics and are checked with tolerances in the next test.
+  auto comparable = [](const std::string& line) {
+    const bool world_row = line.find("°") != std::string::npos;
+    return world_row ? line.substr(0, 33) : line;
+  };
+  for (std::size_t i = 0; i < std::max(got.size(), want.size()); ++i) {
+    INFO("transcript line " << i + 1);
+    CHECK((i < got.size() ? comparable(got[i]) : "(missing)") ==
+          (i < want.size() ? comparable(want[i]) : "(none)"));
+  }
+  // --script FILE replays the same.
+  CHECK(chat("--script " + source(kSeed).string()).out == r.out);
+}
+
+TEST_CASE("ecg chat: the seed dialog leaves the world where it should", "[dialog][cli]") {
+  const Ran r = chat("--json --script " + source(kSeed).string());
+  REQUIRE(r.status == 0);
+  std::vector<json> recs = records(r.out);
+  // The English part ends at ":lang es"; the Spanish part runs on a fresh world.
+  auto lang = std::find_if(recs.begin(), recs.end(),
+                           [](const json& j) { return j.value("command", "") == ":lang es"; });
+  REQUIRE(lang != recs.end());
+  auto last_world = [](auto from, auto to) {
+    json w;
+    for (auto it = from; it != to; ++it) {
+      if (it->contains("world")) w = it->at("world");
+    }
+    return w;
+  };
+  const json english = last_world(recs.begin(), lang), spanish = last_world(lang, recs.end());
+  REQUIRE(english.is_object());
+  REQUIRE(spanish.is_object());
+  for (const json* w : {&english, &spanish}) {
+    check_at(*w, "box1", 4.0, 1.0);   // the blue box: 1 m east, then 1 m south
+    check_at(*w, "box2", -3.0, 3.0);  // the green box never moved
+    check_at(*w, "box3", 2.0, -3.0);  // nor did the big red box
+    check_at(*w, "box4", -3.0, 1.2);  // the small red box: south, then north again
+    check_at(*w, "robot2", -5.0, -5.0, 1e-6);
+    // robot1 went to the small red box after "the small one".
+    const json& robot = object_in(*w, "robot1");
+    CHECK(std::hypot(robot.at("x").get<double>() + 3.0, robot.at("y").get<double>() - 1.2) < 0.8);
+  }
+  // The push east: exactly 1 m, the robot's reply says so.
+  for (const json& j : recs) {
+    if (j.value("input", "") == "Robot1, push the blue box East!") {
+      check_at(j.at("world"), "box1", 4.0, 2.0);
+      CHECK(j.at("actions").back().at("action") == "push");
+    }
+  }
+}
+
+TEST_CASE("ecg chat: bad turns never end the session", "[dialog][cli]") {
+  const Ran r = chat("",
+                     "Robot1, fly to the blue box!\n"
+                     "\n"
+                     "blue the the box\n"
+                     "Robot1, move to location 40 40!\n"
+                     "Robot1, push the purple box North!\n"
+                     ":frobnicate\n"
+                     "where is the green box?\n");
+  CHECK(r.status == 0);
+  const std::vector<std::string> l = lines_of(r.out);
+  REQUIRE(l.size() == 14);
+  CHECK(l[1] == "robot1: Sorry, I don't know the word 'fly'.");
+  CHECK(l[2] == "you: ");
+  CHECK(l[3] == "robot1: Please say something.");
+  CHECK(l[5].rfind("robot1: Sorry, I did not understand", 0) == 0);
+  CHECK(l[7].rfind("robot1: I can't move to (40.0, 40.0)", 0) == 0);
+  CHECK(l[9] == "robot1: Sorry, I don't know what 'purple box' is.");
+  CHECK(l[11] == "I don't know the command ':frobnicate'; :help lists the commands.");
+  CHECK(l[13] == "robot1: The green box is at (-3.0, 3.0).");
+}
+
+TEST_CASE("ecg chat --json: one record per line", "[dialog][cli]") {
+  const Ran r =
+      chat("--json", "# not a record\nRobot1, move to location 1 2!\n:undo\nwhere is box1?\n");
+  REQUIRE(r.status == 0);
+  const std::vector<json> recs = records(r.out);
+  REQUIRE(recs.size() == 3);
+  CHECK(recs[0].at("input") == "Robot1, move to location 1 2!");
+  CHECK(recs[0].at("status") == "done");
+  CHECK(recs[0].at("actions").at(0).at("action") == "move_to");
+  CHECK(recs[0].at("ntuple").at("predicate_type") == "command");
+  CHECK(recs[0].at("analysis").at("ok") == true);
+  check_at(recs[0].at("world"), "robot1", 1.0, 2.0);
+  CHECK(recs[1] == json{{"command", ":undo"},
+                        {"output", "OK, the world is back as it was before the last command."}});
+  CHECK(recs[2].at("status") == "answered");
+  CHECK(recs[2].at("reply") == "box1 is at (3.0, 2.0).");
+}
+
+TEST_CASE("ecg chat: :save then --script gives the same transcript", "[dialog][cli]") {
+  const fs::path saved = temp("saved.txt");
+  const std::string dialog =
+      "Robot1, move to the red box!\nthe small one\n:world\nwhere is the blue box?\n"
+      "Robot1, push the blue box North!\n:undo\n:lang es\ndónde está la caja azul?\n";
+  const Ran first = chat("", dialog + ":save " + saved.string() + "\n");
+  REQUIRE(first.status == 0);
+  const Ran again = chat("--script " + saved.string());
+  REQUIRE(again.status == 0);
+  // The replay prints the script's header comment first, and no ":save".
+  std::vector<std::string> a = lines_of(first.out), b = lines_of(again.out);
+  REQUIRE(a.size() >= 2);
+  a.resize(a.size() - 2);
+  REQUIRE_FALSE(b.empty());
+  CHECK(b.front().rfind("# ecg chat script", 0) == 0);
+  b.erase(b.begin());
+  CHECK(a == b);
+  fs::remove(saved);
+}
+
+TEST_CASE("ecg chat --svg and --html write the pictures and the page", "[dialog][cli]") {
+  const fs::path dir = temp("pictures"), page = dir / "t.html";
+  fs::remove_all(dir);
+  const Ran r = chat("--svg " + dir.string() + " --html " + page.string(),
+                     "Robot1, push the blue box East!\nwhere is the green box?\n");
+  REQUIRE(r.status == 0);
+  CHECK(fs::exists(dir / "scene-000.svg"));
+  CHECK(fs::exists(dir / "turn-001.svg"));
+  CHECK_FALSE(fs::exists(dir / "turn-002.svg"));
+  CHECK(r.err.find("2 pictures in " + dir.string()) != std::string::npos);
+  const std::string html = slurp(page);
+  CHECK(html.find("where is the green box?") != std::string::npos);
+  CHECK(html.find("The green box is at (-3.0, 3.0).") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("ecg chat: unusable arguments are refused clearly", "[dialog][cli]") {
+  Ran r = chat("-w /nonexistent/world.json");
+  CHECK(r.status == 2);
+  CHECK(r.err.find("/nonexistent/world.json") != std::string::npos);
+  r = chat("--lang fr");
+  CHECK(r.status == 2);
+  CHECK(r.err.find("--lang must be en or es") != std::string::npos);
+  r = chat("--script /nonexistent/script.txt");
+  CHECK(r.status == 2);
+  CHECK(r.err.find("cannot open the script") != std::string::npos);
+  r = chat("hello");
+  CHECK(r.status == 2);
+  r = chat("--help");
+  CHECK(r.status == 0);
+  CHECK(r.out.find("--svg") != std::string::npos);
+}
