@@ -172,6 +172,22 @@ TEST_CASE("ecg chat: bad turns never end the session", "[dialog][cli]") {
   CHECK(l[13] == "robot1: The green box is at (-3.0, 3.0).");
 }
 
+TEST_CASE("ecg chat: bytes that are not text get a reply, in every output", "[dialog][cli]") {
+  const fs::path page = temp("bad.html");
+  const std::string input =
+      "Robot1, move to \xff\xfe box\nRobot1,\x01 move\n:why\nwhere is box1?\n";
+  const Ran r = chat("--json --html " + page.string(), input);
+  CHECK(r.status == 0);
+  const std::vector<json> recs = records(r.out);  // valid JSON: the bad bytes are replaced
+  REQUIRE(recs.size() == 4);
+  CHECK(recs[0].at("reply") ==
+        "Sorry, I cannot read that: the input is not valid UTF-8 (at byte 16).");
+  CHECK(recs[1].at("reply").get<std::string>().find("control character") != std::string::npos);
+  CHECK(recs[3].at("reply") == "box1 is at (3.0, 2.0).");
+  CHECK(slurp(page).find("box1 is at (3.0, 2.0).") != std::string::npos);
+  fs::remove(page);
+}
+
 TEST_CASE("ecg chat --json: one record per line", "[dialog][cli]") {
   const Ran r =
       chat("--json", "# not a record\nRobot1, move to location 1 2!\n:undo\nwhere is box1?\n");

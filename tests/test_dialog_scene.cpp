@@ -178,4 +178,6 @@ TEST_CASE("world table and headings", "[dialog]") {
   CHECK(dialog::heading_text(world::radians(-90)) == "270° (south)");
   CHECK(dialog::heading_text(world::radians(181)) == "181° (west)");
   CHECK(dialog::xml_escape("a<b>&'\"\x01") == "a&lt;b&gt;&amp;&apos;&quot;");
+  CHECK(dialog::xml_escape("muévete ¿dónde?") == "muévete ¿dónde?");
+  CHECK(dialog::xml_escape("a\xff\xfe b \xc3") == "a\xEF\xBF\xBD\xEF\xBF\xBD b \xEF\xBF\xBD");
 }

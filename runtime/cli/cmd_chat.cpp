@@ -12,6 +12,7 @@
 
 #include "cli/common.hpp"
 #include "dialog/chat.hpp"
+#include "dialog/explain.hpp"
 #include "dialog/line_reader.hpp"
 #include "world/world_file.hpp"
 
@@ -30,7 +31,7 @@ struct ChatArgs {
 void print_event(const dialog::ChatEvent& ev, bool echo, bool json) {
   using Kind = dialog::ChatEvent::Kind;
   if (json) {
-    if (ev.kind != Kind::comment) std::cout << ev.record.dump() << '\n';
+    if (ev.kind != Kind::comment) std::cout << dialog::json_text(ev.record) << '\n';
   } else if (ev.kind == Kind::comment) {
     if (echo) std::cout << ev.text << '\n';
   } else {

@@ -152,8 +152,12 @@ std::string why_text(const Table& table, const Turn& turn) {
       << semspec_text(r.analyses.front().semspec);
   }
   const nlohmann::json& nt = turn.outcome.ntuple.is_object() ? turn.outcome.ntuple : turn.ntuple;
-  o << "n-tuple:\n" << nt.dump(2) << '\n';
+  o << "n-tuple:\n" << json_text(nt, 2) << '\n';
   return o.str();
+}
+
+std::string json_text(const nlohmann::json& j, int indent) {
+  return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 std::string heading_text(double yaw) {

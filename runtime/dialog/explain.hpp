@@ -20,6 +20,9 @@ std::string semspec_text(const SemSpec& s);
 std::string why_text(const Table& table, const Turn& turn);
 // One row per object: name, type, colour, size, x, y, heading.
 std::string world_table(const std::vector<world::ObjectInfo>& objects);
+// JSON text that never throws: bytes that are not UTF-8 (a user can type anything) become
+// U+FFFD.
+std::string json_text(const nlohmann::json& j, int indent = -1);
 // A heading as degrees and the nearest compass point, e.g. "63° (northeast)".
 std::string heading_text(double yaw);
 

@@ -117,7 +117,7 @@ void HtmlTranscript::add_turn(const Table& table, const Turn& turn, std::string_
     }
   }
   const nlohmann::json& nt = turn.outcome.ntuple.is_object() ? turn.outcome.ntuple : turn.ntuple;
-  s << "<p>n-tuple:</p><pre>" << h(nt.dump(2)) << "</pre></details>";
+  s << "<p>n-tuple:</p><pre>" << h(json_text(nt, 2)) << "</pre></details>";
   if (!scene.empty()) s << "<div class=\"picture\">" << scene << "</div>";
   s << "</div>\n";
   sections_.push_back(s.str());
