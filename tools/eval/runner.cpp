@@ -7,8 +7,10 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <unordered_map>
 
 #include "dialog/session.hpp"
+#include "solver/reference_query.hpp"
 #include "solver/solver.hpp"
 #include "specializer/discourse.hpp"
 #include "specializer/specializer.hpp"
@@ -24,13 +26,39 @@ double micros_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
 }
 
-// The language side only: analysis, specialization and discourse, no world to ask.
+// The ontology of the table by name, for the solver's reference queries (as the session
+// builds it).
+solver::TypeOracle make_oracle(const Table& t) {
+  auto names = std::make_shared<std::unordered_map<std::string, TypeId>>();
+  const format::LatticeRecord& l = t.lattice(format::Lattice::Ontology);
+  for (TypeId id = l.first_type; id < l.first_type + l.count; ++id) {
+    names->emplace(std::string(t.type_name(id)), id);
+  }
+  return [&t, names](std::string_view sub, std::string_view super) {
+    if (sub == super) return true;
+    auto a = names->find(std::string(sub)), b = names->find(std::string(super));
+    if (a != names->end() && b != names->end()) return t.subtype(a->second, b->second);
+    return solver::default_isa(sub, super);
+  };
+}
+
+// The language side only: analysis, specialization and discourse. The discourse may ask
+// the world which objects a description fits ("the small one"), so it gets the world as it
+// is at the start, which nothing moves: an item's n-tuples are those of a full run as long
+// as no earlier turn of it changed the world (items with several turns have solver
+// expectations and run in full).
 struct LanguageOnly {
-  explicit LanguageOnly(const Table& t, Specializer s)
-      : analyzer(t), specializer(std::move(s)), discourse(t) {}
+  LanguageOnly(const Table& t, Specializer s, world::SimWorld w)
+      : analyzer(t),
+        specializer(std::move(s)),
+        discourse(t),
+        world(std::make_unique<world::SimWorld>(std::move(w))),
+        refs(solver::make_reference_query(*world, make_oracle(t))) {}
   Analyzer analyzer;
   Specializer specializer;
   Discourse discourse;
+  std::unique_ptr<world::SimWorld> world;
+  ReferenceQuery refs;
 
   Observation say(const std::string& utterance) {
     Observation o;
@@ -39,8 +67,8 @@ struct LanguageOnly {
     o.analysis_us = micros_since(t0);
     auto t1 = Clock::now();
     if (o.analysis.ok && !o.analysis.analyses.empty()) {
-      o.ntuple =
-          discourse.resolve(specializer.specialize(o.analysis.analyses.front().semspec, utterance));
+      o.ntuple = discourse.resolve(
+          specializer.specialize(o.analysis.analyses.front().semspec, utterance), &refs);
     } else {
       std::vector<std::string> missing = unknown_word_messages(o.analysis);
       if (missing.empty()) missing.push_back("a complete analysis of the utterance");
@@ -78,7 +106,10 @@ Result<std::vector<Observation>, Error> run_turns(const Config& config, const co
     if (!lang || &lang->analyzer.table() != config.table) {
       auto spec = Specializer::create(*config.table);
       if (!spec) return spec.error();
-      lang = std::make_unique<LanguageOnly>(*config.table, std::move(spec).value());
+      auto sim = world::SimWorld::create(config.world);
+      if (!sim) return Error{"the world: " + sim.error().pointer + ": " + sim.error().message};
+      lang = std::make_unique<LanguageOnly>(*config.table, std::move(spec).value(),
+                                            std::move(sim).value());
     }
     lang->discourse.clear();
     for (const corpus::Turn& t : item.turns)

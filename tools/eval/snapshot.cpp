@@ -222,7 +222,10 @@ void edit_turn(const corpus::Item& item, const corpus::Turn& turn, const TurnPla
   }
   std::vector<std::string>& tail = edits.after[anchor];
   for (int g = 0; g < gKept; ++g) {
-    if (!placed[g]) tail.insert(tail.end(), plan.lines[g].begin(), plan.lines[g].end());
+    // New world: lines are only made when asked for; other groups only when regenerated.
+    if (!placed[g] && (plan.regenerate[g] || g == gWorld)) {
+      tail.insert(tail.end(), plan.lines[g].begin(), plan.lines[g].end());
+    }
   }
 }
 
