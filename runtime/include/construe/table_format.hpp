@@ -201,7 +201,7 @@ struct InflectionRecord {
 
 // A precomputed lexical item: token (or NumberType) + inflection, as a feature structure.
 struct LexEntryRecord {
-  std::uint32_t lemma;         // StringId (kNone for the number entries)
+  std::uint32_t lemma;         // StringId ("" for the number entries, which sorts first)
   std::uint32_t inflection;    // index into Inflections or kNone
   std::uint32_t construction;  // index: the token's parent
   std::uint32_t token;         // index into Tokens or kNone
