@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <random>
 #include <sstream>
 
 #include "analyzer/reference.hpp"
@@ -113,6 +114,45 @@ std::vector<std::string> corpus_utterances(const std::string& name) {
   return out;
 }
 
+// Sentences near the grammar's: each a corpus sentence with one or two words replaced,
+// deleted or inserted (words from the same sentences), from a fixed seed.
+std::vector<std::string> mutations(const std::vector<std::string>& sentences, std::size_t count,
+                                   unsigned seed) {
+  std::vector<std::vector<std::string>> split;
+  std::vector<std::string> vocabulary;
+  for (const std::string& s : sentences) {
+    auto tokens = construe::tokenize(s);
+    if (!tokens || tokens.value().empty()) continue;
+    split.emplace_back();
+    for (const construe::Token& tok : tokens.value()) {
+      split.back().push_back(tok.text);
+      vocabulary.push_back(tok.text);
+    }
+  }
+  std::vector<std::string> out;
+  std::mt19937 rng(seed);
+  auto below = [&rng](std::size_t n) { return static_cast<std::size_t>(rng() % n); };
+  for (std::size_t i = 0; i < count && !split.empty(); ++i) {
+    std::vector<std::string> w = split[below(split.size())];
+    for (std::size_t edits = 1 + below(2); edits > 0; --edits) {
+      const std::size_t at = below(w.size() + 1);
+      const std::size_t op = below(3);
+      if (op == 0 && at < w.size()) {
+        w[at] = vocabulary[below(vocabulary.size())];
+      } else if (op == 1 && at < w.size() && w.size() > 1) {
+        w.erase(w.begin() + static_cast<std::ptrdiff_t>(at));
+      } else {
+        w.insert(w.begin() + static_cast<std::ptrdiff_t>(at), vocabulary[below(vocabulary.size())]);
+      }
+    }
+    std::string s;
+    for (const std::string& x : w)
+      s += (s.empty() ? "" : " ") + x;
+    out.push_back(s);
+  }
+  return out;
+}
+
 }  // namespace
 
 TEST_CASE("the fast analyzer agrees with the reference on every compRobots sentence",
@@ -138,6 +178,23 @@ TEST_CASE("the fast analyzer agrees with the reference on the project's corpora"
     Tally tally;
     run(*t, utterances, tally);
     report(name, tally);
+  }
+}
+
+TEST_CASE("the fast analyzer agrees with the reference on sentences near the corpora",
+          "[analyzer][reference]") {
+  SKIP_WITHOUT_COMP_ROBOTS();
+  Tally icsi;
+  run(*analyzer_test::comp_robots(), mutations(analyzer_test::icsi_sentences(), 300, 4), icsi);
+  report("compRobots mutations", icsi);
+  CHECK(icsi.complete > 10);
+  for (std::string name : {"en-robot", "es-robot"}) {
+    const Table* t = analyzer_test::own_grammar(name);
+    std::vector<std::string> utterances = corpus_utterances(name);
+    if (!t || utterances.empty()) continue;
+    Tally tally;
+    run(*t, mutations(utterances, 300, 5), tally);
+    report(name + " mutations", tally);
   }
 }
 

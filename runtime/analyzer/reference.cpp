@@ -125,16 +125,23 @@ class Reference {
   const std::vector<std::uint32_t>& firsts(ConstructionIndex c) {
     if (firsts_known_[c]) return firsts_[c];
     firsts_known_[c] = true;
-    const TypeId type = t_.construction(c).type;
     auto all = t_.all_constituents();
     for (std::uint32_t q = 0; q < all.size(); ++q) {
       const format::ConstructionRecord& owner = t_.construction(all[q].construction);
-      if (usable(owner) && (all[q].predecessors & ~omissible(owner)) == 0 &&
-          t_.subtype(type, all[q].type)) {
+      if (usable(owner) && (all[q].predecessors & ~omissible(owner)) == 0 && fills(all[q], c)) {
         firsts_[c].push_back(q);
       }
     }
     return firsts_[c];
+  }
+
+  // Which constructions may fill a constituent is decided once per pair, on canonical
+  // instances, as ICSI does (ecg-language.md 11.2): the table's filler sets. A lexical entry
+  // can unify where its construction's canonical instance does not (its token constraints
+  // overwrite the construction's) and is still no filler.
+  bool fills(const format::ConstituentRecord& k, ConstructionIndex c) const {
+    std::span<const std::uint64_t> bits = t_.fillers(k);
+    return c / 64 < bits.size() && ((bits[c / 64] >> (c % 64)) & 1u) != 0;
   }
 
   std::uint64_t omissible(const format::ConstructionRecord& c) const {
@@ -187,8 +194,7 @@ class Reference {
       if (m != 0 && (from.last == 0xff || ((m >> from.last) & 1u) == 0)) return;
     }
     const Complete child = completes_[p];
-    if (!usable(t_.construction(child.cxn)) || !t_.subtype(t_.construction(child.cxn).type, k.type))
-      return;
+    if (!fills(k, child.cxn)) return;
     Graph parent = from_id == kNone ? analysis::table_graph(t_, c.nodes_begin, c.nodes_count)
                                     : arena_.view(from.fs);
     const std::uint32_t slot = analysis::follow(parent, 0, k.name);

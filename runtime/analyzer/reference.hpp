@@ -8,7 +8,10 @@
 // instances; its score is the fast analyzer's (docs/analyzer.md): the sum of the local and
 // expansion log-probabilities of every filled constituent and the omission log-probability
 // of every constituent left out. A unary chain may not pass through the same construction
-// twice over the same span (there would be infinitely many analyses otherwise).
+// twice over the same span (there would be infinitely many analyses otherwise). Which
+// constructions may fill a constituent it takes from the table (the filler sets ICSI
+// precomputes on canonical instances, ecg-language.md 11.2); word order, omission and every
+// unification it decides itself.
 //
 // Exhaustive means exponential: inputs longer than `max_words`, or whose analyses exceed
 // `max_instances`, are refused with an error.
