@@ -116,6 +116,8 @@ Turn Session::say(std::string_view utterance) {
   if (turn.ntuple.value("predicate_type", "") == "fragment" && turn.outcome.ntuple.is_object()) {
     s.discourse.remember(turn.outcome.ntuple);
   }
+  for (const solver::Grounding& g : turn.outcome.grounded)
+    s.discourse.ground(g.pointer, g.object);
   turn.solving_us = micros_since(t2);
   return turn;
 }

@@ -58,6 +58,18 @@ Verdict run_caused_motion(const Process& p, Context& ctx) {
 
 }  // namespace
 
+// A step that runs only when its condition holds; when it does not, the step does nothing
+// and says why, so that a serial process goes on with the steps after it.
+Verdict run_conditional_step(const Process& p, Context& ctx) {
+  auto truth = evaluate(*p.condition, ctx);
+  if (auto* v = std::get_if<Verdict>(&truth)) return *v;
+  const Truth& t = std::get<Truth>(truth);
+  if (!t.value) return {Status::done, "did nothing more, because " + t.statement, {}, {}};
+  Verdict v = run_process(*p.consequence, ctx);
+  if (v.status == Status::done) v.reply += ", since " + t.statement;
+  return v;
+}
+
 Verdict run_process(const Process& p, Context& ctx) {
   const std::string addressed = ctx.robot;
   if (auto v = take_protagonist(p, ctx)) return *v;
@@ -71,6 +83,9 @@ Verdict run_process(const Process& p, Context& ctx) {
       break;
     case ProcessKind::stop:
       out = {Status::done, "stopped", {}, {}};
+      break;
+    case ProcessKind::conditional:
+      out = run_conditional_step(p, ctx);
       break;
     case ProcessKind::serial: {
       std::vector<std::string> clauses;

@@ -31,6 +31,7 @@ struct Context {
   std::mt19937_64& rng;
   std::vector<Action> actions;
   std::string robot;  // who acts now (and whose view behind/in front/left/right take)
+  std::vector<Grounding> grounded;
 
   Scene scene() const;
   world::ObjectInfo robot_info() const;
@@ -47,6 +48,7 @@ Verdict failed(std::string reply);  // status error: the n-tuple is unusable
 
 // commands.cpp
 Verdict run_process(const Process& p, Context& ctx);
+Verdict run_conditional_step(const Process& p, Context& ctx);
 // motion.cpp
 Verdict move_to_goal(const LocationDescriptor& goal, double speed, Context& ctx);
 Verdict move_by(world::Vec2 direction, const std::string& words, double distance, double speed,

@@ -49,6 +49,7 @@ const Names<Relation> kRelation{{"at", Relation::at},
 const Names<ProcessKind> kKind{{"motion", ProcessKind::motion},
                                {"caused_motion", ProcessKind::caused_motion},
                                {"serial", ProcessKind::serial},
+                               {"conditional", ProcessKind::conditional},
                                {"stop", ProcessKind::stop}};
 const Names<Wh> kWh{
     {"where", Wh::where}, {"which", Wh::which}, {"what", Wh::what}, {"how_many", Wh::how_many}};
@@ -155,11 +156,13 @@ Parsed<double> parse_distance(const json& j, const std::string& at) {
   return failure(error_at(at + "/units", "'" + u.value() + "' is not a known unit"));
 }
 
+Parsed<Predication> parse_predication(const json& j, const std::string& at);
+
 Parsed<Process> parse_process(const json& j, const std::string& at) {
   if (too_deep(at)) return failure(error_at(at, "nested too deeply"));
   if (auto e = only_known(j, at,
                           {"kind", "action", "protagonist", "acted_upon", "heading", "distance",
-                           "speed", "goal", "control_state", "processes"})) {
+                           "speed", "goal", "control_state", "processes", "condition", "process"})) {
     return failure(*e);
   }
   if (!j.contains("kind")) return failure(error_at(at + "/kind", "missing kind"));
@@ -221,6 +224,22 @@ Parsed<Process> parse_process(const json& j, const std::string& at) {
   }
   if (p.kind == ProcessKind::serial && p.steps.empty())
     return failure(error_at(at + "/processes", "a serial process needs processes"));
+  if (p.kind == ProcessKind::conditional) {
+    if (!j.contains("condition"))
+      return failure(error_at(at + "/condition", "a conditional process needs a condition"));
+    if (!j.contains("process"))
+      return failure(error_at(at + "/process", "a conditional process needs a process"));
+  }
+  if (j.contains("condition")) {
+    auto c = parse_predication(j.at("condition"), at + "/condition");
+    if (!c) return failure(c.error());
+    p.condition = std::make_shared<const Predication>(c.value());
+  }
+  if (j.contains("process")) {
+    auto then = parse_process(j.at("process"), at + "/process");
+    if (!then) return failure(then.error());
+    p.consequence = std::make_shared<const Process>(then.value());
+  }
   return p;
 }
 
@@ -243,7 +262,8 @@ Parsed<Property> parse_property(const json& j, const std::string& at) {
     if (!d) return failure(d.error());
     p.degree = d.value();
   }
-  if (p.name == "size" && p.value != "big" && p.value != "small")
+  // A "what size" question names the property without a value.
+  if (p.name == "size" && j.contains("value") && p.value != "big" && p.value != "small")
     return failure(error_at(at + "/value", "a size is big or small"));
   return p;
 }

@@ -64,7 +64,9 @@ struct LocationDescriptor {
   std::vector<ObjectDescriptor> landmarks;  // object, then second_object (between)
 };
 
-enum class ProcessKind { motion, caused_motion, serial, stop };
+enum class ProcessKind { motion, caused_motion, serial, conditional, stop };
+
+struct Predication;
 
 struct Process {
   std::string pointer;
@@ -77,6 +79,10 @@ struct Process {
   double speed = 0.5;              // 0..1
   std::optional<LocationDescriptor> goal;
   std::vector<Process> steps;  // serial
+  // conditional: run `consequence` if `condition` holds (shared and immutable, as the
+  // types are recursive)
+  std::shared_ptr<const Predication> condition;
+  std::shared_ptr<const Process> consequence;
 };
 
 struct Property {

@@ -93,6 +93,8 @@ Test category_test(const ObjectDescriptor& cat, const TypeOracle& isa) {
 // The test of a predication, its landmarks and compared objects resolved first.
 std::variant<Test, Verdict> make_test(const Predication& p, Context& ctx) {
   const Scene scene = ctx.scene();
+  if (p.property && p.property->value.empty())
+    return failed("Sorry, I can't tell what " + p.property->name + " to check for.");
   if (p.property && p.property->name == "color") return color_test(*p.property);
   if (p.property) return size_test(*p.property, p.protagonist.type, scene);
   if (p.relation) {

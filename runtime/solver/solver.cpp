@@ -52,6 +52,8 @@ std::variant<std::vector<world::ObjectInfo>, Verdict> objects_meant(const Object
   std::vector<world::ObjectInfo> out;
   for (std::size_t i : std::get<Matches>(found).objects)
     out.push_back(scene.objects[i]);
+  if (out.size() == 1 && d.number == Number::singular && !d.pointer.empty())
+    ctx.grounded.push_back({d.pointer, out.front().name});
   return out;
 }
 
@@ -137,7 +139,7 @@ Verdict run_not_understood(const Request& r) {
 
 Outcome run_request(const json& ntuple, const Request& r, world::RobotApi& world, Session& session,
                     const TypeOracle& isa) {
-  Context ctx{world, isa, session.rng, {}, first_robot(world).value_or("")};
+  Context ctx{world, isa, session.rng, {}, first_robot(world).value_or(""), {}};
   const world::Snapshot before = world.snapshot();
   Verdict v;
   switch (r.type) {
@@ -172,6 +174,7 @@ Outcome run_request(const json& ntuple, const Request& r, world::RobotApi& world
   out.actions = ctx.actions;
   out.answer = v.answer;
   out.ntuple = ntuple;
+  out.grounded = std::move(ctx.grounded);
   if (v.status == Status::clarify && v.ambiguous) {
     out.pending = Pending{ntuple, v.ambiguous->pointer, v.ambiguous->candidates};
     session.pending = out.pending;
@@ -242,7 +245,7 @@ Outcome complete_pending(const json& ntuple, const Request& r, world::RobotApi& 
   if (!desc)
     return plain(Status::error, "I can't use that answer: " + desc.error().message + ".", ntuple,
                  world);
-  Context ctx{world, isa, session.rng, {}, first_robot(world).value_or("")};
+  Context ctx{world, isa, session.rng, {}, first_robot(world).value_or(""), {}};
   Found found = find_matches(desc.value(), ctx.scene(), session.rng);
   json completed = p.ntuple;
   completed[at] = *merged;

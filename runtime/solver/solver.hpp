@@ -39,6 +39,12 @@ struct Pending {
   std::vector<std::string> candidates;  // the objects it could mean
 };
 
+// A definite or indefinite descriptor of the n-tuple and the one object it was found to be.
+struct Grounding {
+  std::string pointer;  // JSON pointer of the descriptor in the n-tuple
+  std::string object;
+};
+
 struct Outcome {
   Status status = Status::error;
   std::string reply;
@@ -47,6 +53,9 @@ struct Outcome {
   std::optional<Pending> pending;        // status clarify
   nlohmann::json ntuple;                 // the n-tuple acted on (completed after a clarification)
   std::vector<world::ObjectInfo> world;  // the world after the actions
+  // The singular descriptors resolved on the way, in order, so that the dialog's discourse
+  // can bind later pronouns to the objects rather than to their descriptions.
+  std::vector<Grounding> grounded;
 };
 
 // What lasts from one n-tuple to the next in a dialog: the open question and the

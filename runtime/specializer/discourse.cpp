@@ -13,7 +13,7 @@ constexpr const char* kMostGeneralType = "object";
 
 // The qualifiers an anaphoric "one" may take over from its antecedent, in the order they are
 // tried (docs/ntuple.md: the fewest that make the description unique win).
-constexpr const char* kQualifiers[] = {"color", "size", "location", "degree", "referent"};
+constexpr const char* kQualifiers[] = {"color", "size", "location", "degree"};
 
 bool number_agrees(const json& a, const json& b) {
   if (!a.contains("number") || !b.contains("number")) return true;
@@ -58,16 +58,20 @@ std::optional<json> Discourse::antecedent_for(const json& pronoun) const {
 
 // "the small one": the antecedent's category plus the new qualifiers, then the antecedent's
 // qualifiers one by one until exactly one object fits (all of them without a world). The
-// antecedent is the most recent description that is not a proper name or a pronoun and,
-// when the world is known, whose category with the new qualifiers fits something.
+// antecedent is the most recent description that is not a pronoun (a proper name gives its
+// category) and, when the world is known, whose category with the new qualifiers fits
+// something.
 json Discourse::resolve_one(const json& one, const ReferenceQuery* world) const {
+  json bare = one;
+  strip_internal(bare);
+  bare.erase("anaphoric_one");
   const json* antecedent = nullptr;
   for (auto it = stack_.rbegin(); it != stack_.rend() && !antecedent; ++it) {
-    if (!it->contains("type") || it->contains("referent") || it->contains("pronoun")) continue;
+    if (!it->contains("type") || it->contains("pronoun") || (*it)["type"] == kMostGeneralType)
+      continue;
     if (world && *world) {
-      json probe = one;
+      json probe = bare;
       probe["type"] = (*it)["type"];
-      probe.erase("anaphoric_one");
       if ((*world)(probe).empty()) continue;
     }
     antecedent = &*it;
@@ -76,39 +80,116 @@ json Discourse::resolve_one(const json& one, const ReferenceQuery* world) const 
   if (!antecedent) return out;
   if (!out.contains("type") || out["type"] == kMostGeneralType) out["type"] = (*antecedent)["type"];
   for (const char* q : kQualifiers) {
-    if (world && *world && (*world)(out).size() == 1) break;
+    if (world && *world) {
+      json probe = out;
+      strip_internal(probe);
+      probe.erase("anaphoric_one");
+      if ((*world)(probe).size() == 1) break;
+    }
     if (!out.contains(q) && antecedent->contains(q)) out[q] = (*antecedent)[q];
   }
   return out;
 }
 
-void Discourse::push(json descriptor) {
+void Discourse::push(json descriptor, const std::string& path) {
   stack_.push_back(std::move(descriptor));
-  if (stack_.size() > kMaxReferents) stack_.erase(stack_.begin());
+  serials_.push_back(next_serial_);
+  last_.emplace_back(path, next_serial_++);
+  if (stack_.size() > kMaxReferents) {
+    stack_.erase(stack_.begin());
+    serials_.erase(serials_.begin());
+  }
 }
 
-void Discourse::walk(json& j, const ReferenceQuery* world, bool resolve) {
+json* Discourse::mentioned_at(std::string_view path) {
+  for (const auto& [at, serial] : last_) {
+    if (at != path) continue;
+    for (std::size_t i = 0; i < serials_.size(); ++i) {
+      if (serials_[i] == serial) return &stack_[i];
+    }
+  }
+  return nullptr;
+}
+
+// The answer to "which boxes are red?" is the red boxes: a later "them" means the
+// wh-protagonist with what the question said of it, as a definite description.
+void Discourse::take_in_answer(const json& predication, const std::string& path) {
+  json* asked = mentioned_at(path + "/protagonist");
+  if (!asked || asked->value("givenness", "") != "wh") return;
+  if (predication.contains("property") && predication["property"].is_object()) {
+    const json& p = predication["property"];
+    const std::string name = p.value("name", "");
+    if ((name == "color" || name == "size") && p.contains("value")) (*asked)[name] = p["value"];
+  }
+  if (predication.contains("relation") && predication["relation"].is_object()) {
+    (*asked)["location"] = predication["relation"];
+  }
+  (*asked)["givenness"] = "definite";
+}
+
+void Discourse::ground(std::string_view pointer, const std::string& object) {
+  if (json* d = mentioned_at(pointer)) (*d)["_object"] = object;
+}
+
+namespace {
+
+std::string child_path(const std::string& path, const std::string& key) {
+  std::string escaped;
+  for (char c : key) escaped += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
+  return path + "/" + escaped;
+}
+
+// A pronoun's antecedent found in the world earlier stands for that object: it keeps what
+// the object is (category, colour, size) but not where it was (a location or a superlative
+// that may no longer fit once things have moved), and is definite.
+json as_grounded(const json& antecedent, const json& pronoun) {
+  if (!antecedent.contains("_object")) {
+    json resolved = antecedent;
+    resolved["pronoun"] = pronoun["pronoun"];
+    return resolved;
+  }
+  json resolved = json::object();
+  for (const char* k : {"type", "number", "color", "size", "_gender"}) {
+    if (antecedent.contains(k)) resolved[k] = antecedent[k];
+  }
+  resolved["givenness"] = "definite";
+  resolved["referent"] = antecedent["_object"];
+  resolved["_object"] = antecedent["_object"];
+  resolved["pronoun"] = pronoun["pronoun"];
+  return resolved;
+}
+
+}  // namespace
+
+// `hearer`: the descriptor is the one spoken to (the addressee, or the protagonist of a
+// commanded process), who is "you", not a third-person referent for "it".
+void Discourse::walk(json& j, const std::string& path, bool hearer, const ReferenceQuery* world,
+                     bool resolve) {
   if (j.is_array()) {
-    for (json& e : j) walk(e, world, resolve);
+    for (std::size_t i = 0; i < j.size(); ++i)
+      walk(j[i], path + "/" + std::to_string(i), false, world, resolve);
     return;
   }
   if (!j.is_object()) return;
+  const bool process = j.contains("action");
   for (auto& [key, value] : j.items()) {
     if (!key.empty() && key.front() == '_') continue;
-    walk(value, world, resolve);  // nested descriptors (landmarks) first: the head is mentioned last
+    const bool spoken_to = key == "addressee" || (process && key == "protagonist");
+    // Nested descriptors (landmarks) first: the head is mentioned last.
+    walk(value, child_path(path, key), spoken_to, world, resolve);
   }
+  if (j.contains("protagonist") && !process) take_in_answer(j, path);
   if (!is_descriptor(j)) return;
   if (resolve && j.contains("pronoun")) {
     if (auto a = antecedent_for(j)) {
-      json resolved = *a;
-      resolved["pronoun"] = j["pronoun"];
+      json resolved = as_grounded(*a, j);
       if (j.contains("_accepts")) resolved["_accepts"] = j["_accepts"];
       j = std::move(resolved);
     }
   } else if (resolve && j.value("anaphoric_one", false)) {
     j = resolve_one(j, world);
   }
-  push(j);
+  if (!hearer) push(j, path);
 }
 
 // A descriptor still without a category after resolution (a pronoun with no antecedent, a
@@ -124,15 +205,17 @@ void give_every_descriptor_a_type(json& j) {
 }
 
 json Discourse::resolve(json ntuple, const ReferenceQuery* world) {
-  if (ntuple.value("predicate_type", "") != "fragment") walk(ntuple, world, true);
+  last_.clear();
+  if (ntuple.value("predicate_type", "") != "fragment") walk(ntuple, "", false, world, true);
   strip_internal(ntuple);
   give_every_descriptor_a_type(ntuple);
   return ntuple;
 }
 
 void Discourse::remember(const json& ntuple) {
+  last_.clear();
   json copy = ntuple;
-  walk(copy, nullptr, false);
+  walk(copy, "", false, nullptr, false);
 }
 
 }  // namespace construe

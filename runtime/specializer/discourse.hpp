@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <cstdint>
 #include <vector>
 
 #include "table/table.hpp"
@@ -32,7 +34,15 @@ class Discourse {
   // Records the descriptors of an n-tuple that was completed elsewhere (a clarification
   // answered through the solver), without resolving anything.
   void remember(const nlohmann::json& ntuple);
-  void clear() { stack_.clear(); }
+  // Records that the descriptor at `pointer` (a JSON pointer into the n-tuple last passed
+  // to resolve() or remember()) was found to be the world object `object`: a later pronoun
+  // for it names that object, whatever has happened to it since (a box pushed away from
+  // where it was described). A pointer the last n-tuple has no descriptor at is ignored.
+  void ground(std::string_view pointer, const std::string& object);
+  void clear() {
+    stack_.clear();
+    last_.clear();
+  }
   // Most recent last.
   const std::vector<nlohmann::json>& referents() const { return stack_; }
 
@@ -40,11 +50,18 @@ class Discourse {
   bool compatible(const nlohmann::json& antecedent, const nlohmann::json& pronoun) const;
   std::optional<nlohmann::json> antecedent_for(const nlohmann::json& pronoun) const;
   nlohmann::json resolve_one(const nlohmann::json& one, const ReferenceQuery* world) const;
-  void walk(nlohmann::json& j, const ReferenceQuery* world, bool resolve);
-  void push(nlohmann::json descriptor);
+  void walk(nlohmann::json& j, const std::string& path, bool hearer, const ReferenceQuery* world,
+            bool resolve);
+  void push(nlohmann::json descriptor, const std::string& path);
+  nlohmann::json* mentioned_at(std::string_view path);
+  void take_in_answer(const nlohmann::json& predication, const std::string& path);
 
   const Table* table_;
   std::vector<nlohmann::json> stack_;
+  std::vector<std::uint64_t> serials_;  // parallel to stack_: the order of mention
+  std::uint64_t next_serial_ = 0;
+  // The last n-tuple's descriptors: JSON pointer and the serial of the referent recorded.
+  std::vector<std::pair<std::string, std::uint64_t>> last_;
 };
 
 // An object descriptor: an object with a "type", "referent", "pronoun" or "anaphoric_one".

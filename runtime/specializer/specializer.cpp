@@ -245,6 +245,16 @@ class Run {
     return std::nullopt;
   }
 
+  // Whether the source's path reaches an informative node (one the field does not skip).
+  bool present(const Program::Field& f, const Program::Source& src, std::uint32_t node) const {
+    for (std::uint32_t target : s_.select(node, src.path)) {
+      const TypeId t = s_.node(target).type;
+      const bool skipped = std::find(f.skip.begin(), f.skip.end(), t) != f.skip.end();
+      if (!skipped || s_.node(target).value) return true;
+    }
+    return false;
+  }
+
   void fill(json& out, const Program::Field& f, std::uint32_t node, const std::string& group, int depth,
             std::vector<std::string>& missing) {
     if (f.constant) {
@@ -254,11 +264,18 @@ class Run {
     std::vector<std::string> why;
     std::optional<json> value;
     if (f.list) {
+      // An element with nothing there is left out; one that is there but cannot be
+      // specialized (no template fits it) makes the whole list fail rather than vanish.
       json list = json::array();
+      bool element_failed = false;
       for (const Program::Source& src : f.sources) {
-        if (auto v = value_of(f, src, node, depth, why)) list.push_back(std::move(*v));
+        if (auto v = value_of(f, src, node, depth, why)) {
+          list.push_back(std::move(*v));
+        } else if (present(f, src, node)) {
+          element_failed = true;
+        }
       }
-      if (!list.empty()) value = std::move(list);
+      if (!list.empty() && !element_failed) value = std::move(list);
     } else {
       value = value_of(f, f.sources.front(), node, depth, why);
     }
