@@ -124,7 +124,13 @@ int run_run(Args args) {
   if (!vm.count("ntuple")) {
     std::vector<std::string> given;
     if (vm.count("sentence")) given = vm["sentence"].as<std::vector<std::string>>();
-    return run_sentences(read_sentences(given, std::cin), table_opts,
+    std::vector<std::string> sentences = read_sentences(given, std::cin);
+    if (sentences.empty()) {
+      std::cerr << "ecg run: nothing to run: give sentences as arguments, one per line on "
+                   "standard input, or --ntuple FILE\n";
+      return 2;
+    }
+    return run_sentences(sentences, table_opts,
                          std::make_unique<world::SimWorld>(std::move(*sim)), seed, indent);
   }
   const std::string file = vm["ntuple"].as<std::string>();
