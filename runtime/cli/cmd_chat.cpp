@@ -39,6 +39,8 @@ void print_event(const dialog::ChatEvent& ev, bool echo, bool json) {
     if (ev.kind == Kind::turn) std::cout << ev.speaker << ": ";
     std::cout << ev.text;
     if (ev.text.empty() || ev.text.back() != '\n') std::cout << '\n';
+    // At the terminal, say where the picture went; a transcript stays the dialog alone.
+    if (!echo && !ev.picture.empty()) std::cout << "  (picture: " << ev.picture << ")\n";
   }
   std::cout << std::flush;
 }

@@ -313,9 +313,10 @@ ChatEvent Chat::handle(std::string_view raw) {
   } else {
     ev = say(s, line);
   }
-  const bool replayable = ev.kind != ChatEvent::Kind::command ||
-                          !(t.starts_with(":save") || t.starts_with(":q") ||
-                            t.starts_with(":exit") || t.starts_with(":help") || t == ":?");
+  const std::string name = t.substr(0, t.find_first_of(" \t"));
+  const bool replayable =
+      ev.kind != ChatEvent::Kind::command || !(name == ":save" || name == ":quit" || name == ":q" ||
+                                               name == ":exit" || name == ":help" || name == ":?");
   if (replayable) s.script.push_back(ev.kind == ChatEvent::Kind::command ? t : line);
   save_html(s);
   return ev;
