@@ -26,8 +26,10 @@ json box(const char* color, const char* size = nullptr) {
 }
 
 json push(json object) {
-  return json{{"predicate_type", "command"}, {"return_type", "error_descriptor"},
-              {"process", {{"kind", "caused_motion"}, {"action", "push"}, {"acted_upon", std::move(object)}}}};
+  return json{{"predicate_type", "command"},
+              {"return_type", "error_descriptor"},
+              {"process",
+               {{"kind", "caused_motion"}, {"action", "push"}, {"acted_upon", std::move(object)}}}};
 }
 
 // A world of two red boxes, one small, and a blue one: which descriptors fit.
@@ -36,7 +38,8 @@ std::vector<std::string> two_red_boxes(const json& d) {
   struct Obj {
     const char *name, *color, *size;
   };
-  for (Obj o : {Obj{"box3", "red", "big"}, Obj{"box4", "red", "small"}, Obj{"box1", "blue", "big"}}) {
+  for (Obj o :
+       {Obj{"box3", "red", "big"}, Obj{"box4", "red", "small"}, Obj{"box1", "blue", "big"}}) {
     if (d.contains("color") && d["color"] != o.color) continue;
     if (d.contains("size") && d["size"] != o.size) continue;
     out.emplace_back(o.name);
@@ -74,8 +77,10 @@ TEST_CASE("a semantically incompatible nearer referent is skipped", "[discourse]
   Discourse d(*t);
   d.resolve(push(box("blue")));
   json robot{{"type", "robot"}, {"referent", "robot2"}, {"number", "singular"}};
-  d.resolve(json{{"predicate_type", "command"}, {"return_type", "error_descriptor"},
-                 {"process", {{"kind", "motion"}, {"goal", {{"relation", "at"}, {"object", robot}}}}}});
+  d.resolve(
+      json{{"predicate_type", "command"},
+           {"return_type", "error_descriptor"},
+           {"process", {{"kind", "motion"}, {"goal", {{"relation", "at"}, {"object", robot}}}}}});
   json it{{"pronoun", "it"}, {"number", "singular"}, {"_accepts", "@box"}};
   json n = d.resolve(push(it));
   CHECK(n["process"]["acted_upon"]["type"] == "box");
@@ -90,17 +95,22 @@ TEST_CASE("a landmark is mentioned before the description it is part of", "[disc
   json near_green = box("red");
   near_green.erase("color");
   near_green["location"] = {{"relation", "near"}, {"object", box("green")}};
-  json cond{{"predicate_type", "conditional"}, {"return_type", "error_descriptor"},
-            {"condition", {{"protagonist", near_green}, {"property", {{"name", "color"}, {"value", "red"}}}}},
-            {"process", {{"kind", "caused_motion"}, {"action", "push"},
-                         {"acted_upon", {{"pronoun", "it"}, {"number", "singular"}}}}}};
+  json cond{{"predicate_type", "conditional"},
+            {"return_type", "error_descriptor"},
+            {"condition",
+             {{"protagonist", near_green}, {"property", {{"name", "color"}, {"value", "red"}}}}},
+            {"process",
+             {{"kind", "caused_motion"},
+              {"action", "push"},
+              {"acted_upon", {{"pronoun", "it"}, {"number", "singular"}}}}}};
   json n = d.resolve(cond);
   CHECK(n["process"]["acted_upon"]["location"]["relation"] == "near");
   CHECK(n["process"]["acted_upon"]["location"]["object"]["color"] == "green");
 }
 
-TEST_CASE("the anaphoric one takes the antecedent's category and the qualifiers that make it unique",
-          "[discourse]") {
+TEST_CASE(
+    "the anaphoric one takes the antecedent's category and the qualifiers that make it unique",
+    "[discourse]") {
   const construe::Table* t = ontology_table();
   if (!t) return;
   construe::ReferenceQuery world = two_red_boxes;
@@ -124,15 +134,101 @@ TEST_CASE("a clarification fragment passes through for the solver; remember() re
   if (!t) return;
   Discourse d(*t);
   d.resolve(push(box("green")));
-  json answer{{"predicate_type", "fragment"}, {"return_type", "none"},
+  json answer{{"predicate_type", "fragment"},
+              {"return_type", "none"},
               {"fragment", {{"anaphoric_one", true}, {"size", "small"}, {"_gender", "x"}}}};
   json n = d.resolve(answer);
   CHECK(n["fragment"]["anaphoric_one"] == true);  // the solver resolves it against its candidates
-  CHECK(n["fragment"]["type"] == "object");  // the most general type, which the solver narrows
+  CHECK(n["fragment"]["type"] == "object");       // the most general type, which the solver narrows
   CHECK_FALSE(n["fragment"].contains("_gender"));
   d.remember(push(box("red", "small")));
   json it{{"pronoun", "it"}, {"number", "singular"}};
   json m = d.resolve(push(it));
   CHECK(m["process"]["acted_upon"]["size"] == "small");
   CHECK(m["process"]["acted_upon"]["color"] == "red");
+}
+
+TEST_CASE("the robot spoken to is no referent for 'it'", "[discourse]") {
+  const construe::Table* t = ontology_table();
+  if (!t) return;
+  Discourse d(*t);
+  const json robot1{{"type", "robot"}, {"referent", "robot1"}, {"number", "singular"}};
+  json command = push(box("blue"));
+  command["addressee"] = robot1;
+  command["process"]["protagonist"] = robot1;
+  d.resolve(command);
+  json n = d.resolve(push(json{{"pronoun", "it"}, {"number", "singular"}}));
+  CHECK(n["process"]["acted_upon"]["type"] == "box");
+  CHECK(n["process"]["acted_upon"]["color"] == "blue");
+  // A robot mentioned otherwise (the goal of a motion) is one.
+  d.resolve(
+      json{{"predicate_type", "command"},
+           {"return_type", "error_descriptor"},
+           {"process", {{"kind", "motion"}, {"goal", {{"relation", "at"}, {"object", robot1}}}}}});
+  json m = d.resolve(push(json{{"pronoun", "it"}, {"number", "singular"}}));
+  CHECK(m["process"]["acted_upon"]["referent"] == "robot1");
+}
+
+TEST_CASE("'them' after a which-question means what the question said of its protagonist",
+          "[discourse]") {
+  const construe::Table* t = ontology_table();
+  if (!t) return;
+  Discourse d(*t);
+  const json boxes{{"type", "box"}, {"givenness", "wh"}, {"number", "plural"}};
+  d.resolve(
+      json{{"predicate_type", "query"},
+           {"return_type", "object_list"},
+           {"query",
+            {{"specific_wh", "which"},
+             {"predication",
+              {{"protagonist", boxes}, {"property", {{"name", "color"}, {"value", "red"}}}}}}}});
+  json n = d.resolve(push(json{{"pronoun", "them"}, {"number", "plural"}}));
+  CHECK(n["process"]["acted_upon"]["color"] == "red");
+  CHECK(n["process"]["acted_upon"]["givenness"] == "definite");
+  d.resolve(json{{"predicate_type", "query"},
+                 {"return_type", "count"},
+                 {"query",
+                  {{"specific_wh", "how_many"},
+                   {"predication",
+                    {{"protagonist", boxes},
+                     {"relation", {{"relation", "near"}, {"object", box("green")}}}}}}}});
+  json m = d.resolve(push(json{{"pronoun", "them"}, {"number", "plural"}}));
+  CHECK(m["process"]["acted_upon"]["location"]["relation"] == "near");
+  CHECK(m["process"]["acted_upon"]["location"]["object"]["color"] == "green");
+  CHECK_FALSE(m["process"]["acted_upon"].contains("color"));
+}
+
+TEST_CASE("a grounded antecedent makes the pronoun name the object found, not where it was",
+          "[discourse]") {
+  const construe::Table* t = ontology_table();
+  if (!t) return;
+  Discourse d(*t);
+  json near_green{
+      {"type", "box"}, {"givenness", "definite"}, {"number", "singular"}, {"color", "red"}};
+  near_green["location"] = {{"relation", "near"}, {"object", box("green")}};
+  d.resolve(push(near_green));
+  d.ground("/process/acted_upon", "box4");
+  d.ground("/process/nothing_here", "box9");  // ignored
+  json n = d.resolve(push(json{{"pronoun", "it"}, {"number", "singular"}}));
+  const json& it = n["process"]["acted_upon"];
+  CHECK(it["referent"] == "box4");
+  CHECK(it["color"] == "red");
+  CHECK(it["givenness"] == "definite");
+  CHECK_FALSE(it.contains("location"));
+  CHECK_FALSE(it.contains("_object"));
+  // The pronoun's own mention stays grounded for the next one.
+  json m = d.resolve(push(json{{"pronoun", "it"}, {"number", "singular"}}));
+  CHECK(m["process"]["acted_upon"]["referent"] == "box4");
+}
+
+TEST_CASE("'one' takes the category of a named antecedent but not its name", "[discourse]") {
+  const construe::Table* t = ontology_table();
+  if (!t) return;
+  Discourse d(*t);
+  d.resolve(push(json{
+      {"type", "box"}, {"givenness", "definite"}, {"number", "singular"}, {"referent", "box1"}}));
+  json one{{"type", "object"}, {"anaphoric_one", true}, {"size", "big"}, {"number", "singular"}};
+  json n = d.resolve(push(one));
+  CHECK(n["process"]["acted_upon"]["type"] == "box");
+  CHECK_FALSE(n["process"]["acted_upon"].contains("referent"));
 }

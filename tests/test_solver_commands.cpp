@@ -307,3 +307,40 @@ TEST_CASE("two identical solver runs give identical records", "[solver][commands
   CHECK(solver::world_to_json(a.after) == solver::world_to_json(b.after));
   CHECK(solver::to_json(a.outcome) == solver::to_json(b.outcome));
 }
+
+TEST_CASE("a conditional step of a sequence acts only when its condition holds",
+          "[solver][commands]") {
+  auto with_box = [](const std::string& box) {
+    std::string text = ntuple("serial_move_then_if_red_push").dump();
+    for (std::size_t at; (at = text.find("BOX")) != std::string::npos;)
+      text.replace(at, 3, box);
+    return json::parse(text);
+  };
+  world::SimWorld red_world = default_world();
+  solver::Session s1;
+  const solver::Outcome red = solver::solve(with_box("box3"), red_world, s1);
+  CHECK(red.status == solver::Status::done);
+  CHECK(red.reply == "OK, I moved to box3, then pushed box3 1.0 m north, since box3 is red.");
+  CHECK(red_world.object("box3")->pose.y == Approx(-2.0).margin(0.1));
+  world::SimWorld blue_world = default_world();
+  solver::Session s2;
+  const solver::Outcome blue = solver::solve(with_box("box1"), blue_world, s2);
+  CHECK(blue.status == solver::Status::done);
+  CHECK(blue.reply ==
+        "OK, I moved to box1, then did nothing more, because box1 is not red (it is blue).");
+  CHECK(blue_world.object("box1")->pose.y == Approx(2.0).margin(0.01));
+  json no_condition = with_box("box1");
+  no_condition["process"]["processes"][1].erase("condition");
+  CHECK(solver::solve(no_condition, blue_world, s2).status == solver::Status::error);
+}
+
+TEST_CASE("the outcome names the objects singular descriptors were found to be",
+          "[solver][commands]") {
+  const Ran r = run("conditional_red_push_south");
+  REQUIRE_FALSE(r.outcome.grounded.empty());
+  bool condition_grounded = false;
+  for (const solver::Grounding& g : r.outcome.grounded) {
+    if (g.pointer == "/condition/protagonist") condition_grounded = g.object == "box4";
+  }
+  CHECK(condition_grounded);
+}

@@ -134,3 +134,9 @@ TEST_CASE("the outcome record has every field", "[solver][questions]") {
   for (const char* key : {"name", "type", "color", "size", "x", "y", "yaw"})
     CHECK(first.contains(key));
 }
+
+TEST_CASE("a what-size question asks which box, or gives the size", "[solver][questions]") {
+  const solver::Outcome o = ask("what_size_red_box");
+  CHECK(o.status == solver::Status::clarify);
+  CHECK(o.reply == "Which red box do you mean: box3 or box4?");
+}
