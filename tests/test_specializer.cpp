@@ -20,7 +20,8 @@ const construe::Table* comp_robots_with_templates() {
   static std::optional<construe::Table> table = []() -> std::optional<construe::Table> {
     if (construe::testing::icsi_dir().empty()) return std::nullopt;
     std::string prefs = construe::testing::comp_robots_prefs_with(
-        "TEMPLATE_PATH = " + std::string(CONSTRUE_SOURCE_DIR) + "/tests/data/templates/compRobots.templates");
+        "TEMPLATE_PATH = " + std::string(CONSTRUE_SOURCE_DIR) +
+        "/tests/data/templates/compRobots.templates");
     std::string diags;
     auto t = construe::testing::compile_table(prefs, &diags);
     if (!t) FAIL("compRobots with templates does not compile:\n" << diags);
@@ -67,8 +68,9 @@ TEST_CASE("templates turn a compRobots SemSpec into a command n-tuple", "[specia
   CHECK(construe::testing::validate(construe::testing::ntuple_schema(), m).empty());
 }
 
-TEST_CASE("a SemSpec the templates do not cover gives a not_understood n-tuple naming what is missing",
-          "[specializer]") {
+TEST_CASE(
+    "a SemSpec the templates do not cover gives a not_understood n-tuple naming what is missing",
+    "[specializer]") {
   const construe::Table* t = comp_robots_with_templates();
   if (!t) return;
   json n = ntuple_of(*t, "robot1 , if the box near the green box is red , push it south !");
@@ -91,7 +93,9 @@ TEST_CASE("the specializer refuses a table without templates with a reason", "[s
 TEST_CASE("template files are checked against the grammar", "[specializer][lint]") {
   if (construe::testing::icsi_dir().empty()) return;
   auto write = [](const std::string& text) {
-    std::string path = std::filesystem::temp_directory_path() / ("construe-bad-" + std::to_string(std::hash<std::string>{}(text)) + ".templates");
+    std::string path =
+        std::filesystem::temp_directory_path() /
+        ("construe-bad-" + std::to_string(std::hash<std::string>{}(text)) + ".templates");
     std::ofstream(path) << text;
     return path;
   };
@@ -99,9 +103,11 @@ TEST_CASE("template files are checked against the grammar", "[specializer][lint]
     std::string text, check;
   };
   std::vector<Case> cases = {
-      {"root m as utterance\ntemplate utterance for NoSuchSchema\n  x = 1\n", "template-unknown-type"},
+      {"root m as utterance\ntemplate utterance for NoSuchSchema\n  x = 1\n",
+       "template-unknown-type"},
       {"root m as nothing\n", "template-unknown-name"},
-      {"root m as u\ntemplate u for DiscourseElement\n  x <- notARole as name\n", "template-unknown-role"},
+      {"root m as u\ntemplate u for DiscourseElement\n  x <- notARole as name\n",
+       "template-unknown-role"},
       {"template u\n  x = 1\n", "template-syntax"},
       {"root m as u\ntemplate u\n  x <- content as name map nomap\n", "template-unknown-name"},
       {"root m as u\ntemplate u\n  x = {not json\n", "template-syntax"},

@@ -58,7 +58,8 @@ std::optional<world::SimWorld> open_world(const std::string& file) {
 }
 
 void print_usage(std::ostream& out, const po::options_description& opts) {
-  out << "usage: ecg run [-t TABLE|--lang en|es] [-w WORLD.json] [--seed N] [--pretty] [SENTENCE ...]\n"
+  out << "usage: ecg run [-t TABLE|--lang en|es] [-w WORLD.json] [--seed N] [--pretty] [SENTENCE "
+         "...]\n"
       << "       ecg run [-w WORLD.json] [--seed N] [--pretty] --ntuple FILE.json\n\n"
       << "Runs sentences (the arguments, or one per line of standard input) or n-tuples (one,\n"
       << "a JSON array, or JSON lines; '-' for stdin) in order against one box world and\n"
@@ -130,8 +131,8 @@ int run_run(Args args) {
                    "standard input, or --ntuple FILE\n";
       return 2;
     }
-    return run_sentences(sentences, table_opts,
-                         std::make_unique<world::SimWorld>(std::move(*sim)), seed, indent);
+    return run_sentences(sentences, table_opts, std::make_unique<world::SimWorld>(std::move(*sim)),
+                         seed, indent);
   }
   const std::string file = vm["ntuple"].as<std::string>();
   std::string text;

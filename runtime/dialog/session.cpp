@@ -42,7 +42,8 @@ std::string not_understood_reply(const AnalysisResult& r, std::string_view input
       if (i > 0) words += i + 1 == r.unknown_words.size() ? " and " : ", ";
       words += "'" + r.tokens[r.unknown_words[i]].text + "'";
     }
-    return "Sorry, I don't know the word" + std::string(r.unknown_words.size() > 1 ? "s " : " ") + words + ".";
+    return "Sorry, I don't know the word" + std::string(r.unknown_words.size() > 1 ? "s " : " ") +
+           words + ".";
   }
   if (!r.error.empty()) return "Sorry, I could not understand that: " + r.error + ".";
   return "Sorry, I did not understand that.";
@@ -52,8 +53,13 @@ std::string not_understood_reply(const AnalysisResult& r, std::string_view input
 
 struct Session::State {
   State(const Table& t, std::unique_ptr<world::RobotApi> w, Options o)
-      : table(t), world(std::move(w)), options(o), analyzer(t, o.analyzer), discourse(t),
-        oracle(make_oracle(t)), solver_session(o.seed) {}
+      : table(t),
+        world(std::move(w)),
+        options(o),
+        analyzer(t, o.analyzer),
+        discourse(t),
+        oracle(make_oracle(t)),
+        solver_session(o.seed) {}
   const Table& table;
   std::unique_ptr<world::RobotApi> world;
   Options options;
@@ -70,7 +76,8 @@ Session::~Session() = default;
 Session::Session(Session&&) noexcept = default;
 Session& Session::operator=(Session&&) noexcept = default;
 
-Result<Session, Error> Session::create(const Table& table, std::unique_ptr<world::RobotApi> world, Options options) {
+Result<Session, Error> Session::create(const Table& table, std::unique_ptr<world::RobotApi> world,
+                                       Options options) {
   if (!world) return Error{"a dialog needs a world"};
   auto specializer = Specializer::create(table);
   if (!specializer) return specializer.error();
@@ -79,9 +86,15 @@ Result<Session, Error> Session::create(const Table& table, std::unique_ptr<world
   return Session(std::move(state));
 }
 
-world::RobotApi& Session::world() { return *state_->world; }
-const Table& Session::table() const { return state_->table; }
-const solver::TypeOracle& Session::type_oracle() const { return state_->oracle; }
+world::RobotApi& Session::world() {
+  return *state_->world;
+}
+const Table& Session::table() const {
+  return state_->table;
+}
+const solver::TypeOracle& Session::type_oracle() const {
+  return state_->oracle;
+}
 
 Turn Session::say(std::string_view utterance) {
   State& s = *state_;

@@ -160,9 +160,10 @@ Parsed<Predication> parse_predication(const json& j, const std::string& at);
 
 Parsed<Process> parse_process(const json& j, const std::string& at) {
   if (too_deep(at)) return failure(error_at(at, "nested too deeply"));
-  if (auto e = only_known(j, at,
-                          {"kind", "action", "protagonist", "acted_upon", "heading", "distance",
-                           "speed", "goal", "control_state", "processes", "condition", "process"})) {
+  if (auto e =
+          only_known(j, at,
+                     {"kind", "action", "protagonist", "acted_upon", "heading", "distance", "speed",
+                      "goal", "control_state", "processes", "condition", "process"})) {
     return failure(*e);
   }
   if (!j.contains("kind")) return failure(error_at(at + "/kind", "missing kind"));

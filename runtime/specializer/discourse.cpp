@@ -135,7 +135,8 @@ namespace {
 
 std::string child_path(const std::string& path, const std::string& key) {
   std::string escaped;
-  for (char c : key) escaped += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
+  for (char c : key)
+    escaped += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
   return path + "/" + escaped;
 }
 
@@ -196,11 +197,13 @@ void Discourse::walk(json& j, const std::string& path, bool hearer, const Refere
 // fragment "the small one") is of the most general type, as the n-tuple requires one.
 void give_every_descriptor_a_type(json& j) {
   if (j.is_array()) {
-    for (json& e : j) give_every_descriptor_a_type(e);
+    for (json& e : j)
+      give_every_descriptor_a_type(e);
     return;
   }
   if (!j.is_object()) return;
-  for (auto& [key, value] : j.items()) give_every_descriptor_a_type(value);
+  for (auto& [key, value] : j.items())
+    give_every_descriptor_a_type(value);
   if (is_descriptor(j) && !j.contains("type")) j["type"] = kMostGeneralType;
 }
 

@@ -6,12 +6,12 @@
 // completed request's descriptors.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
-#include <cstdint>
 #include <vector>
 
 #include "table/table.hpp"

@@ -58,7 +58,8 @@ namespace {
 using Program = Specializer::Program;
 
 std::optional<TypeId> find_named_type(const Table& t, std::string_view name) {
-  if (!name.empty() && name.front() == '@') return t.find_type(format::Lattice::Ontology, name.substr(1));
+  if (!name.empty() && name.front() == '@')
+    return t.find_type(format::Lattice::Ontology, name.substr(1));
   if (auto s = t.find_type(format::Lattice::Schema, name)) return s;
   return t.find_type(format::Lattice::Construction, name);
 }
@@ -79,7 +80,8 @@ Result<std::unique_ptr<Program>, Error> compile(const Table& t, const json& j) {
       Program::MapEntry entry;
       if (key.front() == '@') {
         entry.type = find_named_type(t, key);
-        if (!entry.type) return Error{"the templates' map " + name + " names " + key + ", which the table lacks"};
+        if (!entry.type)
+          return Error{"the templates' map " + name + " names " + key + ", which the table lacks"};
       } else {
         entry.text = key.substr(1, key.size() - 2);
       }
@@ -100,12 +102,16 @@ Result<std::unique_ptr<Program>, Error> compile(const Table& t, const json& j) {
       Program::Template tpl;
       if (!tj.at("for").is_null()) {
         tpl.for_type = find_named_type(t, tj.at("for").get<std::string>());
-        if (!tpl.for_type) return Error{"template " + name + " is for " + tj.at("for").get<std::string>() + ", which the table lacks"};
+        if (!tpl.for_type)
+          return Error{"template " + name + " is for " + tj.at("for").get<std::string>() +
+                       ", which the table lacks"};
       }
-      for (const json& w : tj.at("when")) tpl.when.push_back(w.get<std::string>());
+      for (const json& w : tj.at("when"))
+        tpl.when.push_back(w.get<std::string>());
       for (const json& fj : tj.at("fields")) {
         Program::Field f;
-        for (const json& part : fj.at("name")) f.name.push_back(part.get<std::string>());
+        for (const json& part : fj.at("name"))
+          f.name.push_back(part.get<std::string>());
         if (fj.contains("const")) {
           f.constant = fj.at("const");
         } else {
@@ -116,16 +122,19 @@ Result<std::unique_ptr<Program>, Error> compile(const Table& t, const json& j) {
           if (fj.contains("map")) f.map = map_index.at(fj.at("map").get<std::string>());
           for (const json& sk : fj.value("skip", json::array())) {
             auto type = find_named_type(t, sk.get<std::string>());
-            if (!type) return Error{"a template skips " + sk.get<std::string>() + ", which the table lacks"};
+            if (!type)
+              return Error{"a template skips " + sk.get<std::string>() + ", which the table lacks"};
             f.skip.push_back(*type);
           }
           for (const json& sj : fj.at("sources")) {
             Program::Source s;
             s.path = sj.at("path").get<std::string>();
             std::string conv = sj.at("conv");
-            s.conv = conv == "name" ? Program::Conv::Name : conv == "string" ? Program::Conv::String
-                     : conv == "number" ? Program::Conv::Number : conv == "bool" ? Program::Conv::Bool
-                                                                                 : Program::Conv::Group;
+            s.conv = conv == "name"     ? Program::Conv::Name
+                     : conv == "string" ? Program::Conv::String
+                     : conv == "number" ? Program::Conv::Number
+                     : conv == "bool"   ? Program::Conv::Bool
+                                        : Program::Conv::Group;
             if (s.conv == Program::Conv::Group) {
               auto gi = group_of(sj.at("group").get<std::string>());
               if (!gi) return gi.error();
@@ -163,7 +172,8 @@ class Run {
       any_fit = true;
       json out = json::object();
       std::vector<std::string> missing;
-      for (const Program::Field& f : tpl.fields) fill(out, f, node, g.name, depth, missing);
+      for (const Program::Field& f : tpl.fields)
+        fill(out, f, node, g.name, depth, missing);
       if (missing.empty()) return out;
       why.insert(why.end(), missing.begin(), missing.end());
     }
@@ -208,7 +218,8 @@ class Run {
                               std::vector<std::string>& why) {
     const SemSpec::Node& n = s_.node(node);
     switch (src.conv) {
-      case Program::Conv::Group: return apply(src.group, node, why, depth + 1);
+      case Program::Conv::Group:
+        return apply(src.group, node, why, depth + 1);
       case Program::Conv::Name:
         if (n.value) return json(*n.value);
         if (n.type != format::kNone) return json(std::string(s_.type_name(node)));
@@ -224,16 +235,18 @@ class Run {
         if (ec != std::errc() || end != b + n.value->size()) return std::nullopt;
         return json(v);
       }
-      case Program::Conv::Bool: return json(true);
+      case Program::Conv::Bool:
+        return json(true);
     }
     return std::nullopt;
   }
 
-  std::optional<json> value_of(const Program::Field& f, const Program::Source& src, std::uint32_t node,
-                               int depth, std::vector<std::string>& why) {
+  std::optional<json> value_of(const Program::Field& f, const Program::Source& src,
+                               std::uint32_t node, int depth, std::vector<std::string>& why) {
     for (std::uint32_t target : s_.select(node, src.path)) {
       TypeId t = s_.node(target).type;
-      if (std::find(f.skip.begin(), f.skip.end(), t) != f.skip.end() && !s_.node(target).value) continue;
+      if (std::find(f.skip.begin(), f.skip.end(), t) != f.skip.end() && !s_.node(target).value)
+        continue;
       std::optional<json> v = convert(src, target, depth, why);
       if (v && v->is_object() && v->empty()) v.reset();  // a description with nothing in it
       if (v) v = mapped(f, target, std::move(*v));
@@ -255,8 +268,8 @@ class Run {
     return false;
   }
 
-  void fill(json& out, const Program::Field& f, std::uint32_t node, const std::string& group, int depth,
-            std::vector<std::string>& missing) {
+  void fill(json& out, const Program::Field& f, std::uint32_t node, const std::string& group,
+            int depth, std::vector<std::string>& missing) {
     if (f.constant) {
       set_path(out, f.name, *f.constant);
       return;
@@ -284,8 +297,10 @@ class Run {
       set_path(out, f.name, std::move(*value));
     } else if (f.required) {
       std::string name;
-      for (const std::string& part : f.name) name += (name.empty() ? "" : ".") + part;
-      missing.push_back(group + "." + name + " (from '" + f.sources.front().path + "' of " + s_.describe(node) + ")");
+      for (const std::string& part : f.name)
+        name += (name.empty() ? "" : ".") + part;
+      missing.push_back(group + "." + name + " (from '" + f.sources.front().path + "' of " +
+                        s_.describe(node) + ")");
       missing.insert(missing.end(), why.begin(), why.end());
     }
   }
@@ -304,7 +319,8 @@ Specializer& Specializer::operator=(Specializer&&) noexcept = default;
 Result<Specializer, Error> Specializer::create(const Table& table) {
   auto bytes = table.templates();
   if (bytes.empty()) {
-    return Error{"the table has no n-tuple templates (the grammar's prefs file sets no TEMPLATE_PATH)"};
+    return Error{
+        "the table has no n-tuple templates (the grammar's prefs file sets no TEMPLATE_PATH)"};
   }
   json j = json::parse(reinterpret_cast<const char*>(bytes.data()),
                        reinterpret_cast<const char*>(bytes.data()) + bytes.size(), nullptr, false);
@@ -321,7 +337,9 @@ Result<Specializer, Error> Specializer::create(const Table& table) {
 }
 
 json Specializer::not_understood(std::string_view utterance, std::vector<std::string> missing) {
-  json j{{"predicate_type", "not_understood"}, {"return_type", "none"}, {"missing", std::move(missing)}};
+  json j{{"predicate_type", "not_understood"},
+         {"return_type", "none"},
+         {"missing", std::move(missing)}};
   if (!utterance.empty()) j["utterance"] = std::string(utterance);
   return j;
 }
@@ -341,7 +359,8 @@ json Specializer::specialize(const SemSpec& semspec, std::string_view utterance)
     if (roots.empty()) why.push_back("nothing at '" + p.root_path + "' of the SemSpec");
     std::vector<std::string> unique;
     for (std::string& w : why) {
-      if (std::find(unique.begin(), unique.end(), w) == unique.end()) unique.push_back(std::move(w));
+      if (std::find(unique.begin(), unique.end(), w) == unique.end())
+        unique.push_back(std::move(w));
     }
     return not_understood(utterance, std::move(unique));
   }
@@ -360,7 +379,8 @@ void strip_internal(json& j) {
       }
     }
   } else if (j.is_array()) {
-    for (json& e : j) strip_internal(e);
+    for (json& e : j)
+      strip_internal(e);
   }
 }
 

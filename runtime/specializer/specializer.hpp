@@ -30,7 +30,8 @@ class Specializer {
   nlohmann::json specialize(const SemSpec& semspec, std::string_view utterance = {}) const;
 
   // An n-tuple for an utterance with no analysis at all.
-  static nlohmann::json not_understood(std::string_view utterance, std::vector<std::string> missing);
+  static nlohmann::json not_understood(std::string_view utterance,
+                                       std::vector<std::string> missing);
 
   struct Program;  // the compiled templates (defined in specializer.cpp)
 
