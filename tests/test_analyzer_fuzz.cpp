@@ -52,10 +52,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto n = static_cast<std::uint32_t>(r.tokens.size());
   require(!(r.ok && r.partial), "complete and partial");
   require(!(r.ok || r.partial) || !r.analyses.empty(), "complete or partial without analysis");
-  for (std::uint32_t p : r.unknown_words) require(p < n, "unknown word beyond the input");
+  for (std::uint32_t p : r.unknown_words)
+    require(p < n, "unknown word beyond the input");
   for (const construe::Analysis& a : r.analyses) {
     require(a.cost <= 0, "a cost above 0");
-    for (const construe::ConstructNode& x : a.tree) require(x.begin < x.end && x.end <= n, "a node outside the input");
+    for (const construe::ConstructNode& x : a.tree)
+      require(x.begin < x.end && x.end <= n, "a node outside the input");
   }
   (void)construe::unknown_word_messages(r);
   return 0;

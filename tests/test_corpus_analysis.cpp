@@ -19,8 +19,8 @@
 #include "table/table.hpp"
 
 namespace fs = std::filesystem;
-using construe::Analyzer;
 using construe::AnalysisResult;
+using construe::Analyzer;
 using construe::Table;
 namespace corpus = construe::corpus;
 
@@ -35,7 +35,8 @@ std::string corpus_path(const std::string& name) {
 }
 
 std::string trim(std::string s) {
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.pop_back();
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t'))
+    s.pop_back();
   std::size_t b = s.find_first_not_of(" \t");
   return b == std::string::npos ? std::string() : s.substr(b);
 }
@@ -43,7 +44,8 @@ std::string trim(std::string s) {
 std::vector<std::string> words(const std::string& s) {
   std::istringstream in(s);
   std::vector<std::string> out;
-  for (std::string w; in >> w;) out.push_back(w);
+  for (std::string w; in >> w;)
+    out.push_back(w);
   return out;
 }
 
@@ -81,10 +83,12 @@ std::string check(const Table& table, const AnalysisResult& r, const corpus::Exp
     }
     case Kind::Unknown: {
       std::vector<std::string> want = words(e.text), got;
-      for (std::uint32_t p : r.unknown_words) got.push_back(r.tokens[p].text);
+      for (std::uint32_t p : r.unknown_words)
+        got.push_back(r.tokens[p].text);
       if (want == got) return "";
       std::string g;
-      for (const std::string& s : got) g += (g.empty() ? "" : " ") + s;
+      for (const std::string& s : got)
+        g += (g.empty() ? "" : " ") + s;
       return "unknown words are [" + g + "]";
     }
     default:
@@ -126,7 +130,8 @@ Outcome run_corpus(const std::string& name) {
       for (int run = 0; run < 3; ++run) {
         auto t0 = std::chrono::steady_clock::now();
         r = analyzer.analyze(turn.utterance);
-        double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+        double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0)
+                        .count();
         best = run == 0 ? us : std::min(best, us);
       }
       out.microseconds += best;
@@ -134,8 +139,8 @@ Outcome run_corpus(const std::string& name) {
       for (const corpus::Expectation& e : turn.expect) {
         std::string why = check(table, r, e);
         if (why.empty()) continue;
-        item_failures.push_back(item.file + ":" + std::to_string(e.line) + ": " + item.name + ": '" +
-                                turn.utterance + "': " + e.text + ": " + why);
+        item_failures.push_back(item.file + ":" + std::to_string(e.line) + ": " + item.name +
+                                ": '" + turn.utterance + "': " + e.text + ": " + why);
       }
     }
     if (item.expected_failure) {
@@ -147,7 +152,8 @@ Outcome run_corpus(const std::string& name) {
       }
       continue;
     }
-    for (std::string& f : item_failures) out.failures.push_back(std::move(f));
+    for (std::string& f : item_failures)
+      out.failures.push_back(std::move(f));
   }
   return out;
 }
@@ -158,7 +164,8 @@ void report(const std::string& name, const Outcome& o) {
   s << name << ": " << o.items << " items, " << o.utterances << " utterances, " << o.skipped
     << " skipped, " << o.expected_failures << " expected failures, " << o.failures.size()
     << " failures; " << mean << " us per utterance";
-  for (const std::string& f : o.failures) s << "\n  " << f;
+  for (const std::string& f : o.failures)
+    s << "\n  " << f;
   INFO(s.str());
   CHECK(o.items > 0);
   CHECK(o.failures.empty());

@@ -112,7 +112,9 @@ Analysed analyze(const fs::path& table_file, const std::string& sentence) {
   return out;
 }
 
-std::string shipped(const std::string& name) { return (kBinary / "share" / (name + ".ecgt")).string(); }
+std::string shipped(const std::string& name) {
+  return (kBinary / "share" / (name + ".ecgt")).string();
+}
 
 struct Case {
   std::string grammar, what, line, sentence;
@@ -120,26 +122,39 @@ struct Case {
 };
 
 const std::vector<Case> kCases = {
-    {"en-robot", "a colour", "violet :: ColorAdjType :: self.m.value <-- @violet",
+    {"en-robot",
+     "a colour",
+     "violet :: ColorAdjType :: self.m.value <-- @violet",
      "Robot1, push the violet box north!",
      {"m.content.theme.color = @violet", "m.content.theme.category = @box"}},
-    {"en-robot", "a noun", "crate :: CountNounType :: self.m.category <-- @crate",
+    {"en-robot",
+     "a noun",
+     "crate :: CountNounType :: self.m.category <-- @crate",
      "which crates are near the red crate?",
      {"m.content.protagonist.category = @crate", "m.content.protagonist.number = @plural",
       "m.content.location.landmark.category = @crate", "m.content.location.landmark.color = @red"}},
-    {"en-robot", "a motion verb", "roll :: MotionVerbType :: self.m.actionary <-- @roll",
+    {"en-robot",
+     "a motion verb",
+     "roll :: MotionVerbType :: self.m.actionary <-- @roll",
      "Robot1, roll slowly to the green box!",
      {"m.content is Motion", "m.content.actionary = @roll", "m.content.speed = @slow",
       "m.content.goal.landmark.color = @green"}},
-    {"es-robot", "a colour", "dorado :: ColorAdjType :: self.m.value <-- @gold",
+    {"es-robot",
+     "a colour",
+     "dorado :: ColorAdjType :: self.m.value <-- @gold",
      "Robot1, empuja la caja dorada al norte!",
      {"m.content.theme.color = @gold", "m.content.theme.category = @box"}},
-    {"es-robot", "a noun", "cilindro :: CountNounType :: self.m.category <-- @cylinder",
+    {"es-robot",
+     "a noun",
+     "cilindro :: CountNounType :: self.m.category <-- @cylinder",
      "¿cuántos cilindros están cerca del cilindro rojo?",
      {"m.asked = @how_many", "m.content.protagonist.category = @cylinder",
-      "m.content.location.landmark.category = @cylinder", "m.content.location.landmark.color = @red",
+      "m.content.location.landmark.category = @cylinder",
+      "m.content.location.landmark.color = @red",
       "m.content.location.landmark.gender = @masculine"}},
-    {"es-robot", "a motion verb", "rodar :: MotionVerbType :: self.m.actionary <-- @roll",
+    {"es-robot",
+     "a motion verb",
+     "rodar :: MotionVerbType :: self.m.actionary <-- @roll",
      "Robot1, rueda lentamente a la caja verde!",
      {"m.content is Motion", "m.content.actionary = @roll", "m.content.speed = @slow"}},
 };

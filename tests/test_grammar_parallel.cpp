@@ -45,7 +45,8 @@ class Canonical {
   explicit Canonical(const SemSpec& s) : s_(s), t_(s.table()) {
     for (const format::SchemaRecord& schema : t_.schemas()) {
       auto& roles = declared_[schema.type];
-      for (const format::RoleRecord& r : t_.roles(schema)) roles[std::string(t_.str(r.name))] = r.type;
+      for (const format::RoleRecord& r : t_.roles(schema))
+        roles[std::string(t_.str(r.name))] = r.type;
     }
   }
 
@@ -102,7 +103,8 @@ class Canonical {
     if (node.value) out += " = \"" + *node.value + "\"";
     out += "\n";
     std::vector<std::pair<std::string, std::uint32_t>> roles;
-    for (const auto& [role, child] : node.roles) roles.emplace_back(std::string(s_.role_name(role)), child);
+    for (const auto& [role, child] : node.roles)
+      roles.emplace_back(std::string(s_.role_name(role)), child);
     std::sort(roles.begin(), roles.end());
     for (const auto& [name, child] : roles) {
       if (ignored(name) || !informative(child, declared(n, name))) continue;
@@ -139,7 +141,9 @@ TEST_CASE("English and Spanish pairs give the same meaning", "[grammars][paralle
   Analyzer en(en_table.value()), es(es_table.value());
 
   // pair tag -> the items of each language carrying it
-  std::map<std::string, std::pair<std::vector<const corpus::Item*>, std::vector<const corpus::Item*>>> pairs;
+  std::map<std::string,
+           std::pair<std::vector<const corpus::Item*>, std::vector<const corpus::Item*>>>
+      pairs;
   for (const corpus::Item& i : en_corpus.value().items) {
     for (const std::string& t : i.tags) {
       if (t.rfind("pair-", 0) == 0) pairs[t].first.push_back(&i);
@@ -154,7 +158,8 @@ TEST_CASE("English and Spanish pairs give the same meaning", "[grammars][paralle
   std::vector<std::string> failures;
   for (const auto& [tag, sides] : pairs) {
     if (sides.first.empty() || sides.second.empty()) {
-      failures.push_back(tag + ": only in " + std::string(sides.first.empty() ? "Spanish" : "English"));
+      failures.push_back(tag + ": only in " +
+                         std::string(sides.first.empty() ? "Spanish" : "English"));
       continue;
     }
     bool seed = false;
@@ -163,23 +168,24 @@ TEST_CASE("English and Spanish pairs give the same meaning", "[grammars][paralle
         seed = seed || e->has_tag("seed") || s->has_tag("seed");
         if (e->skip || s->skip) continue;
         if (e->turns.size() != s->turns.size()) {
-          failures.push_back(tag + ": " + e->name + " and " + s->name + " have different numbers of turns");
+          failures.push_back(tag + ": " + e->name + " and " + s->name +
+                             " have different numbers of turns");
           continue;
         }
         for (std::size_t k = 0; k < e->turns.size(); ++k) {
           AnalysisResult a = en.analyze(e->turns[k].utterance);
           AnalysisResult b = es.analyze(s->turns[k].utterance);
           if (!a.ok || !b.ok || a.analyses.empty() || b.analyses.empty()) {
-            failures.push_back(tag + ": '" + e->turns[k].utterance + "' / '" + s->turns[k].utterance +
-                               "': not both analysed completely");
+            failures.push_back(tag + ": '" + e->turns[k].utterance + "' / '" +
+                               s->turns[k].utterance + "': not both analysed completely");
             continue;
           }
           std::string ca = Canonical(a.analyses.front().semspec).of_meaning();
           std::string cb = Canonical(b.analyses.front().semspec).of_meaning();
           ++compared;
           if (ca != cb) {
-            failures.push_back(tag + ": " + e->file + ":" + std::to_string(e->turns[k].line) + " '" +
-                               e->turns[k].utterance + "' and " + s->file + ":" +
+            failures.push_back(tag + ": " + e->file + ":" + std::to_string(e->turns[k].line) +
+                               " '" + e->turns[k].utterance + "' and " + s->file + ":" +
                                std::to_string(s->turns[k].line) + " '" + s->turns[k].utterance +
                                "' differ\n--- English\n" + ca + "--- Spanish\n" + cb);
           }
@@ -189,13 +195,15 @@ TEST_CASE("English and Spanish pairs give the same meaning", "[grammars][paralle
     seed_pairs += seed;
   }
   std::string all;
-  for (const std::string& f : failures) all += f + "\n";
+  for (const std::string& f : failures)
+    all += f + "\n";
   INFO(pairs.size() << " pair tags, " << seed_pairs << " with seed items, " << compared
-                    << " utterance pairs compared\n" << all);
+                    << " utterance pairs compared\n"
+                    << all);
   CHECK(failures.empty());
   CHECK(seed_pairs >= 9);
-  WARN(pairs.size() << " pair tags, " << compared << " utterance pairs compared, " << failures.size()
-                    << " failures");
+  WARN(pairs.size() << " pair tags, " << compared << " utterance pairs compared, "
+                    << failures.size() << " failures");
 }
 
 TEST_CASE("the canonical meaning ignores form but not content", "[grammars][parallel]") {
@@ -216,10 +224,12 @@ TEST_CASE("the canonical meaning ignores form but not content", "[grammars][para
   CHECK(meaning(en, "push it north") == meaning(es, "lo empuja al norte"));
   // The indirect request is the caused-motion command, in both languages.
   CHECK(meaning(en, "I want the red box moved North") == meaning(en, "move the red box North"));
-  CHECK(meaning(es, "quiero la caja roja movida al norte") == meaning(es, "mueve la caja roja al norte"));
+  CHECK(meaning(es, "quiero la caja roja movida al norte") ==
+        meaning(es, "mueve la caja roja al norte"));
   // Politeness and punctuation are form.
   CHECK(meaning(en, "Robot1, please push box1 north!") == meaning(en, "Robot1, push box1 north"));
-  CHECK(meaning(es, "¡Robot1, empuja box1 al norte!") == meaning(es, "Robot1, por favor empuja box1 al norte."));
+  CHECK(meaning(es, "¡Robot1, empuja box1 al norte!") ==
+        meaning(es, "Robot1, por favor empuja box1 al norte."));
   // ... but content does.
   CHECK(meaning(en, "push it north") != meaning(en, "push it south"));
   CHECK(meaning(en, "push the red box north") != meaning(es, "empuja la caja azul al norte"));

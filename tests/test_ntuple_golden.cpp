@@ -26,7 +26,8 @@ Language& language(const std::string& lang) {
   static std::map<std::string, Language> cache;
   Language& l = cache[lang];
   if (!l.table) {
-    auto t = construe::Table::open(std::string(CONSTRUE_BINARY_DIR) + "/share/" + lang + "-robot.ecgt");
+    auto t =
+        construe::Table::open(std::string(CONSTRUE_BINARY_DIR) + "/share/" + lang + "-robot.ecgt");
     REQUIRE(t);
     l.table = std::move(t).value();
     l.analyzer.emplace(*l.table);
@@ -76,7 +77,8 @@ json golden(const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("every seed request gives its golden n-tuple in English and in Spanish", "[ntuple][golden]") {
+TEST_CASE("every seed request gives its golden n-tuple in English and in Spanish",
+          "[ntuple][golden]") {
   std::vector<Seed> all = seeds();
   REQUIRE(all.size() >= 10);
   for (const Seed& s : all) {

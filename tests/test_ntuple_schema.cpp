@@ -12,11 +12,13 @@
 namespace {
 
 void check_corpus(const std::string& lang) {
-  auto table = construe::Table::open(std::string(CONSTRUE_BINARY_DIR) + "/share/" + lang + "-robot.ecgt");
+  auto table =
+      construe::Table::open(std::string(CONSTRUE_BINARY_DIR) + "/share/" + lang + "-robot.ecgt");
   REQUIRE(table);
   auto specializer = construe::Specializer::create(table.value());
   REQUIRE(specializer);
-  auto corpus = construe::corpus::read_corpus(std::string(CONSTRUE_SOURCE_DIR) + "/corpora/" + lang + "-robot");
+  auto corpus = construe::corpus::read_corpus(std::string(CONSTRUE_SOURCE_DIR) + "/corpora/" +
+                                              lang + "-robot");
   REQUIRE(corpus);
   construe::Analyzer analyzer(table.value());
   std::size_t checked = 0;
@@ -25,7 +27,8 @@ void check_corpus(const std::string& lang) {
     for (const auto& turn : item.turns) {
       auto r = analyzer.analyze(turn.utterance);
       if (!r.ok) continue;
-      nlohmann::json n = discourse.resolve(specializer.value().specialize(r.analyses.front().semspec, turn.utterance));
+      nlohmann::json n = discourse.resolve(
+          specializer.value().specialize(r.analyses.front().semspec, turn.utterance));
       INFO(item.file << ":" << turn.line << ": " << turn.utterance << "\n" << n.dump(2));
       CHECK(construe::testing::validate(construe::testing::ntuple_schema(), n).empty());
       CHECK(n.value("predicate_type", std::string()) != "not_understood");
@@ -37,5 +40,9 @@ void check_corpus(const std::string& lang) {
 
 }  // namespace
 
-TEST_CASE("the English corpus gives schema-valid n-tuples", "[ntuple][schema]") { check_corpus("en"); }
-TEST_CASE("the Spanish corpus gives schema-valid n-tuples", "[ntuple][schema]") { check_corpus("es"); }
+TEST_CASE("the English corpus gives schema-valid n-tuples", "[ntuple][schema]") {
+  check_corpus("en");
+}
+TEST_CASE("the Spanish corpus gives schema-valid n-tuples", "[ntuple][schema]") {
+  check_corpus("es");
+}

@@ -48,7 +48,8 @@ int run_build(Args args) {
     std::cerr << "ecgc build: " << *error << '\n';
     return 2;
   }
-  double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   std::cout << output << ": " << summary.constructions << " constructions, " << summary.schemas
             << " schemas, " << summary.types << " types, " << summary.nodes << " nodes, "
             << summary.forms << " word forms, " << summary.lex_entries << " lexical entries, "

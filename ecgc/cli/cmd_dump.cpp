@@ -21,7 +21,8 @@ std::string type_text(const construe::Table& t, std::uint32_t id) {
 }
 
 // Prints a feature structure as an indented tree; a node seen before is shown as #n.
-void print_fs(std::ostream& out, const construe::Table& t, std::uint32_t begin, std::uint32_t count) {
+void print_fs(std::ostream& out, const construe::Table& t, std::uint32_t begin,
+              std::uint32_t count) {
   auto nodes = t.nodes(begin, count);
   if (nodes.empty()) {
     out << "  (no instance: its constraints do not unify)\n";
@@ -57,17 +58,21 @@ void print_fs(std::ostream& out, const construe::Table& t, std::uint32_t begin, 
   }
 }
 
-std::string cost_text(double c) { return c <= -1e299 ? "never" : std::to_string(c); }
+std::string cost_text(double c) {
+  return c <= -1e299 ? "never" : std::to_string(c);
+}
 
 void dump_construction(const construe::Table& t, construe::ConstructionIndex c) {
   const fmt::ConstructionRecord& r = t.construction(c);
   std::cout << "construction " << t.construction_name(c) << "\n  kind: "
-            << ((r.flags & fmt::kGeneral)    ? "general"
-                : (r.flags & fmt::kLexical)  ? "lexical"
-                : (r.flags & fmt::kPhrasal)  ? "phrasal"
-                                             : "morphological")
-            << (r.flags & fmt::kUnknownWord ? " (the unknown-word fallback)" : "") << "\n  parents:";
-  for (std::uint32_t p : t.parents(r.type)) std::cout << ' ' << t.type_name(p);
+            << ((r.flags & fmt::kGeneral)   ? "general"
+                : (r.flags & fmt::kLexical) ? "lexical"
+                : (r.flags & fmt::kPhrasal) ? "phrasal"
+                                            : "morphological")
+            << (r.flags & fmt::kUnknownWord ? " (the unknown-word fallback)" : "")
+            << "\n  parents:";
+  for (std::uint32_t p : t.parents(r.type))
+    std::cout << ' ' << t.type_name(p);
   std::cout << "\n  poles: constructional " << type_text(t, r.constructional_type) << ", form "
             << type_text(t, r.form_type) << ", meaning " << type_text(t, r.meaning_type) << '\n';
   if (r.orth != fmt::kNone) std::cout << "  orth: \"" << t.str(r.orth) << "\"\n";
@@ -85,7 +90,8 @@ void dump_construction(const construe::Table& t, construe::ConstructionIndex c) 
       }
     }
     std::size_t fillers = 0;
-    for (std::uint64_t w : t.fillers(k)) fillers += static_cast<std::size_t>(__builtin_popcountll(w));
+    for (std::uint64_t w : t.fillers(k))
+      fillers += static_cast<std::size_t>(__builtin_popcountll(w));
     std::cout << ", " << fillers << " fillers\n";
   }
   std::cout << "  constraints (own first, then inherited):\n";
@@ -98,7 +104,8 @@ void dump_construction(const construe::Table& t, construe::ConstructionIndex c) 
 
 void dump_schema(const construe::Table& t, const fmt::SchemaRecord& s) {
   std::cout << "schema " << t.type_name(s.type) << "\n  parents:";
-  for (std::uint32_t p : t.parents(s.type)) std::cout << ' ' << t.type_name(p);
+  for (std::uint32_t p : t.parents(s.type))
+    std::cout << ' ' << t.type_name(p);
   std::cout << "\n  roles (inherited included):\n";
   for (const fmt::RoleRecord& r : t.roles(s)) {
     std::cout << "    " << t.str(r.name) << ": " << type_text(t, r.type)
@@ -115,9 +122,11 @@ void dump_schema(const construe::Table& t, const fmt::SchemaRecord& s) {
 }
 
 void dump_type(const construe::Table& t, std::uint32_t id) {
-  static constexpr const char* kLattice[] = {"schema", "construction", "map", "situation", "ontology"};
+  static constexpr const char* kLattice[] = {"schema", "construction", "map", "situation",
+                                             "ontology"};
   std::cout << kLattice[t.types()[id].lattice] << " type " << t.type_name(id) << "\n  parents:";
-  for (std::uint32_t p : t.parents(id)) std::cout << ' ' << t.type_name(p);
+  for (std::uint32_t p : t.parents(id))
+    std::cout << ' ' << t.type_name(p);
   const fmt::LatticeRecord& l = t.lattice(t.lattice_of(id));
   std::cout << "\n  ancestors:";
   for (std::uint32_t o = l.first_type; o < l.first_type + l.count; ++o) {
@@ -134,8 +143,8 @@ void dump_word(const construe::Table& t, const std::string& w) {
   bool any = false;
   for (const fmt::OrthRecord& o : t.orths(w)) {
     any = true;
-    std::cout << "'" << w << "' is the orth of lexical construction " << t.construction_name(o.construction)
-              << '\n';
+    std::cout << "'" << w << "' is the orth of lexical construction "
+              << t.construction_name(o.construction) << '\n';
   }
   if (const fmt::FormRecord* f = t.form(w)) {
     for (const fmt::AnalysisRecord& a : t.analyses(*f)) {
@@ -166,10 +175,10 @@ void dump_summary(const construe::Table& t) {
             << std::hex << t.checksum() << std::dec << "\n  " << t.types().size() << " types, "
             << t.schemas().size() << " schemas, " << t.constructions().size() << " constructions ("
             << phrasal << " phrasal, " << lexical << " lexical, " << general << " general)\n  "
-            << t.all_orths().size() << " orths, " << t.tokens().size() << " tokens, " << t.forms().size()
-            << " word forms, " << t.inflections().size() << " inflections, " << t.all_entries().size()
-            << " lexical entries\n  beam " << p.beam_size << ", analyses " << p.num_analyses
-            << ", multi-root penalty " << p.multi_root_penalty << ", robust "
+            << t.all_orths().size() << " orths, " << t.tokens().size() << " tokens, "
+            << t.forms().size() << " word forms, " << t.inflections().size() << " inflections, "
+            << t.all_entries().size() << " lexical entries\n  beam " << p.beam_size << ", analyses "
+            << p.num_analyses << ", multi-root penalty " << p.multi_root_penalty << ", robust "
             << ((p.flags & fmt::kRobust) ? "yes" : "no") << '\n';
 }
 
@@ -178,9 +187,10 @@ void dump_summary(const construe::Table& t) {
 int run_dump(Args args) {
   std::string path, cxn, schema, type, word;
   po::options_description opts("ecgc dump TABLE.ecgt [options]");
-  opts.add_options()("help,h", "show this help")("cxn", po::value<std::string>(&cxn), "a construction")(
+  opts.add_options()("help,h", "show this help")("cxn", po::value<std::string>(&cxn),
+                                                 "a construction")(
       "schema", po::value<std::string>(&schema), "a schema")("type", po::value<std::string>(&type),
-                                                              "a type of any lattice")(
+                                                             "a type of any lattice")(
       "word", po::value<std::string>(&word), "what a word maps to");
   po::options_description all;
   all.add(opts).add_options()("table", po::value<std::string>(&path));

@@ -10,7 +10,8 @@ namespace po = boost::program_options;
 
 void add_output_options(po::options_description& opts, OutputOptions& out) {
   opts.add_options()("help,h", "show this help")(
-      "format", po::value<std::string>()->default_value("text")->notifier([&](const std::string& f) {
+      "format",
+      po::value<std::string>()->default_value("text")->notifier([&](const std::string& f) {
         if (f != "text" && f != "json") {
           throw po::validation_error(po::validation_error::invalid_option_value, "format", f);
         }
@@ -34,11 +35,7 @@ int parse_command(Args args, po::options_description& opts, const char* position
   po::variables_map vm;
   try {
     std::vector<std::string> words(args.begin(), args.end());
-    po::store(po::command_line_parser(words)
-                  .options(all)
-                  .positional(pos)
-                  .run(),
-              vm);
+    po::store(po::command_line_parser(words).options(all).positional(pos).run(), vm);
     po::notify(vm);
   } catch (const po::error& e) {
     std::cerr << "ecgc: " << e.what() << "\n" << opts;
@@ -73,7 +70,8 @@ void apply_severity_options(Diagnostics& diags, const OutputOptions& out) {
                              }),
               items.end());
   if (out.warnings_as_errors) {
-    for (Diagnostic& d : items) d.severity = Severity::Error;
+    for (Diagnostic& d : items)
+      d.severity = Severity::Error;
   }
 }
 

@@ -15,14 +15,14 @@ namespace ecgc {
 enum class Tok : std::uint8_t {
   End,
   Ident,
-  Chain,     // a.b.c
-  ExtIdent,  // @name (text excludes '@')
-  String,    // text includes the quotes
-  Number,    // digits and dots; the parser checks the PROB form
-  Identify,  // <--> or <->
-  Assign,    // <--
-  UniAssign, // <=
-  Negate,    // #
+  Chain,      // a.b.c
+  ExtIdent,   // @name (text excludes '@')
+  String,     // text includes the quotes
+  Number,     // digits and dots; the parser checks the PROB form
+  Identify,   // <--> or <->
+  Assign,     // <--
+  UniAssign,  // <=
+  Negate,     // #
   Colon,
   Comma,
   LBracket,

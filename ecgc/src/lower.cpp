@@ -1,7 +1,7 @@
 // Lowering of types, schemas and constructions into table sections (docs/table-format.md).
+#include <xxhash.h>
 #include <algorithm>
 #include <cmath>
-#include <xxhash.h>
 
 #include "lower_internal.hpp"
 
@@ -11,7 +11,9 @@ namespace {
 
 constexpr double kImpossible = -1e300;  // the log of probability 0
 
-double log_prob(double p) { return p <= 0 ? kImpossible : std::log(p); }
+double log_prob(double p) {
+  return p <= 0 ? kImpossible : std::log(p);
+}
 
 void lower_types(Lowering& L) {
   const Grammar& g = L.g;
@@ -25,7 +27,8 @@ void lower_types(Lowering& L) {
     auto lattice = static_cast<Lattice>(l);
     auto n = static_cast<std::uint32_t>(g.lattice_size(lattice));
     std::uint32_t words = (n + 63) / 64;
-    L.w.add(fmt::SectionId::Lattices, fmt::LatticeRecord{L.first_type[l], n, words, ancestor_words});
+    L.w.add(fmt::SectionId::Lattices,
+            fmt::LatticeRecord{L.first_type[l], n, words, ancestor_words});
     for (std::uint32_t i = 0; i < n; ++i) {
       const TypeSet& anc = g.ancestors[l][i];
       for (std::uint32_t k = 0; k < words; ++k) {
@@ -34,11 +37,21 @@ void lower_types(Lowering& L) {
       ancestor_words += words;
       const std::vector<std::uint32_t>* parents = nullptr;
       switch (lattice) {
-        case Lattice::Schema: parents = &g.schemas[i].parents; break;
-        case Lattice::Construction: parents = &g.constructions[i].parents; break;
-        case Lattice::Map: parents = &g.maps[i].parents; break;
-        case Lattice::Situation: parents = &g.situations[i].parents; break;
-        case Lattice::Ontology: parents = &g.ontology[i].parents; break;
+        case Lattice::Schema:
+          parents = &g.schemas[i].parents;
+          break;
+        case Lattice::Construction:
+          parents = &g.constructions[i].parents;
+          break;
+        case Lattice::Map:
+          parents = &g.maps[i].parents;
+          break;
+        case Lattice::Situation:
+          parents = &g.situations[i].parents;
+          break;
+        case Lattice::Ontology:
+          parents = &g.ontology[i].parents;
+          break;
       }
       L.w.add(fmt::SectionId::Types,
               fmt::TypeRecord{L.w.intern(g.name(Type{lattice, i})), l, parent_count,
@@ -56,9 +69,9 @@ std::uint32_t emit_roles(Lowering& L, const std::vector<RoleInfo>& roles, Lattic
   std::uint32_t begin = L.w.count(fmt::SectionId::Roles);
   for (const RoleInfo& r : roles) {
     L.w.add(fmt::SectionId::Roles,
-            fmt::RoleRecord{L.w.intern(r.name), L.type_id(r.type), static_cast<std::uint32_t>(r.kind),
-                            r.declared_in == kNoIndex ? fmt::kNone
-                                                      : L.type_id(Type{owner, r.declared_in})});
+            fmt::RoleRecord{
+                L.w.intern(r.name), L.type_id(r.type), static_cast<std::uint32_t>(r.kind),
+                r.declared_in == kNoIndex ? fmt::kNone : L.type_id(Type{owner, r.declared_in})});
   }
   return begin;
 }
@@ -197,7 +210,8 @@ void order_masks(const ConstructionInfo& c, std::vector<std::uint64_t>& pred,
     pred[b] |= std::uint64_t{1} << a;
   }
   auto chain_start = [&](std::size_t x) {
-    for (std::size_t steps = 0; meets_prev[x] != kNoIndex && steps < n; ++steps) x = meets_prev[x];
+    for (std::size_t steps = 0; meets_prev[x] != kNoIndex && steps < n; ++steps)
+      x = meets_prev[x];
     return x;
   };
   for (const ConstraintInfo& k : c.constraints) {
@@ -232,7 +246,9 @@ struct ConstituentWork {
   bool first_able = false;
 };
 
-void set_bit(std::vector<std::uint64_t>& bits, std::uint32_t i) { bits[i / 64] |= std::uint64_t{1} << (i % 64); }
+void set_bit(std::vector<std::uint64_t>& bits, std::uint32_t i) {
+  bits[i / 64] |= std::uint64_t{1} << (i % 64);
+}
 bool has_bit(const std::vector<std::uint64_t>& bits, std::uint32_t i) {
   return (bits[i / 64] >> (i % 64)) & 1u;
 }
@@ -254,7 +270,8 @@ void lower_constructions(Lowering& L) {
     order_masks(x, preds[c], meets[c]);
     std::uint64_t omissible = 0;
     for (std::size_t k = 0; k < x.constituents.size(); ++k) {
-      if (constituent_costs(x.constituents[k]).omit > kImpossible) omissible |= std::uint64_t{1} << k;
+      if (constituent_costs(x.constituents[k]).omit > kImpossible)
+        omissible |= std::uint64_t{1} << k;
     }
     for (std::uint32_t k = 0; k < x.constituents.size(); ++k) {
       ConstituentWork cw{c, k, std::vector<std::uint64_t>(L.construction_words, 0), {}, false};
@@ -265,7 +282,8 @@ void lower_constructions(Lowering& L) {
       if (slot && info.type != kNoIndex && L.usable(c)) {
         for (std::uint32_t f = 0; f < n; ++f) {
           if (!L.usable(f)) continue;
-          if (!g.subtype(Type{Lattice::Construction, f}, Type{Lattice::Construction, info.type})) continue;
+          if (!g.subtype(Type{Lattice::Construction, f}, Type{Lattice::Construction, info.type}))
+            continue;
           if (can_fill(g, *L.instances[c], *slot, *L.instances[f])) set_bit(cw.fillers, f);
         }
       }
@@ -334,7 +352,8 @@ void lower_constructions(Lowering& L) {
         Costs costs = constituent_costs(info);
         fmt::ConstituentRecord rec{};
         rec.name = L.w.intern(info.name);
-        rec.type = info.type == kNoIndex ? fmt::kNone : L.type_id(Type{Lattice::Construction, info.type});
+        rec.type =
+            info.type == kNoIndex ? fmt::kNone : L.type_id(Type{Lattice::Construction, info.type});
         rec.construction = c;
         rec.flags = (info.marker == ast::ConstituentMarker::Optional ? fmt::kOptional : 0u) |
                     (info.marker == ast::ConstituentMarker::Extraposed ? fmt::kExtraposed : 0u) |
@@ -344,9 +363,11 @@ void lower_constructions(Lowering& L) {
         if (L.instances[c]) slot = L.instances[c]->path({info.name});
         rec.slot_node = slot ? *slot : fmt::kNone;
         rec.fillers_begin = L.w.count(fmt::SectionId::Fillers);
-        for (std::uint64_t word : cw.fillers) L.w.add(fmt::SectionId::Fillers, word);
+        for (std::uint64_t word : cw.fillers)
+          L.w.add(fmt::SectionId::Fillers, word);
         rec.predictions_begin = L.w.count(fmt::SectionId::Predictions);
-        for (std::uint64_t word : cw.predictions) L.w.add(fmt::SectionId::Predictions, word);
+        for (std::uint64_t word : cw.predictions)
+          L.w.add(fmt::SectionId::Predictions, word);
         rec.predecessors = preds[c][k];
         rec.meets_before = meets[c][k];
         rec.local_cost = costs.local;
@@ -378,9 +399,11 @@ void lower_misc(Lowering& L) {
     L.w.add(fmt::SectionId::Mappings, fmt::MappingRecord{L.w.intern(ont), L.w.intern(app)});
   }
   L.w.declare(fmt::SectionId::Mappings, sizeof(fmt::MappingRecord));
-  for (const std::string& s : g.example_sentences) L.w.add(fmt::SectionId::Examples, L.w.intern(s));
+  for (const std::string& s : g.example_sentences)
+    L.w.add(fmt::SectionId::Examples, L.w.intern(s));
   L.w.declare(fmt::SectionId::Examples, sizeof(std::uint32_t));
-  for (char c : g.templates_json) L.w.add(fmt::SectionId::Templates, c);
+  for (char c : g.templates_json)
+    L.w.add(fmt::SectionId::Templates, c);
   L.w.declare(fmt::SectionId::Templates, 1);
 }
 
@@ -404,7 +427,8 @@ std::uint32_t Lowering::emit_fs(const Fs& fs) {
   std::uint32_t begin = w.count(fmt::SectionId::Nodes);
   for (const Fs::Node& n : fs.nodes) {
     std::vector<std::pair<std::uint32_t, std::uint32_t>> arcs;
-    for (const auto& [role, target] : n.arcs) arcs.emplace_back(w.intern(role), target);
+    for (const auto& [role, target] : n.arcs)
+      arcs.emplace_back(w.intern(role), target);
     std::sort(arcs.begin(), arcs.end());
     fmt::NodeRecord rec{};
     rec.type = type_id(n.type);
@@ -412,7 +436,8 @@ std::uint32_t Lowering::emit_fs(const Fs& fs) {
     rec.arcs_begin = w.count(fmt::SectionId::Arcs);
     rec.arcs_count = static_cast<std::uint16_t>(arcs.size());
     rec.flags = n.flags;
-    for (const auto& [role, target] : arcs) w.add(fmt::SectionId::Arcs, fmt::ArcRecord{role, target});
+    for (const auto& [role, target] : arcs)
+      w.add(fmt::SectionId::Arcs, fmt::ArcRecord{role, target});
     w.add(fmt::SectionId::Nodes, rec);
   }
   node_count += fs.nodes.size();
@@ -437,16 +462,29 @@ std::string constraint_text(const Grammar& g, const ConstraintInfo& k, bool with
     if (c.ignored) s += "ignore ";
     s += c.lhs.text();
     switch (c.op) {
-      case ast::ConstraintOp::Identify: s += " <--> " + c.rhs->text(); break;
-      case ast::ConstraintOp::Before: s += " before " + c.rhs->text(); break;
-      case ast::ConstraintOp::Meets: s += " meets " + c.rhs->text(); break;
-      case ast::ConstraintOp::Assign: s += " <-- "; break;
-      case ast::ConstraintOp::Negate: s += " # "; break;
-      case ast::ConstraintOp::Unidirectional: s += " <= "; break;
+      case ast::ConstraintOp::Identify:
+        s += " <--> " + c.rhs->text();
+        break;
+      case ast::ConstraintOp::Before:
+        s += " before " + c.rhs->text();
+        break;
+      case ast::ConstraintOp::Meets:
+        s += " meets " + c.rhs->text();
+        break;
+      case ast::ConstraintOp::Assign:
+        s += " <-- ";
+        break;
+      case ast::ConstraintOp::Negate:
+        s += " # ";
+        break;
+      case ast::ConstraintOp::Unidirectional:
+        s += " <= ";
+        break;
     }
     if (c.value) s += (c.value->kind == ast::Value::Kind::Ontology ? "@" : "") + c.value->text;
   } else {
-    for (std::size_t i = 0; i < k.lhs.size(); ++i) s += (i ? "." : "") + k.lhs[i];
+    for (std::size_t i = 0; i < k.lhs.size(); ++i)
+      s += (i ? "." : "") + k.lhs[i];
     s += " <-- " + std::string(k.value_kind == ConstraintInfo::ValueKind::Ontology ? "@" : "") +
          k.value_text;
   }

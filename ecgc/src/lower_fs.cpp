@@ -44,7 +44,8 @@ std::uint32_t FsBuilder::load(const Fs& fs) {
     std::uint32_t i = add_node(n.type);
     nodes_[i].flags = n.flags;
     nodes_[i].atom = n.atom;
-    for (const auto& [role, target] : n.arcs) nodes_[i].arcs.emplace_back(role, base + target);
+    for (const auto& [role, target] : n.arcs)
+      nodes_[i].arcs.emplace_back(role, base + target);
   }
   return base;
 }
@@ -283,7 +284,8 @@ Fs FsBuilder::compact(std::uint32_t root) const {
     o.type = n.type;
     o.flags = n.flags;
     o.atom = n.atom;
-    for (const auto& [role, target] : n.arcs) o.arcs.emplace_back(role, index[find(target)]);
+    for (const auto& [role, target] : n.arcs)
+      o.arcs.emplace_back(role, index[find(target)]);
     std::sort(o.arcs.begin(), o.arcs.end());
   }
   return out;

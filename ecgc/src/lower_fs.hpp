@@ -20,7 +20,7 @@ struct Fs {
   struct Node {
     std::optional<Type> type;
     std::uint16_t flags = 0;
-    std::optional<std::string> atom;  // a string value, without quotes
+    std::optional<std::string> atom;                          // a string value, without quotes
     std::vector<std::pair<std::string, std::uint32_t>> arcs;  // role -> node, sorted by role
   };
   std::vector<Node> nodes;
@@ -53,8 +53,7 @@ class FsBuilder {
   // Applies schema `s`'s evoked elements and constraints to `node`, skipping value
   // constraints on the chains in `skip_values`.
   bool apply_schema(std::uint32_t node, std::uint32_t s,
-                    const std::vector<std::vector<std::string>>& skip_values = {},
-                    int depth = 0);
+                    const std::vector<std::vector<std::string>>& skip_values = {}, int depth = 0);
   // Step 5 of instantiation: every schema-typed node gets its schema's one-step
   // identifications, until nothing changes.
   bool apply_single_step_identifications();

@@ -21,11 +21,11 @@ struct Lowering {
   Diagnostics& diags;
   TableWriter w;
   std::array<std::uint32_t, 5> first_type{};
-  std::vector<std::optional<Fs>> instances;  // per construction; none: cannot be built
-  std::vector<std::uint32_t> instance_nodes;  // per construction: nodes_begin in the table
-  std::vector<std::uint32_t> concrete_below;  // per construction: concrete subtypes, itself too
-  std::vector<std::uint32_t> constituent_base;  // per construction: its first constituent
-  std::uint32_t construction_words = 0;  // u64 words in a bitset over constructions
+  std::vector<std::optional<Fs>> instances;       // per construction; none: cannot be built
+  std::vector<std::uint32_t> instance_nodes;      // per construction: nodes_begin in the table
+  std::vector<std::uint32_t> concrete_below;      // per construction: concrete subtypes, itself too
+  std::vector<std::uint32_t> constituent_base;    // per construction: its first constituent
+  std::uint32_t construction_words = 0;           // u64 words in a bitset over constructions
   std::set<std::string, std::less<>> keep_names;  // constituents reached through from outside
   std::size_t node_count = 0;
 

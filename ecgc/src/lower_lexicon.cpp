@@ -19,7 +19,8 @@ void lower_orths(Lowering& L) {
     const ConstructionInfo& x = g.constructions[c];
     if (!x.lexical() || !x.orth || !L.usable(c) || c == g.unknown_word) continue;
     if (g.general_type_cxn != kNoIndex &&
-        g.subtype(Type{Lattice::Construction, c}, Type{Lattice::Construction, g.general_type_cxn})) {
+        g.subtype(Type{Lattice::Construction, c},
+                  Type{Lattice::Construction, g.general_type_cxn})) {
       continue;  // token parents with orth "*", not words (section 4.9)
     }
     orths.emplace_back(x.orth->substr(1, x.orth->size() - 2), c);
@@ -54,7 +55,8 @@ std::string join_key(const std::vector<std::string>& names) {
 Lexicon collect_lexicon(const Lowering& L) {
   Lexicon lex;
   std::vector<std::string> keys;
-  for (const InflectionInfo& i : L.g.inflections) keys.push_back(i.key);
+  for (const InflectionInfo& i : L.g.inflections)
+    keys.push_back(i.key);
   std::vector<std::tuple<std::string_view, std::string_view, std::string>> raw;
   for (const ast::MorphDictionary& d : L.project.morphologies) {
     for (const ast::MorphForm& f : d.forms) {
@@ -63,12 +65,14 @@ Lexicon collect_lexicon(const Lowering& L) {
       }
     }
   }
-  for (const auto& r : raw) keys.push_back(std::get<2>(r));
+  for (const auto& r : raw)
+    keys.push_back(std::get<2>(r));
   std::sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
   lex.keys = std::move(keys);
   lex.analyses.reserve(raw.size());
-  for (const auto& [form, lemma, key] : raw) lex.analyses.emplace_back(form, lemma, lex.key_index(key));
+  for (const auto& [form, lemma, key] : raw)
+    lex.analyses.emplace_back(form, lemma, lex.key_index(key));
   std::sort(lex.analyses.begin(), lex.analyses.end());
   lex.analyses.erase(std::unique(lex.analyses.begin(), lex.analyses.end()), lex.analyses.end());
   return lex;
@@ -84,7 +88,8 @@ void lower_forms(Lowering& L, const Lexicon& lex) {
     fmt::FormRecord rec{L.w.intern(form), L.w.count(fmt::SectionId::Analyses), 0, 0};
     for (; i < lex.analyses.size() && std::get<0>(lex.analyses[i]) == form; ++i) {
       L.w.add(fmt::SectionId::Analyses,
-              fmt::AnalysisRecord{L.w.intern(std::get<1>(lex.analyses[i])), std::get<2>(lex.analyses[i])});
+              fmt::AnalysisRecord{L.w.intern(std::get<1>(lex.analyses[i])),
+                                  std::get<2>(lex.analyses[i])});
       ++rec.analyses_count;
     }
     L.w.add(fmt::SectionId::Forms, rec);
@@ -136,14 +141,16 @@ void lower_entries(Lowering& L, const Lexicon& lex, std::uint32_t& number_singul
                    std::uint32_t& number_plural) {
   const Grammar& g = L.g;
   std::multimap<std::string_view, std::uint32_t> inflections_of_lemma;
-  for (const auto& [form, lemma, key] : lex.analyses) inflections_of_lemma.emplace(lemma, key);
+  for (const auto& [form, lemma, key] : lex.analyses)
+    inflections_of_lemma.emplace(lemma, key);
   std::vector<Entry> entries;
   for (std::uint32_t t = 0; t < g.tokens.size(); ++t) {
     const TokenInfo& token = g.tokens[t];
     if (!L.usable(token.parent)) continue;
     std::vector<std::uint32_t> keys;
     auto range = inflections_of_lemma.equal_range(token.lemma);
-    for (auto it = range.first; it != range.second; ++it) keys.push_back(it->second);
+    for (auto it = range.first; it != range.second; ++it)
+      keys.push_back(it->second);
     std::sort(keys.begin(), keys.end());
     keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
     for (std::uint32_t k : keys) {
@@ -155,7 +162,7 @@ void lower_entries(Lowering& L, const Lexicon& lex, std::uint32_t& number_singul
   }
   // Numbers (section 11.1): NumberType with Singular or Plural; the digits go to m.value.
   std::vector<std::pair<std::string, std::uint32_t*>> numbers{{"Singular", &number_singular},
-                                                             {"Plural", &number_plural}};
+                                                              {"Plural", &number_plural}};
   for (auto& [key, out] : numbers) {
     *out = fmt::kNone;
     if (g.number_type == kNoIndex || !L.usable(g.number_type)) continue;
@@ -166,7 +173,8 @@ void lower_entries(Lowering& L, const Lexicon& lex, std::uint32_t& number_singul
     bool ok = true;
     if (infl) {
       for (const auto* list : {&infl->meaning, &infl->constructional}) {
-        for (const ConstraintInfo& k : *list) ok = ok && b.apply(root, k);
+        for (const ConstraintInfo& k : *list)
+          ok = ok && b.apply(root, k);
       }
     }
     std::optional<std::uint32_t> value = b.walk(root, {"m", "value"});
@@ -216,13 +224,15 @@ void lower_parameters(Lowering& L, std::uint32_t number_singular, std::uint32_t 
   r.num_analyses = p.num_analyses;
   r.flags = (p.robust ? fmt::kRobust : 0u) | (p.variable_beam ? fmt::kVariableBeam : 0u);
   r.multi_root_penalty = p.multi_root_penalty;
-  r.default_omission_prob = p.default_omission_prob.value_or(std::numeric_limits<double>::quiet_NaN());
+  r.default_omission_prob =
+      p.default_omission_prob.value_or(std::numeric_limits<double>::quiet_NaN());
   r.root = g.root == kNoIndex ? fmt::kNone : g.root;
   r.unknown_word = g.unknown_word == kNoIndex ? fmt::kNone : g.unknown_word;
   r.number_singular = number_singular;
   r.number_plural = number_plural;
   r.general_type_cxn = g.general_type_cxn == kNoIndex ? fmt::kNone : g.general_type_cxn;
-  std::string name = L.project.prefs ? std::string(L.project.sources.path(L.project.prefs->file)) : "";
+  std::string name =
+      L.project.prefs ? std::string(L.project.sources.path(L.project.prefs->file)) : "";
   r.grammar_name = L.w.intern(name.substr(name.find_last_of('/') + 1));
   L.w.add(fmt::SectionId::Parameters, r);
 }

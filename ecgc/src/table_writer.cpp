@@ -1,7 +1,7 @@
 #include "table_writer.hpp"
 
-#include <stdexcept>
 #include <xxhash.h>
+#include <stdexcept>
 
 namespace ecgc {
 
@@ -32,7 +32,8 @@ std::uint32_t TableWriter::intern(std::string_view s) {
 }
 
 std::vector<std::byte> TableWriter::finish(std::uint64_t source_hash) {
-  for (const fmt::StringRef& r : refs_) add(fmt::SectionId::StringRefs, r);
+  for (const fmt::StringRef& r : refs_)
+    add(fmt::SectionId::StringRefs, r);
   declare(fmt::SectionId::StringBytes, 1);
   {
     Section& s = sections_[static_cast<std::size_t>(fmt::SectionId::StringBytes)];
@@ -43,8 +44,11 @@ std::vector<std::byte> TableWriter::finish(std::uint64_t source_hash) {
   for (std::uint32_t id = 1; id <= fmt::kSectionCount; ++id) {
     if (sections_[id].record_size == 0) sections_[id].record_size = 1;
   }
-  auto align = [](std::uint64_t x) { return (x + fmt::kAlignment - 1) / fmt::kAlignment * fmt::kAlignment; };
-  std::uint64_t offset = align(sizeof(fmt::Header) + fmt::kSectionCount * sizeof(fmt::SectionEntry));
+  auto align = [](std::uint64_t x) {
+    return (x + fmt::kAlignment - 1) / fmt::kAlignment * fmt::kAlignment;
+  };
+  std::uint64_t offset =
+      align(sizeof(fmt::Header) + fmt::kSectionCount * sizeof(fmt::SectionEntry));
   std::vector<fmt::SectionEntry> directory;
   for (std::uint32_t id = 1; id <= fmt::kSectionCount; ++id) {
     const Section& s = sections_[id];

@@ -14,8 +14,10 @@ namespace {
 using nlohmann::json;
 
 std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
+    s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
   return s;
 }
 
@@ -54,20 +56,27 @@ std::size_t json_extent(std::string_view s) {
     for (std::size_t i = 0; i < s.size(); ++i) {
       char x = s[i];
       if (in_string) {
-        if (x == '\\') ++i;
-        else if (x == '"') in_string = false;
+        if (x == '\\')
+          ++i;
+        else if (x == '"')
+          in_string = false;
         continue;
       }
-      if (x == '"') in_string = true;
-      else if (x == '{' || x == '[') ++depth;
-      else if ((x == '}' || x == ']') && --depth == 0) return i + 1;
+      if (x == '"')
+        in_string = true;
+      else if (x == '{' || x == '[')
+        ++depth;
+      else if ((x == '}' || x == ']') && --depth == 0)
+        return i + 1;
     }
     return 0;
   }
   if (c == '"') {
     for (std::size_t i = 1; i < s.size(); ++i) {
-      if (s[i] == '\\') ++i;
-      else if (s[i] == '"') return i + 1;
+      if (s[i] == '\\')
+        ++i;
+      else if (s[i] == '"')
+        return i + 1;
     }
     return 0;
   }
@@ -125,8 +134,10 @@ class TemplateCompiler {
     if (w[0] == "template" && (w.size() == 2 || (w.size() == 4 && w[2] == "for"))) {
       json t_json{{"when", json::array()}, {"fields", json::array()}};
       t_json["for"] = w.size() == 4 ? json(std::string(w[3])) : json(nullptr);
-      if (w.size() == 4) for_type_ = check_type(w[3]);
-      else for_type_.reset();
+      if (w.size() == 4)
+        for_type_ = check_type(w[3]);
+      else
+        for_type_.reset();
       json& group = out_["groups"][std::string(w[1])];
       if (group.is_null()) group = json::array();
       group.push_back(std::move(t_json));
@@ -135,12 +146,14 @@ class TemplateCompiler {
     }
     if (w[0] == "map" && w.size() == 2) {
       json& m = out_["maps"][std::string(w[1])];
-      if (!m.is_null()) return error("template-syntax", "a second map named '" + std::string(w[1]) + "'");
+      if (!m.is_null())
+        return error("template-syntax", "a second map named '" + std::string(w[1]) + "'");
       m = json{{"entries", json::array()}};
       current_map_ = &m;
       return;
     }
-    error("template-syntax", "expected 'root PATH as NAME', 'template NAME [for TYPE]' or 'map NAME'");
+    error("template-syntax",
+          "expected 'root PATH as NAME', 'template NAME [for TYPE]' or 'map NAME'");
   }
 
   static std::vector<std::string_view> words(std::string_view t) {
@@ -161,8 +174,9 @@ class TemplateCompiler {
     std::optional<Type> t = ontology ? g_.find(Lattice::Ontology, n) : g_.find(Lattice::Schema, n);
     if (!t && !ontology) t = g_.find(Lattice::Construction, n);
     if (!t) {
-      error("template-unknown-type", "'" + std::string(name) + "' is not a " +
-                                         (ontology ? "type of the ontology" : "schema or construction"));
+      error("template-unknown-type",
+            "'" + std::string(name) + "' is not a " +
+                (ontology ? "type of the ontology" : "schema or construction"));
     }
     return t;
   }
@@ -204,8 +218,10 @@ class TemplateCompiler {
       if (p == std::string_view::npos) continue;
       check_path(trim(fact.substr(0, p)));
       std::string_view rhs = trim(fact.substr(p + op.size()));
-      if (op == " == ") check_path(rhs);
-      else if (rhs.empty() || rhs.front() != '"') check_type(rhs);
+      if (op == " == ")
+        check_path(rhs);
+      else if (rhs.empty() || rhs.front() != '"')
+        check_type(rhs);
       return;
     }
     for (std::string_view word : {" exists", " absent"}) {
@@ -277,7 +293,9 @@ class TemplateCompiler {
     }
     std::string_view name = trim(t.substr(0, arrow));
     std::string_view rest = trim(t.substr(arrow + 2));
-    json field{{"name", name_parts(name)}, {"sources", json::array()}, {"list", false},
+    json field{{"name", name_parts(name)},
+               {"sources", json::array()},
+               {"list", false},
                {"required", false}};
     if (!rest.empty() && rest.front() == '[') {
       std::size_t close = rest.find(']');
@@ -335,7 +353,8 @@ class TemplateCompiler {
 
   void map_entry(std::string_view t) {
     std::size_t eq = t.find(" = ");
-    if (eq == std::string_view::npos) return error("template-syntax", "expected 'KEY = JSON' in a map");
+    if (eq == std::string_view::npos)
+      return error("template-syntax", "expected 'KEY = JSON' in a map");
     std::string_view key = trim(t.substr(0, eq));
     auto value = parse_json(trim(t.substr(eq + 3)));
     if (!value) return;
@@ -343,14 +362,17 @@ class TemplateCompiler {
       (*current_map_)["default"] = *value;
       return;
     }
-    if (key.front() == '@') check_type(key);
-    else if (key.front() != '"') return error("template-syntax", "a map key is @type, \"string\" or default");
+    if (key.front() == '@')
+      check_type(key);
+    else if (key.front() != '"')
+      return error("template-syntax", "a map key is @type, \"string\" or default");
     (*current_map_)["entries"].push_back(json{{"key", std::string(key)}, {"value", *value}});
   }
 
   void check_references() {
     if (!out_.contains("root")) {
-      diags_.report("template-syntax", Span{file_, 0, 0}, "the template file has no 'root PATH as NAME' line");
+      diags_.report("template-syntax", Span{file_, 0, 0},
+                    "the template file has no 'root PATH as NAME' line");
       ++errors_;
     }
     for (const auto& [name, at] : used_groups_) {

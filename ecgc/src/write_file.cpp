@@ -1,9 +1,9 @@
-#include <cerrno>
-#include <cstring>
 #include <fcntl.h>
 #include <sys/stat.h>
-#include <filesystem>
 #include <unistd.h>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 
 #include "ecgc/lower.hpp"
 
@@ -16,7 +16,8 @@ std::optional<std::string> write_file_atomically(const std::string& path,
   fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::string tmpl = (dir / (target.filename().string() + ".tmp.XXXXXX")).string();
   int fd = ::mkstemp(tmpl.data());
-  if (fd < 0) return "cannot create a temporary file in " + dir.string() + ": " + std::strerror(errno);
+  if (fd < 0)
+    return "cannot create a temporary file in " + dir.string() + ": " + std::strerror(errno);
   auto fail = [&](const char* what) -> std::optional<std::string> {
     std::string msg = std::string(what) + " " + tmpl + ": " + std::strerror(errno);
     ::close(fd);

@@ -25,15 +25,15 @@ namespace construe {
 
 // Every tunable of the search, in one place. Zero means "the table's value" where noted.
 struct AnalyzerOptions {
-  int num_analyses = 0;        // analyses to return; 0: the prefs file's NUM_ANALYSES_RETURNED
-  int max_words = 64;          // longer input is refused with a clear error (like ACE's)
-  int timeout_ms = 2000;       // the search stops after this long, with a clear error
-  std::size_t max_items = 400000;        // chart items; bounds memory
-  std::size_t max_unifications = 200000; // unification attempts while drawing analyses
-  std::size_t max_cell_passives = 128;   // the beam: complete instances kept per span
-  std::size_t max_cell_actives = 1024;   //   and partial ones
-  bool strict_meets = false;   // `a meets b` requires adjacency (ICSI: like `before`)
-  bool partial = true;         // when nothing spans the input, return the best multi-root cover
+  int num_analyses = 0;            // analyses to return; 0: the prefs file's NUM_ANALYSES_RETURNED
+  int max_words = 64;              // longer input is refused with a clear error (like ACE's)
+  int timeout_ms = 2000;           // the search stops after this long, with a clear error
+  std::size_t max_items = 400000;  // chart items; bounds memory
+  std::size_t max_unifications = 200000;  // unification attempts while drawing analyses
+  std::size_t max_cell_passives = 128;    // the beam: complete instances kept per span
+  std::size_t max_cell_actives = 1024;    //   and partial ones
+  bool strict_meets = false;              // `a meets b` requires adjacency (ICSI: like `before`)
+  bool partial = true;            // when nothing spans the input, return the best multi-root cover
   double multi_root_penalty = 0;  // 0: the prefs file's MULTI_ROOT_PENALTY
 };
 
@@ -49,9 +49,9 @@ struct ConstructNode {
 
 struct Analysis {
   double cost = 0;  // natural log of the analysis' probability (closer to 0 is better)
-  std::vector<ConstructNode> tree;  // node 0 is the root; several roots in a partial cover
-  std::vector<std::uint32_t> roots;  // the roots, left to right (one for a full analysis)
-  SemSpec semspec;                   // the first root's meaning graph
+  std::vector<ConstructNode> tree;     // node 0 is the root; several roots in a partial cover
+  std::vector<std::uint32_t> roots;    // the roots, left to right (one for a full analysis)
+  SemSpec semspec;                     // the first root's meaning graph
   std::vector<SemSpec> root_semspecs;  // a partial cover: one per root
 };
 
@@ -63,9 +63,9 @@ struct AnalysisStats {
 struct AnalysisResult {
   std::vector<Token> tokens;
   std::vector<LexicalCandidate> candidates;  // the lexical items the trees' leaves use
-  bool ok = false;       // a complete analysis spans the input
-  bool partial = false;  // the best multi-root cover is returned instead
-  std::vector<Analysis> analyses;  // best first
+  bool ok = false;                           // a complete analysis spans the input
+  bool partial = false;                      // the best multi-root cover is returned instead
+  std::vector<Analysis> analyses;            // best first
   std::vector<std::uint32_t> unknown_words;  // token positions
   std::vector<std::uint32_t> left_out;       // positions no multi-word root covers
   std::string error;  // why there is no analysis at all (limits, bad input), or ""

@@ -54,7 +54,9 @@ class Arena {
     nodes_.clear();
     arcs_.clear();
   }
-  std::size_t bytes() const { return nodes_.capacity() * sizeof(Node) + arcs_.capacity() * sizeof(Arc); }
+  std::size_t bytes() const {
+    return nodes_.capacity() * sizeof(Node) + arcs_.capacity() * sizeof(Arc);
+  }
   std::vector<Node> nodes_;
   std::vector<Arc> arcs_;
 };
@@ -78,8 +80,8 @@ std::uint32_t follow(const Graph& g, std::uint32_t node, StringId role);
 class Unifier {
  public:
   Unifier(const Table& t, const AtomPool& atoms) : table_(t), atoms_(atoms) {}
-  bool unify(const Graph& a, std::uint32_t slot, const Graph& b, std::span<const StringId> drop_roles,
-             Arena& out, GraphRef& result);
+  bool unify(const Graph& a, std::uint32_t slot, const Graph& b,
+             std::span<const StringId> drop_roles, Arena& out, GraphRef& result);
   // Copies `g` into the arena with a root restriction and, optionally, one node's atom set.
   GraphRef copy(const Graph& g, std::span<const StringId> drop_roles, Arena& out,
                 std::uint32_t atom_node = kNone, StringId atom = kNone);

@@ -18,10 +18,12 @@ int run_analyze(Args args) {
       "dot", po::bool_switch(&dot), "print each SemSpec as Graphviz DOT instead of JSON")(
       "pretty", po::bool_switch(&pretty), "indent the JSON")(
       "max-words", po::value<int>(&a.max_words)->default_value(a.max_words), "refuse longer input")(
-      "timeout", po::value<int>(&a.timeout_ms)->default_value(a.timeout_ms), "milliseconds per sentence")(
-      "strict-meets", po::bool_switch(&a.strict_meets), "read `meets` as strict adjacency");
+      "timeout", po::value<int>(&a.timeout_ms)->default_value(a.timeout_ms),
+      "milliseconds per sentence")("strict-meets", po::bool_switch(&a.strict_meets),
+                                   "read `meets` as strict adjacency");
   std::vector<std::string> positional;
-  if (int rc = parse_args(args, opts, positional, "ecg analyze [options] [SENTENCE ...]"); rc >= 0) return rc;
+  if (int rc = parse_args(args, opts, positional, "ecg analyze [options] [SENTENCE ...]"); rc >= 0)
+    return rc;
   auto table = open_table(table_opts, "analyze");
   if (!table) return 2;
   Analyzer analyzer(*table, a);

@@ -10,8 +10,8 @@ namespace construe::cli {
 namespace po = boost::program_options;
 
 nlohmann::json understand(const Table& table, Analyzer& analyzer, const Specializer& specializer,
-                          Discourse& discourse, const std::string& sentence, const ReferenceQuery* world,
-                          AnalysisResult* analysis_out) {
+                          Discourse& discourse, const std::string& sentence,
+                          const ReferenceQuery* world, AnalysisResult* analysis_out) {
   AnalysisResult r = analyzer.analyze(sentence);
   nlohmann::json ntuple;
   if (r.analyses.empty() || !r.ok) {
@@ -35,7 +35,8 @@ int run_ntuple(Args args) {
   add_table_options(opts, table_opts);
   opts.add_options()("pretty", po::bool_switch(&pretty), "indent the JSON");
   std::vector<std::string> positional;
-  if (int rc = parse_args(args, opts, positional, "ecg ntuple [options] [SENTENCE ...]"); rc >= 0) return rc;
+  if (int rc = parse_args(args, opts, positional, "ecg ntuple [options] [SENTENCE ...]"); rc >= 0)
+    return rc;
   auto table = open_table(table_opts, "ntuple");
   if (!table) return 2;
   auto specializer = Specializer::create(*table);
@@ -47,7 +48,8 @@ int run_ntuple(Args args) {
   Discourse discourse(*table);
   int failures = 0;
   for (const std::string& s : read_sentences(positional, std::cin)) {
-    nlohmann::json n = understand(*table, analyzer, specializer.value(), discourse, s, nullptr, nullptr);
+    nlohmann::json n =
+        understand(*table, analyzer, specializer.value(), discourse, s, nullptr, nullptr);
     if (n.value("predicate_type", "") == "not_understood") ++failures;
     std::cout << n.dump(pretty ? 2 : -1) << '\n';
   }

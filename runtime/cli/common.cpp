@@ -1,8 +1,8 @@
 #include "cli/common.hpp"
 
+#include <unistd.h>
 #include <filesystem>
 #include <iostream>
-#include <unistd.h>
 
 namespace construe::cli {
 namespace po = boost::program_options;
@@ -14,13 +14,16 @@ std::string executable_dir() {
 }
 
 void add_table_options(po::options_description& opts, TableOptions& t) {
-  opts.add_options()("table,t", po::value<std::string>(&t.table), "the construction table (.ecgt) to use")(
+  opts.add_options()("table,t", po::value<std::string>(&t.table),
+                     "the construction table (.ecgt) to use")(
       "lang", po::value<std::string>(&t.lang)->default_value("en"),
       "en or es: the default robot grammar of that language");
 }
 
 std::string default_table_path(const std::string& lang) {
-  return (std::filesystem::path(executable_dir()) / ".." / "share" / (lang + "-robot.ecgt")).lexically_normal().string();
+  return (std::filesystem::path(executable_dir()) / ".." / "share" / (lang + "-robot.ecgt"))
+      .lexically_normal()
+      .string();
 }
 
 std::optional<Table> open_table(const TableOptions& t, std::string_view command) {
@@ -63,7 +66,8 @@ int parse_args(Args args, po::options_description& opts, std::vector<std::string
   return -1;
 }
 
-std::vector<std::string> read_sentences(const std::vector<std::string>& positional, std::istream& in) {
+std::vector<std::string> read_sentences(const std::vector<std::string>& positional,
+                                        std::istream& in) {
   if (!positional.empty()) return positional;
   std::vector<std::string> out;
   std::string line;
@@ -74,12 +78,14 @@ std::vector<std::string> read_sentences(const std::vector<std::string>& position
   return out;
 }
 
-nlohmann::json tree_json(const Table& t, const AnalysisResult& r, const Analysis& a, std::uint32_t node) {
+nlohmann::json tree_json(const Table& t, const AnalysisResult& r, const Analysis& a,
+                         std::uint32_t node) {
   const ConstructNode& n = a.tree[node];
   nlohmann::json j{{"cxn", std::string(t.construction_name(n.construction))},
                    {"span", {n.begin, n.end}}};
   std::string words;
-  for (std::uint32_t i = n.begin; i < n.end; ++i) words += (i > n.begin ? " " : "") + r.tokens[i].text;
+  for (std::uint32_t i = n.begin; i < n.end; ++i)
+    words += (i > n.begin ? " " : "") + r.tokens[i].text;
   j["words"] = words;
   if (!n.role.empty()) j["role"] = n.role;
   if (n.candidate >= 0) {
@@ -92,7 +98,8 @@ nlohmann::json tree_json(const Table& t, const AnalysisResult& r, const Analysis
   if (!n.omitted.empty()) j["omitted"] = n.omitted;
   if (!n.children.empty()) {
     nlohmann::json kids = nlohmann::json::array();
-    for (std::uint32_t c : n.children) kids.push_back(tree_json(t, r, a, c));
+    for (std::uint32_t c : n.children)
+      kids.push_back(tree_json(t, r, a, c));
     j["children"] = std::move(kids);
   }
   return j;
@@ -101,7 +108,8 @@ nlohmann::json tree_json(const Table& t, const AnalysisResult& r, const Analysis
 nlohmann::json analysis_json(const Table& t, std::string_view input, const AnalysisResult& r) {
   nlohmann::json j{{"input", std::string(input)}};
   nlohmann::json tokens = nlohmann::json::array();
-  for (const Token& tok : r.tokens) tokens.push_back(tok.text);
+  for (const Token& tok : r.tokens)
+    tokens.push_back(tok.text);
   j["tokens"] = std::move(tokens);
   j["ok"] = r.ok;
   j["partial"] = r.partial;
@@ -109,13 +117,15 @@ nlohmann::json analysis_json(const Table& t, std::string_view input, const Analy
   if (!r.error.empty()) j["error"] = r.error;
   if (!r.unknown_words.empty()) {
     nlohmann::json u = nlohmann::json::array();
-    for (std::uint32_t p : r.unknown_words) u.push_back({{"word", r.tokens[p].text}, {"position", p + 1}});
+    for (std::uint32_t p : r.unknown_words)
+      u.push_back({{"word", r.tokens[p].text}, {"position", p + 1}});
     j["unknown_words"] = std::move(u);
     j["messages"] = unknown_word_messages(r);
   }
   if (!r.left_out.empty()) {
     nlohmann::json l = nlohmann::json::array();
-    for (std::uint32_t p : r.left_out) l.push_back({{"word", r.tokens[p].text}, {"position", p + 1}});
+    for (std::uint32_t p : r.left_out)
+      l.push_back({{"word", r.tokens[p].text}, {"position", p + 1}});
     j["left_out"] = std::move(l);
   }
   if (!r.analyses.empty()) {
@@ -125,12 +135,14 @@ nlohmann::json analysis_json(const Table& t, std::string_view input, const Analy
       j["tree"] = tree_json(t, r, best, best.roots.front());
     } else {
       nlohmann::json roots = nlohmann::json::array();
-      for (std::uint32_t root : best.roots) roots.push_back(tree_json(t, r, best, root));
+      for (std::uint32_t root : best.roots)
+        roots.push_back(tree_json(t, r, best, root));
       j["roots"] = std::move(roots);
     }
     j["semspec"] = best.semspec.to_json();
     nlohmann::json costs = nlohmann::json::array();
-    for (const Analysis& a : r.analyses) costs.push_back(a.cost);
+    for (const Analysis& a : r.analyses)
+      costs.push_back(a.cost);
     j["costs"] = std::move(costs);
   }
   j["time_us"] = r.stats.microseconds;

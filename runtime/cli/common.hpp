@@ -35,20 +35,21 @@ int parse_args(Args args, boost::program_options::options_description& opts,
 
 // The sentences to process: the positional words, each one sentence, or else one per line
 // of standard input (blank lines kept, so that line numbers match).
-std::vector<std::string> read_sentences(const std::vector<std::string>& positional, std::istream& in);
+std::vector<std::string> read_sentences(const std::vector<std::string>& positional,
+                                        std::istream& in);
 
 // The construction tree of an analysis as nested JSON.
-nlohmann::json tree_json(const Table& t, const AnalysisResult& r, const Analysis& a, std::uint32_t node);
+nlohmann::json tree_json(const Table& t, const AnalysisResult& r, const Analysis& a,
+                         std::uint32_t node);
 // One JSON record for an analysed sentence (the shape `ecg analyze` prints, docs/analyzer.md).
 nlohmann::json analysis_json(const Table& t, std::string_view input, const AnalysisResult& r);
-
 
 // Analysis, specialization and discourse resolution of one sentence; a sentence with no
 // complete analysis gives a not_understood n-tuple naming the unknown words. The analysis is
 // handed back through `analysis_out` when given.
 nlohmann::json understand(const Table& table, Analyzer& analyzer, const Specializer& specializer,
-                          Discourse& discourse, const std::string& sentence, const ReferenceQuery* world,
-                          AnalysisResult* analysis_out);
+                          Discourse& discourse, const std::string& sentence,
+                          const ReferenceQuery* world, AnalysisResult* analysis_out);
 
 // The executable's folder (for the default table and world).
 std::string executable_dir();

@@ -10,7 +10,8 @@ void print_usage(std::ostream& out) {
   out << "usage: ecg COMMAND [OPTIONS] [ARGS]\n\ncommands:\n";
   for (const auto& c : construe::cli::commands()) {
     out << "  " << c.name;
-    for (std::size_t i = c.name.size(); i < 10; ++i) out << ' ';
+    for (std::size_t i = c.name.size(); i < 10; ++i)
+      out << ' ';
     out << c.summary << '\n';
   }
   out << "\n`ecg COMMAND --help` describes a command's options.\n";

@@ -19,7 +19,7 @@
 namespace construe::dialog {
 
 struct Options {
-  std::uint64_t seed = 1;     // the solver's generator for indefinite descriptions
+  std::uint64_t seed = 1;  // the solver's generator for indefinite descriptions
   AnalyzerOptions analyzer;
   std::size_t undo_depth = 32;
 };
@@ -27,7 +27,7 @@ struct Options {
 struct Turn {
   std::string input;
   AnalysisResult analysis;
-  nlohmann::json ntuple;   // the specializer's n-tuple, discourse resolved
+  nlohmann::json ntuple;  // the specializer's n-tuple, discourse resolved
   solver::Outcome outcome;
   double analysis_us = 0, specialization_us = 0, solving_us = 0;
   // {"input", "reply", "status", "ntuple", "actions", "world", "answer"?, "pending"?,

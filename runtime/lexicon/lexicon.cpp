@@ -6,7 +6,9 @@
 namespace construe {
 namespace {
 
-bool has_usable_instance(const Table& t, ConstructionIndex c) { return t.construction(c).nodes_count > 0; }
+bool has_usable_instance(const Table& t, ConstructionIndex c) {
+  return t.construction(c).nodes_count > 0;
+}
 
 void add_orths(const Table& t, std::string_view word, std::uint32_t pos, bool folded,
                std::vector<LexicalCandidate>& out) {
@@ -45,7 +47,8 @@ void add_forms(const Table& t, std::string_view word, std::uint32_t begin, std::
   }
 }
 
-void add_number(const Table& t, const Token& tok, std::uint32_t pos, std::vector<LexicalCandidate>& out) {
+void add_number(const Table& t, const Token& tok, std::uint32_t pos,
+                std::vector<LexicalCandidate>& out) {
   const format::ParametersRecord& p = t.parameters();
   double v = std::strtod(tok.text.c_str(), nullptr);
   std::uint32_t entry = v == 1.0 ? p.number_singular : p.number_plural;
@@ -89,7 +92,8 @@ Lexicalized lexicalize(const Table& t, const std::vector<Token>& tokens) {
     }
     bool covered = !out.empty();
     for (std::uint32_t k = 0; k < i && !covered; ++k) {
-      for (const LexicalCandidate& c : lex.by_start[k]) covered = covered || c.end > i;
+      for (const LexicalCandidate& c : lex.by_start[k])
+        covered = covered || c.end > i;
     }
     if (covered) continue;
     lex.unknown.push_back(i);

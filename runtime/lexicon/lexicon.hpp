@@ -20,8 +20,8 @@ struct LexicalCandidate {
   std::string value;                               // the digits
   std::uint32_t entry = format::kNone;             // lexical entry (token + inflection)
   std::string lemma, inflection;                   // for display
-  bool unknown = false;  // the UNKNOWN-ITEM fallback
-  bool folded = false;   // found after folding case
+  bool unknown = false;                            // the UNKNOWN-ITEM fallback
+  bool folded = false;                             // found after folding case
 };
 
 struct Lexicalized {

@@ -14,12 +14,15 @@ bool is_space(char32_t c) {
 // Marks that are tokens of their own. `.` inside a number and `'`/`-` inside a word are not.
 bool is_punctuation(char32_t c) {
   static constexpr std::array<char32_t, 20> marks{
-      ',', '.', '!', '?', ';', ':', '"', '(', ')', '[', ']', 0xBF /* ¿ */, 0xA1 /* ¡ */,
-      0xAB /* « */, 0xBB /* » */, 0x201C, 0x201D, 0x2018, 0x2019, 0x2026 /* … */};
+      ',',          '.',    '!',    '?',    ';',          ':',          '"',
+      '(',          ')',    '[',    ']',    0xBF /* ¿ */, 0xA1 /* ¡ */, 0xAB /* « */,
+      0xBB /* » */, 0x201C, 0x201D, 0x2018, 0x2019,       0x2026 /* … */};
   return std::find(marks.begin(), marks.end(), c) != marks.end();
 }
 
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
+bool is_digit(char c) {
+  return c >= '0' && c <= '9';
+}
 
 bool looks_numeric(std::string_view w) {
   std::size_t i = (w.size() > 1 && (w[0] == '-' || w[0] == '+')) ? 1 : 0;
@@ -88,15 +91,15 @@ namespace {
 
 char32_t lower(char32_t c) {
   if (c >= 'A' && c <= 'Z') return c + 32;
-  if ((c >= 0xC0 && c <= 0xDE && c != 0xD7)) return c + 32;           // Latin-1
-  if (c == 0x178) return 0xFF;                                        // Ÿ
+  if ((c >= 0xC0 && c <= 0xDE && c != 0xD7)) return c + 32;  // Latin-1
+  if (c == 0x178) return 0xFF;                               // Ÿ
   if (c >= 0x100 && c <= 0x17F && c != 0x130 && c != 0x138 && c != 0x149 && c != 0x17F) {
     bool odd_upper = (c >= 0x139 && c <= 0x148) || (c >= 0x179 && c <= 0x17E);
-    if (odd_upper) return (c % 2 == 1) ? c + 1 : c;                    // Latin Extended-A
+    if (odd_upper) return (c % 2 == 1) ? c + 1 : c;  // Latin Extended-A
     return (c % 2 == 0) ? c + 1 : c;
   }
-  if (c >= 0x391 && c <= 0x3AB && c != 0x3A2) return c + 32;          // Greek
-  if (c >= 0x410 && c <= 0x42F) return c + 32;                        // Cyrillic
+  if (c >= 0x391 && c <= 0x3AB && c != 0x3A2) return c + 32;  // Greek
+  if (c >= 0x410 && c <= 0x42F) return c + 32;                // Cyrillic
   if (c >= 0x400 && c <= 0x40F) return c + 80;
   return c;
 }
@@ -147,7 +150,8 @@ Result<std::vector<Token>, Error> tokenize(std::string_view text) {
       flush(pos);
     } else if (is_punctuation(cp) && !numeric_dot) {
       flush(pos);
-      out.push_back(Token{Token::Kind::Punctuation, std::string(text.substr(pos, n)), pos, pos + n});
+      out.push_back(
+          Token{Token::Kind::Punctuation, std::string(text.substr(pos, n)), pos, pos + n});
     } else if (word_begin == std::string_view::npos) {
       word_begin = pos;
     }

@@ -13,7 +13,8 @@ std::string_view SemSpec::type_name(std::uint32_t n) const {
 std::string_view SemSpec::lattice(std::uint32_t n) const {
   TypeId t = nodes_[n].type;
   if (t == format::kNone) return "";
-  static constexpr std::string_view kNames[] = {"schema", "construction", "map", "situation", "ontology"};
+  static constexpr std::string_view kNames[] = {"schema", "construction", "map", "situation",
+                                                "ontology"};
   return kNames[table_->types()[t].lattice];
 }
 
@@ -55,7 +56,8 @@ const std::vector<std::vector<std::pair<StringId, std::uint32_t>>>& SemSpec::ref
   if (referrers_.size() != nodes_.size()) {
     referrers_.assign(nodes_.size(), {});
     for (std::uint32_t n = 0; n < nodes_.size(); ++n) {
-      for (const auto& [role, target] : nodes_[n].roles) referrers_[target].emplace_back(role, n);
+      for (const auto& [role, target] : nodes_[n].roles)
+        referrers_[target].emplace_back(role, n);
     }
   }
   return referrers_;
@@ -112,8 +114,10 @@ std::string SemSpec::describe(std::uint32_t n) const {
 namespace {
 
 std::string_view trim_view(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
+    s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t'))
+    s.remove_suffix(1);
   return s;
 }
 
@@ -123,10 +127,12 @@ std::optional<std::string> SemSpec::check(std::uint32_t from, std::string_view f
   fact = trim_view(fact);
   auto found = [&](const std::vector<std::uint32_t>& nodes) {
     std::string d;
-    for (std::uint32_t n : nodes) d += (d.empty() ? "" : ", ") + describe(n);
+    for (std::uint32_t n : nodes)
+      d += (d.empty() ? "" : ", ") + describe(n);
     return d.empty() ? std::string("nothing") : d;
   };
-  auto split = [&](std::string_view op) -> std::optional<std::pair<std::string_view, std::string_view>> {
+  auto split =
+      [&](std::string_view op) -> std::optional<std::pair<std::string_view, std::string_view>> {
     std::size_t p = fact.find(op);
     if (p == std::string_view::npos) return std::nullopt;
     return std::make_pair(trim_view(fact.substr(0, p)), trim_view(fact.substr(p + op.size())));
@@ -139,8 +145,8 @@ std::optional<std::string> SemSpec::check(std::uint32_t from, std::string_view f
     for (std::uint32_t x : a) {
       if (std::binary_search(b.begin(), b.end(), x)) return std::nullopt;
     }
-    return "'" + std::string(p->first) + "' (" + found(a) + ") and '" + std::string(p->second) + "' (" +
-           found(b) + ") are not the same node";
+    return "'" + std::string(p->first) + "' (" + found(a) + ") and '" + std::string(p->second) +
+           "' (" + found(b) + ") are not the same node";
   }
   if (ends_with(" exists") || ends_with(" absent")) {
     bool want = ends_with(" exists");
@@ -154,7 +160,8 @@ std::optional<std::string> SemSpec::check(std::uint32_t from, std::string_view f
     for (std::uint32_t n : nodes) {
       if (has_type(n, p->second)) return std::nullopt;
     }
-    return "'" + std::string(p->first) + "' is " + found(nodes) + ", not " + std::string(p->second) + " or below";
+    return "'" + std::string(p->first) + "' is " + found(nodes) + ", not " +
+           std::string(p->second) + " or below";
   }
   if (auto p = split(" = ")) {
     auto nodes = select(from, p->first);
@@ -187,7 +194,8 @@ nlohmann::json SemSpec::to_json() const {
     if (n.value) j["value"] = *n.value;
     if (!n.roles.empty()) {
       nlohmann::json roles = nlohmann::json::object();
-      for (const auto& [role, target] : n.roles) roles[std::string(table_->str(role))] = target;
+      for (const auto& [role, target] : n.roles)
+        roles[std::string(table_->str(role))] = target;
       j["roles"] = std::move(roles);
     }
     nodes.push_back(std::move(j));
@@ -210,7 +218,8 @@ std::string dot_escape(std::string_view s) {
 
 std::string SemSpec::to_dot(std::string_view title) const {
   std::ostringstream out;
-  out << "digraph \"" << dot_escape(title) << "\" {\n  rankdir=LR;\n  node [shape=box, fontname=\"Helvetica\"];\n";
+  out << "digraph \"" << dot_escape(title)
+      << "\" {\n  rankdir=LR;\n  node [shape=box, fontname=\"Helvetica\"];\n";
   for (std::uint32_t i = 0; i < nodes_.size(); ++i) {
     const Node& n = nodes_[i];
     std::string label = "#" + std::to_string(i);
@@ -224,7 +233,8 @@ std::string SemSpec::to_dot(std::string_view title) const {
   }
   for (std::uint32_t i = 0; i < nodes_.size(); ++i) {
     for (const auto& [role, target] : nodes_[i].roles) {
-      out << "  n" << i << " -> n" << target << " [label=\"" << dot_escape(table_->str(role)) << "\"];\n";
+      out << "  n" << i << " -> n" << target << " [label=\"" << dot_escape(table_->str(role))
+          << "\"];\n";
     }
   }
   out << "}\n";

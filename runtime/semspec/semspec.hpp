@@ -18,9 +18,9 @@ namespace construe {
 class SemSpec {
  public:
   struct Node {
-    TypeId type = format::kNone;  // kNone: untyped
-    std::uint16_t flags = 0;      // format::NodeFlags
-    std::optional<std::string> value;  // a string filler
+    TypeId type = format::kNone;                            // kNone: untyped
+    std::uint16_t flags = 0;                                // format::NodeFlags
+    std::optional<std::string> value;                       // a string filler
     std::vector<std::pair<StringId, std::uint32_t>> roles;  // role name -> node, sorted by id
   };
 

@@ -34,7 +34,8 @@ void check(const json& root, const json& schema, const json& v, const std::strin
       check(root, alt, v, at, inner);
       fits += inner.empty() ? 1 : 0;
     }
-    if (fits != 1) out.push_back(at + ": fits " + std::to_string(fits) + " of the oneOf alternatives, not one");
+    if (fits != 1)
+      out.push_back(at + ": fits " + std::to_string(fits) + " of the oneOf alternatives, not one");
     return;
   }
   if (schema.contains("type") && !has_type(v, schema["type"])) {
@@ -43,30 +44,37 @@ void check(const json& root, const json& schema, const json& v, const std::strin
   }
   if (schema.contains("enum")) {
     bool ok = false;
-    for (const json& e : schema["enum"]) ok = ok || e == v;
+    for (const json& e : schema["enum"])
+      ok = ok || e == v;
     if (!ok) out.push_back(at + ": " + v.dump() + " is not one of " + schema["enum"].dump());
   }
   if (v.is_number()) {
-    if (schema.contains("minimum") && v.get<double>() < schema["minimum"].get<double>()) out.push_back(at + ": below minimum");
-    if (schema.contains("maximum") && v.get<double>() > schema["maximum"].get<double>()) out.push_back(at + ": above maximum");
+    if (schema.contains("minimum") && v.get<double>() < schema["minimum"].get<double>())
+      out.push_back(at + ": below minimum");
+    if (schema.contains("maximum") && v.get<double>() > schema["maximum"].get<double>())
+      out.push_back(at + ": above maximum");
   }
   if (v.is_object()) {
     for (const json& r : schema.value("required", json::array())) {
-      if (!v.contains(r.get<std::string>())) out.push_back(at + ": lacks required '" + r.get<std::string>() + "'");
+      if (!v.contains(r.get<std::string>()))
+        out.push_back(at + ": lacks required '" + r.get<std::string>() + "'");
     }
     const json props = schema.value("properties", json::object());
     for (const auto& [k, child] : v.items()) {
       if (props.contains(k)) {
         check(root, props[k], child, at + "/" + k, out);
-      } else if (schema.contains("additionalProperties") && schema["additionalProperties"] == false) {
+      } else if (schema.contains("additionalProperties") &&
+                 schema["additionalProperties"] == false) {
         out.push_back(at + ": unexpected property '" + k + "'");
       }
     }
   }
   if (v.is_array()) {
-    if (schema.contains("minItems") && v.size() < schema["minItems"].get<std::size_t>()) out.push_back(at + ": too few items");
+    if (schema.contains("minItems") && v.size() < schema["minItems"].get<std::size_t>())
+      out.push_back(at + ": too few items");
     if (schema.contains("items")) {
-      for (std::size_t i = 0; i < v.size(); ++i) check(root, schema["items"], v[i], at + "/" + std::to_string(i), out);
+      for (std::size_t i = 0; i < v.size(); ++i)
+        check(root, schema["items"], v[i], at + "/" + std::to_string(i), out);
     }
   }
 }

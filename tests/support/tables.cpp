@@ -1,9 +1,9 @@
 #include "support/tables.hpp"
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "ecgc/grammar.hpp"
 #include "ecgc/load.hpp"
@@ -44,11 +44,13 @@ std::string icsi_dir() {
 std::string comp_robots_prefs_with(const std::string& extra_lines) {
   namespace fs = std::filesystem;
   static int counter = 0;
-  fs::path dir = fs::temp_directory_path() / ("construe-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+  fs::path dir = fs::temp_directory_path() /
+                 ("construe-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
   fs::create_directories(dir);
   fs::path prefs = dir / "test.prefs";
   std::ofstream out(prefs);
-  out << "BASE = " << icsi_dir() << "\ninclude " << icsi_dir() << "/compRobots.prefs\n" << extra_lines << '\n';
+  out << "BASE = " << icsi_dir() << "\ninclude " << icsi_dir() << "/compRobots.prefs\n"
+      << extra_lines << '\n';
   return prefs.string();
 }
 

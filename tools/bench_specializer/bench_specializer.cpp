@@ -41,8 +41,10 @@ int main(int argc, char** argv) {
       corpora.push_back(a);
     }
   }
-  if (table_path.empty()) table_path = std::string(CONSTRUE_BINARY_DIR) + "/share/" + lang + "-robot.ecgt";
-  if (corpora.empty()) corpora.push_back(std::string(CONSTRUE_SOURCE_DIR) + "/corpora/" + lang + "-robot");
+  if (table_path.empty())
+    table_path = std::string(CONSTRUE_BINARY_DIR) + "/share/" + lang + "-robot.ecgt";
+  if (corpora.empty())
+    corpora.push_back(std::string(CONSTRUE_SOURCE_DIR) + "/corpora/" + lang + "-robot");
   auto table = construe::Table::open(table_path);
   if (!table) {
     std::cerr << table.error().message << '\n';
@@ -86,12 +88,17 @@ int main(int argc, char** argv) {
     per_utterance.push_back(percentile(times, 0.5));
   }
   double total = 0;
-  for (double t : per_utterance) total += t;
-  std::printf("%s: %zu utterances, specialization + discourse per utterance (median of %d repeats):\n",
-              table_path.c_str(), per_utterance.size(), repeats);
-  std::printf("  median %.2f us, p95 %.2f us, max %.2f us, mean %.2f us, %.0f utterances/s (check %zu)\n",
-              percentile(per_utterance, 0.5), percentile(per_utterance, 0.95),
-              percentile(per_utterance, 1.0), per_utterance.empty() ? 0.0 : total / static_cast<double>(per_utterance.size()),
-              per_utterance.empty() ? 0.0 : 1e6 * static_cast<double>(per_utterance.size()) / total, checksum);
+  for (double t : per_utterance)
+    total += t;
+  std::printf(
+      "%s: %zu utterances, specialization + discourse per utterance (median of %d repeats):\n",
+      table_path.c_str(), per_utterance.size(), repeats);
+  std::printf(
+      "  median %.2f us, p95 %.2f us, max %.2f us, mean %.2f us, %.0f utterances/s (check %zu)\n",
+      percentile(per_utterance, 0.5), percentile(per_utterance, 0.95),
+      percentile(per_utterance, 1.0),
+      per_utterance.empty() ? 0.0 : total / static_cast<double>(per_utterance.size()),
+      per_utterance.empty() ? 0.0 : 1e6 * static_cast<double>(per_utterance.size()) / total,
+      checksum);
   return 0;
 }

@@ -10,9 +10,9 @@
 //   bench_world [--repeats N] [--world FILE]
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <string>
 #include <vector>
 

@@ -9,8 +9,10 @@ namespace construe::corpus {
 namespace {
 
 std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
+    s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
   return s;
 }
 
@@ -19,11 +21,16 @@ struct KeyKind {
   Expectation::Kind kind;
 };
 constexpr KeyKind kKeys[] = {
-    {"analysis:", Expectation::Kind::Analysis}, {"fact:", Expectation::Kind::Fact},
-    {"cxn:", Expectation::Kind::Construction},  {"unknown:", Expectation::Kind::Unknown},
-    {"ntuple-file:", Expectation::Kind::NTupleFile}, {"ntuple:", Expectation::Kind::NTuple},
-    {"status:", Expectation::Kind::Status},     {"reply~", Expectation::Kind::ReplyRegex},
-    {"reply:", Expectation::Kind::Reply},       {"world:", Expectation::Kind::World},
+    {"analysis:", Expectation::Kind::Analysis},
+    {"fact:", Expectation::Kind::Fact},
+    {"cxn:", Expectation::Kind::Construction},
+    {"unknown:", Expectation::Kind::Unknown},
+    {"ntuple-file:", Expectation::Kind::NTupleFile},
+    {"ntuple:", Expectation::Kind::NTuple},
+    {"status:", Expectation::Kind::Status},
+    {"reply~", Expectation::Kind::ReplyRegex},
+    {"reply:", Expectation::Kind::Reply},
+    {"world:", Expectation::Kind::World},
 };
 
 }  // namespace
@@ -39,7 +46,9 @@ Result<std::vector<Item>, Error> read_corpus_file(const std::string& path) {
   std::set<std::string> names;
   std::string raw;
   int line = 0;
-  auto fail = [&](const std::string& why) { return Error{path + ":" + std::to_string(line) + ": " + why}; };
+  auto fail = [&](const std::string& why) {
+    return Error{path + ":" + std::to_string(line) + ": " + why};
+  };
   while (std::getline(in, raw)) {
     ++line;
     std::string_view s = trim(raw);
@@ -91,7 +100,8 @@ Result<std::vector<Item>, Error> read_corpus_file(const std::string& path) {
     for (const KeyKind& k : kKeys) {
       if (s.substr(0, k.key.size()) != k.key) continue;
       if (item.turns.empty()) return fail("an expectation before any '> utterance'");
-      item.turns.back().expect.push_back(Expectation{k.kind, std::string(trim(s.substr(k.key.size()))), line});
+      item.turns.back().expect.push_back(
+          Expectation{k.kind, std::string(trim(s.substr(k.key.size()))), line});
       matched = true;
       break;
     }
@@ -112,7 +122,8 @@ Result<Corpus, Error> read_corpus(const std::string& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) {
     for (const auto& e : fs::directory_iterator(path, ec)) {
-      if (e.is_regular_file() && e.path().extension() == ".corpus") c.files.push_back(e.path().string());
+      if (e.is_regular_file() && e.path().extension() == ".corpus")
+        c.files.push_back(e.path().string());
     }
     std::sort(c.files.begin(), c.files.end());
   } else if (fs::is_regular_file(path, ec)) {
@@ -123,7 +134,8 @@ Result<Corpus, Error> read_corpus(const std::string& path) {
   for (const std::string& f : c.files) {
     auto items = read_corpus_file(f);
     if (!items) return items.error();
-    for (Item& i : items.value()) c.items.push_back(std::move(i));
+    for (Item& i : items.value())
+      c.items.push_back(std::move(i));
   }
   if (c.items.empty()) return Error{"the corpus " + path + " holds no item"};
   return c;

@@ -12,7 +12,18 @@
 namespace construe::corpus {
 
 struct Expectation {
-  enum class Kind { Analysis, Fact, Construction, Unknown, NTuple, NTupleFile, Status, Reply, ReplyRegex, World };
+  enum class Kind {
+    Analysis,
+    Fact,
+    Construction,
+    Unknown,
+    NTuple,
+    NTupleFile,
+    Status,
+    Reply,
+    ReplyRegex,
+    World
+  };
   Kind kind = Kind::Fact;
   std::string text;  // after the "key:" prefix, trimmed
   int line = 0;

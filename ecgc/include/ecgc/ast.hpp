@@ -140,10 +140,10 @@ struct OntologyType {
 
 struct OntologyFile {
   FileId file;
-  bool combined = false;  // read as one part of several files (section 5.4)
+  bool combined = false;            // read as one part of several files (section 5.4)
   std::vector<OntologyType> types;  // in file order; a repeated name replaces the earlier
-  std::uint32_t relations = 0;  // rel/fun/eq statements: parsed, not used
-  std::uint32_t instances = 0;  // INSTS: statements: parsed, not used
+  std::uint32_t relations = 0;      // rel/fun/eq statements: parsed, not used
+  std::uint32_t instances = 0;      // INSTS: statements: parsed, not used
 };
 
 // ---- .tokens ---------------------------------------------------------------------------
@@ -226,12 +226,12 @@ struct PrefsSetting {
   std::string value;  // `"` deleted, trimmed; ends at a second '=' as in the ICSI reader
   Span span;          // the whole line
   Span key_span;
-  Span value_span;    // as written (quotes included); empty at the '=' when there is no value
+  Span value_span;  // as written (quotes included); empty at the '=' when there is no value
 };
 
 struct Prefs {
   FileId file;
-  std::string base_dir;  // directory relative paths resolve against
+  std::string base_dir;                // directory relative paths resolve against
   std::vector<PrefsSetting> settings;  // in file order; repeated keys kept
   std::vector<std::pair<std::string, std::vector<PrefsItem>>> lists;  // recognised lists
   std::vector<PrefsItem> ignored_blocks;  // keys of unrecognised `KEY ::==` blocks

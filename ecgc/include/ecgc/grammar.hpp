@@ -38,7 +38,7 @@ struct RoleInfo {
   std::string name;
   std::optional<Type> type;  // none: untyped
   Kind kind = Kind::Role;
-  Span span;                           // where it was declared
+  Span span;                             // where it was declared
   std::uint32_t declared_in = kNoIndex;  // definition (same lattice) that declared it
 };
 
@@ -55,7 +55,7 @@ struct ConstraintInfo {
   enum class ValueKind : std::uint8_t { None, Ontology, String, SchemaName, Invalid };
   ValueKind value_kind = ValueKind::None;
   std::optional<Type> value_type;
-  std::string value_text;  // strings keep their quotes, as the ICSI tools store them
+  std::string value_text;    // strings keep their quotes, as the ICSI tools store them
   bool overridable() const;  // carries a value (<--, #, <=), see section 4.8
 };
 
@@ -111,7 +111,7 @@ struct TokenInfo {
 };
 
 struct InflectionInfo {
-  std::string key;  // canonical inflection set
+  std::string key;                             // canonical inflection set
   std::vector<ConstraintInfo> constructional;  // from the Constructional section
   std::vector<ConstraintInfo> meaning;         // from the Meaning section
   std::vector<std::uint32_t> constructions;    // Meaning section list (the one consulted)
@@ -164,8 +164,8 @@ struct Grammar {
 
   std::optional<Type> find(Lattice lattice, std::string_view name) const;
   std::string_view name(Type t) const;
-  bool subtype(Type sub, Type super) const;     // sub is below super (or equal)
-  bool comparable(Type a, Type b) const;        // same lattice and one below the other
+  bool subtype(Type sub, Type super) const;  // sub is below super (or equal)
+  bool comparable(Type a, Type b) const;     // same lattice and one below the other
   std::size_t lattice_size(Lattice l) const;
 
   std::unordered_map<std::string, std::uint32_t> index[5];

@@ -27,8 +27,8 @@ struct Header {
   std::uint32_t format_version;
   std::uint32_t header_size;  // sizeof(Header)
   std::uint64_t file_size;
-  std::uint64_t checksum;      // XXH3-64 of bytes [header_size, file_size)
-  std::uint64_t source_hash;   // XXH3-64 of the grammar sources the table was built from
+  std::uint64_t checksum;     // XXH3-64 of bytes [header_size, file_size)
+  std::uint64_t source_hash;  // XXH3-64 of the grammar sources the table was built from
   std::uint32_t section_count;
   std::uint32_t reserved;
 };
@@ -41,32 +41,32 @@ struct SectionEntry {
 };
 
 enum class SectionId : std::uint32_t {
-  StringRefs = 1,      // StringRef: every string, by StringId = index
-  StringBytes = 2,     // char: the bytes StringRefs point into
-  Lattices = 3,        // LatticeRecord x 5, in Lattice order
-  Types = 4,           // TypeRecord: all types of all lattices; TypeId = index
-  TypeParents = 5,     // u32 TypeId
-  Ancestors = 6,       // u64 words of per-type ancestor bitsets (see LatticeRecord)
-  Schemas = 7,         // SchemaRecord, one per schema-lattice type, in type order
-  Roles = 8,           // RoleRecord
-  Constructions = 9,   // ConstructionRecord, one per construction type, in type order
-  Constituents = 10,   // ConstituentRecord
-  Nodes = 11,          // NodeRecord: the canonical feature structures
-  Arcs = 12,           // ArcRecord
-  Fillers = 13,        // u64 words: per constituent, a bitset over construction indices
-  Projections = 14,    // u32 global constituent index: what each construction can start
-  Predictions = 15,    // u64 words: per constituent, the constructions that can start it
-  Orths = 16,          // OrthRecord, sorted by orth bytes
-  Forms = 17,          // FormRecord, sorted by form bytes
-  Analyses = 18,       // AnalysisRecord
-  Inflections = 19,    // InflectionRecord, sorted by key bytes
-  LexEntries = 20,     // LexEntryRecord, sorted by (lemma bytes, inflection)
-  Tokens = 21,         // TokenRecord
-  ConstraintText = 22, // u32 StringId: each definition's flattened constraints, as text
-  Parameters = 23,     // ParametersRecord x 1
-  Mappings = 24,       // MappingRecord
-  Examples = 25,       // u32 StringId: the prefs file's example sentences
-  Templates = 26,      // char: reserved for the specializer's templates (may be empty)
+  StringRefs = 1,       // StringRef: every string, by StringId = index
+  StringBytes = 2,      // char: the bytes StringRefs point into
+  Lattices = 3,         // LatticeRecord x 5, in Lattice order
+  Types = 4,            // TypeRecord: all types of all lattices; TypeId = index
+  TypeParents = 5,      // u32 TypeId
+  Ancestors = 6,        // u64 words of per-type ancestor bitsets (see LatticeRecord)
+  Schemas = 7,          // SchemaRecord, one per schema-lattice type, in type order
+  Roles = 8,            // RoleRecord
+  Constructions = 9,    // ConstructionRecord, one per construction type, in type order
+  Constituents = 10,    // ConstituentRecord
+  Nodes = 11,           // NodeRecord: the canonical feature structures
+  Arcs = 12,            // ArcRecord
+  Fillers = 13,         // u64 words: per constituent, a bitset over construction indices
+  Projections = 14,     // u32 global constituent index: what each construction can start
+  Predictions = 15,     // u64 words: per constituent, the constructions that can start it
+  Orths = 16,           // OrthRecord, sorted by orth bytes
+  Forms = 17,           // FormRecord, sorted by form bytes
+  Analyses = 18,        // AnalysisRecord
+  Inflections = 19,     // InflectionRecord, sorted by key bytes
+  LexEntries = 20,      // LexEntryRecord, sorted by (lemma bytes, inflection)
+  Tokens = 21,          // TokenRecord
+  ConstraintText = 22,  // u32 StringId: each definition's flattened constraints, as text
+  Parameters = 23,      // ParametersRecord x 1
+  Mappings = 24,        // MappingRecord
+  Examples = 25,        // u32 StringId: the prefs file's example sentences
+  Templates = 26,       // char: reserved for the specializer's templates (may be empty)
 };
 inline constexpr std::uint32_t kSectionCount = 26;
 
@@ -75,7 +75,13 @@ struct StringRef {
   std::uint32_t length;
 };
 
-enum class Lattice : std::uint32_t { Schema = 0, Construction = 1, Map = 2, Situation = 3, Ontology = 4 };
+enum class Lattice : std::uint32_t {
+  Schema = 0,
+  Construction = 1,
+  Map = 2,
+  Situation = 3,
+  Ontology = 4
+};
 inline constexpr std::uint32_t kLatticeCount = 5;
 
 // The types of one lattice are TypeIds [first_type, first_type + count). Type t's ancestor
@@ -105,9 +111,9 @@ struct RoleRecord {
 };
 
 struct SchemaRecord {
-  std::uint32_t type;  // TypeId
-  std::uint32_t roles_begin, roles_count;            // into Roles, inherited ones included
-  std::uint32_t constraints_begin, constraints_count; // into ConstraintText
+  std::uint32_t type;                                  // TypeId
+  std::uint32_t roles_begin, roles_count;              // into Roles, inherited ones included
+  std::uint32_t constraints_begin, constraints_count;  // into ConstraintText
 };
 
 enum ConstructionFlags : std::uint32_t {
@@ -122,14 +128,14 @@ enum ConstructionFlags : std::uint32_t {
 // nodes_begin + nodes_count); node 0 of it is the root; node references inside it (arcs,
 // meaning_node, constituent slots) are relative to nodes_begin.
 struct ConstructionRecord {
-  std::uint32_t type;  // TypeId
-  std::uint32_t flags; // ConstructionFlags
+  std::uint32_t type;                                          // TypeId
+  std::uint32_t flags;                                         // ConstructionFlags
   std::uint32_t constructional_type, form_type, meaning_type;  // TypeId or kNone
   std::uint32_t orth;  // StringId of the lexeme (without quotes) or kNone
   std::uint32_t constituents_begin, constituents_count;  // into Constituents
   std::uint32_t nodes_begin, nodes_count;
-  std::uint32_t meaning_node;  // or kNone
-  std::uint32_t evokes_begin, evokes_count;  // into Roles
+  std::uint32_t meaning_node;                          // or kNone
+  std::uint32_t evokes_begin, evokes_count;            // into Roles
   std::uint32_t constraints_begin, constraints_count;  // into ConstraintText
   std::uint32_t projections_begin, projections_count;  // into Projections
   std::uint32_t concrete_subtypes;  // number of concrete constructions below it (itself too)
@@ -139,19 +145,19 @@ struct ConstructionRecord {
 enum ConstituentFlags : std::uint32_t {
   kOptional = 1u << 0,
   kExtraposed = 1u << 1,
-  kOmissible = 1u << 2,  // may be left out (omit_cost is finite)
+  kOmissible = 1u << 2,          // may be left out (omit_cost is finite)
   kKeepInRestriction = 1u << 3,  // a chain from outside reaches through this constituent
 };
 
 // A constituent of a phrasal construction, after inheritance. Costs are natural logs of
 // probabilities (0 = certain); a cost of -infinity is stored as -1e300.
 struct ConstituentRecord {
-  std::uint32_t name;          // StringId
-  std::uint32_t type;          // TypeId of its construction type
-  std::uint32_t construction;  // index of the owning construction
-  std::uint32_t flags;         // ConstituentFlags
-  std::uint32_t slot_node;     // node of the owner's canonical instance it fills
-  std::uint32_t fillers_begin; // Fillers word offset: bitset over construction indices
+  std::uint32_t name;               // StringId
+  std::uint32_t type;               // TypeId of its construction type
+  std::uint32_t construction;       // index of the owning construction
+  std::uint32_t flags;              // ConstituentFlags
+  std::uint32_t slot_node;          // node of the owner's canonical instance it fills
+  std::uint32_t fillers_begin;      // Fillers word offset: bitset over construction indices
   std::uint32_t predictions_begin;  // Predictions word offset: bitset over constructions
   std::uint32_t reserved;
   std::uint64_t predecessors;  // bit k: constituent k must come before this one
@@ -167,8 +173,8 @@ enum NodeFlags : std::uint32_t {
 };
 
 struct NodeRecord {
-  std::uint32_t type;   // TypeId or kNone
-  std::uint32_t atom;   // StringId of a string value or kNone
+  std::uint32_t type;        // TypeId or kNone
+  std::uint32_t atom;        // StringId of a string value or kNone
   std::uint32_t arcs_begin;  // into Arcs
   std::uint16_t arcs_count;
   std::uint16_t flags;  // NodeFlags
@@ -206,12 +212,12 @@ struct LexEntryRecord {
   std::uint32_t construction;  // index: the token's parent
   std::uint32_t token;         // index into Tokens or kNone
   std::uint32_t nodes_begin, nodes_count;
-  std::uint32_t value_node;    // NumberType entries: the node (relative) taking the digits
+  std::uint32_t value_node;  // NumberType entries: the node (relative) taking the digits
 };
 
 struct TokenRecord {
-  std::uint32_t lemma;   // StringId
-  std::uint32_t parent;  // construction index
+  std::uint32_t lemma;                                 // StringId
+  std::uint32_t parent;                                // construction index
   std::uint32_t constraints_begin, constraints_count;  // into ConstraintText
 };
 
@@ -223,12 +229,12 @@ struct ParametersRecord {
   std::int32_t num_analyses;
   std::uint32_t flags;  // ParameterFlags
   double multi_root_penalty;
-  double default_omission_prob;  // NaN when the prefs file sets none
-  std::uint32_t root;          // construction index or kNone
-  std::uint32_t unknown_word;  // construction index or kNone
+  double default_omission_prob;                  // NaN when the prefs file sets none
+  std::uint32_t root;                            // construction index or kNone
+  std::uint32_t unknown_word;                    // construction index or kNone
   std::uint32_t number_singular, number_plural;  // LexEntries index or kNone
-  std::uint32_t general_type_cxn;  // construction index or kNone
-  std::uint32_t grammar_name;  // StringId
+  std::uint32_t general_type_cxn;                // construction index or kNone
+  std::uint32_t grammar_name;                    // StringId
 };
 
 struct MappingRecord {
@@ -238,7 +244,7 @@ struct MappingRecord {
 // Every record is trivially copyable, padded to a multiple of 4 bytes, with no implicit
 // padding between fields, so that the bytes on disk are the bytes in memory.
 template <class T>
-constexpr bool kIsRecord = std::is_trivially_copyable_v<T> && std::is_standard_layout_v<T> &&
+constexpr bool kIsRecord = std::is_trivially_copyable_v<T>&& std::is_standard_layout_v<T> &&
                            sizeof(T) % 4 == 0 && std::has_unique_object_representations_v<T>;
 static_assert(kIsRecord<Header> && kIsRecord<SectionEntry> && kIsRecord<StringRef>);
 static_assert(kIsRecord<LatticeRecord> && kIsRecord<TypeRecord> && kIsRecord<RoleRecord>);
