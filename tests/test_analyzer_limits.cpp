@@ -2,8 +2,8 @@
 // clear error, within its limits (AnalyzerOptions: max_words, timeout_ms, max_items,
 // max_unifications), and never crash. Every result is also checked for sanity: trees
 // inside the input, roots left to right, costs that are log-probabilities, unknown words
-// that exist. A seeded random mutation run (the fuzz target's body, see
-// test_analyzer_fuzz.cpp) closes the file.
+// that exist. A seeded random mutation run (what the libFuzzer target tools/fuzz/fuzz_analyzer
+// does without coverage guidance, docs/fuzzing.md) closes the file.
 #include <catch2/catch.hpp>
 
 #include <chrono>

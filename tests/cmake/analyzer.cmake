@@ -44,17 +44,4 @@ foreach(g en-robot es-robot)
   endif()
 endforeach()
 
-# The libFuzzer target for the tokenizer and the analyzer (test_analyzer_fuzz.cpp explains
-# how to build and run it). Not a test: it runs until stopped.
-option(CONSTRUE_FUZZ "Build the fuzz_analyzer libFuzzer target (clang only)" OFF)
-if(CONSTRUE_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    message(FATAL_ERROR "CONSTRUE_FUZZ needs clang (libFuzzer)")
-  endif()
-  add_executable(fuzz_analyzer test_analyzer_fuzz.cpp)
-  target_compile_definitions(fuzz_analyzer PRIVATE ${CONSTRUE_TEST_DEFINES})
-  target_compile_options(fuzz_analyzer PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_options(fuzz_analyzer PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(fuzz_analyzer PRIVATE construe_analyzer construe_warnings)
-  add_dependencies(fuzz_analyzer analyzer_test_tables)
-endif()
+# The libFuzzer targets (fuzz_table, fuzz_analyzer) live in tools/fuzz (docs/fuzzing.md).
