@@ -1,18 +1,12 @@
-// Errors as values at the world module's boundary: a Boost.Outcome result whose error is
-// a plain struct. Reading value() of a failed result throws bad_result_access_with<E>.
+// The world module uses the project's one result type (construe/result.hpp) under its own
+// namespace, so that its headers read `world::Result` like the rest of the module.
 #pragma once
 
-#include <boost/outcome/basic_result.hpp>
-#include <boost/outcome/policy/throw_bad_result_access.hpp>
-#include <boost/outcome/success_failure.hpp>
+#include "construe/result.hpp"
 
 namespace construe::world {
 
-template <class T, class E>
-using Result =
-    boost::outcome_v2::basic_result<T, E,
-                                    boost::outcome_v2::policy::throw_bad_result_access<E, void>>;
-
-using boost::outcome_v2::failure;
+using construe::failure;
+using construe::Result;
 
 }  // namespace construe::world
