@@ -1,4 +1,4 @@
-# `ecg coverage` (docs/coverage.md): which parts of a grammar a corpus uses, which are
+# `ecg coverage` (docs/eval.md): which parts of a grammar a corpus uses, which are
 # dead, and how well each sentence is covered; as text and as a self-contained HTML report.
 add_library(construe_coverage STATIC coverage.cpp report_text.cpp report_html.cpp)
 target_include_directories(construe_coverage PUBLIC ${CMAKE_SOURCE_DIR}/tools ${CMAKE_SOURCE_DIR}/runtime)

@@ -93,17 +93,27 @@ Sentence describe(const Input& in, const AnalysisResult& r) {
   return s;
 }
 
-// A general construction counts every use of a concrete construction below it.
-void roll_up_general(const Table& t, Report& rep) {
+// Within one sentence's tally: a general construction counts every use of a concrete
+// construction below it, and a schema the uses of the schemas below it (so that a parent
+// such as Process is not reported dead while Motion is used). Done per sentence, so that
+// the parent's sentence count is the number of sentences that use something below it.
+void roll_up(const Table& t, Tally& tally) {
   const auto cxns = t.constructions();
+  std::map<std::size_t, std::size_t> general;
   for (std::size_t g = 0; g < cxns.size(); ++g) {
     if (!(cxns[g].flags & format::kGeneral)) continue;
-    for (std::size_t c = 0; c < cxns.size(); ++c) {
-      if (c == g || (cxns[c].flags & format::kGeneral) || rep.constructions[c].count == 0) continue;
-      if (!t.subtype(cxns[c].type, cxns[g].type)) continue;
-      rep.constructions[g].count += rep.constructions[c].count;
-      rep.constructions[g].sentences =
-          std::max(rep.constructions[g].sentences, rep.constructions[c].sentences);
+    for (const auto& [c, n] : tally.constructions) {
+      if (c == g || (cxns[c].flags & format::kGeneral)) continue;
+      if (t.subtype(cxns[c].type, cxns[g].type)) general[g] += n;
+    }
+  }
+  for (const auto& [g, n] : general)
+    tally.constructions[g] += n;
+  const auto schemas = t.schemas();
+  const std::map<std::size_t, std::size_t> direct = tally.schemas;
+  for (std::size_t p = 0; p < schemas.size(); ++p) {
+    for (const auto& [c, n] : direct) {
+      if (c != p && t.subtype(schemas[c].type, schemas[p].type)) tally.schemas[p] += n;
     }
   }
 }
@@ -143,12 +153,12 @@ Report measure(const Table& table, const std::vector<Input>& sentences, Analyzer
     if (r.analyses.empty()) continue;
     Tally tally;
     tally_analysis(table, r, r.analyses.front(), schema_index, tally);
+    roll_up(table, tally);
     add(rep.constructions, tally.constructions);
     add(rep.schemas, tally.schemas);
     add(rep.tokens, tally.tokens);
     add(rep.forms, tally.forms);
   }
-  roll_up_general(table, rep);
   return rep;
 }
 

@@ -1,7 +1,8 @@
 // Grammar coverage of a set of sentences: how often each construction, schema, token and
 // morphological word form of a table takes part in the sentences' best analyses, which
-// never do (dead grammar), and for each sentence whether it is covered completely, only
-// partially (with the words no analysis covers) or not at all (with its unknown words).
+// never do (dead grammar; a general construction or a parent schema counts the uses of those
+// below it), and for each sentence whether it is covered completely, only partially (with
+// the words no analysis covers) or not at all (with its unknown words).
 #pragma once
 
 #include <string>
@@ -40,8 +41,9 @@ struct Input {
 };
 
 // Analyses every sentence with the table and counts. General (abstract) constructions
-// count what their concrete subtypes count, so that one is dead only when all of its
-// subtypes are.
+// count what their concrete subtypes count, and schemas what the schemas below them count,
+// so that one is dead only when all of those below it are; their `sentences` is the number
+// of sentences that use something below them.
 Report measure(const Table& table, const std::vector<Input>& sentences,
                AnalyzerOptions options = {});
 

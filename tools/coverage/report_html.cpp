@@ -35,6 +35,7 @@ td.n { text-align: right; font-variant-numeric: tabular-nums; width: 4em; }
 .dead { columns: 3 220px; font-family: ui-monospace, monospace; font-size: 12.5px; margin: 0; padding-left: 18px; }
 details { margin: 8px 0; } summary { cursor: pointer; color: #2c5d9c; }
 .note { color: #5a6475; font-size: 12.5px; }
+.nav { font-size: 13px; margin: 14px 0 0; } .nav a { color: #2c5d9c; }
 )css";
 
 std::string esc(const std::string& s) {
@@ -101,15 +102,16 @@ void sentence_card(std::ostringstream& out, const Report& r) {
 void chart(std::ostringstream& out, const std::vector<Use>& cxns) {
   std::vector<const Use*> used;
   for (const Use& u : cxns) {
-    if (u.count) used.push_back(&u);
+    if (u.count && u.kind != "general") used.push_back(&u);
   }
   std::stable_sort(used.begin(), used.end(),
                    [](const Use* a, const Use* b) { return a->count > b->count; });
   const std::size_t top = used.empty() ? 1 : used.front()->count;
-  out << "<h2>Construction use</h2>\n<p class=note>Occurrences in the best analysis of each "
-         "sentence; a general "
-         "construction counts the uses of the constructions below it.</p>\n<div class=legend>";
-  for (const char* k : {"phrasal", "lexical", "general", "morph"})
+  out << "<h2 id=use>Construction use</h2>\n<p class=note>Occurrences of each construction in "
+         "the best analysis of each sentence (bars scaled to the most used). General "
+         "constructions, which count the uses of the constructions below them, are listed after "
+         "the chart.</p>\n<div class=legend>";
+  for (const char* k : {"phrasal", "lexical", "morph"})
     out << "<span><i class=" << k << "></i>" << k << "</span>";
   out << "</div>\n<table "
          "class=chart><tr><th>construction</th><th>uses</th><th>sentences</th><th></th></tr>\n";
@@ -144,10 +146,11 @@ void dead(std::ostringstream& out, const std::string& title, const std::vector<U
   if (folded) out << "</details>\n";
 }
 
-void used_table(std::ostringstream& out, const std::string& title, const std::vector<Use>& list) {
+void used_table(std::ostringstream& out, const std::string& title, const std::vector<Use>& list,
+                const char* only_kind = nullptr) {
   std::vector<const Use*> used;
   for (const Use& u : list) {
-    if (u.count) used.push_back(&u);
+    if (u.count && (!only_kind || u.kind == only_kind)) used.push_back(&u);
   }
   std::stable_sort(used.begin(), used.end(),
                    [](const Use* a, const Use* b) { return a->count > b->count; });
@@ -161,20 +164,45 @@ void used_table(std::ostringstream& out, const std::string& title, const std::ve
   out << "</table></details>\n";
 }
 
-void sentences(std::ostringstream& out, const Report& r) {
-  out << "<h2>Sentences</h2>\n<table><tr><th>coverage</th><th>sentence</th><th>not "
-         "covered</th><th>source</th></tr>\n";
+void sentence_rows(std::ostringstream& out, const Report& r, bool only_uncovered) {
+  out << "<table><tr><th>coverage</th><th>sentence</th><th>not covered</th><th>source</th></tr>\n";
   for (const Sentence& s : r.sentences) {
+    if (only_uncovered && s.kind == "complete") continue;
     std::string missing;
     if (!s.unknown.empty()) missing += "unknown: " + join(s.unknown);
     if (!s.uncovered.empty())
       missing += (missing.empty() ? "" : "; ") + std::string("uncovered: ") + join(s.uncovered);
     if (!s.error.empty()) missing += (missing.empty() ? "" : "; ") + s.error;
+    // Every word is known, yet no analysis covers any part of the sentence.
+    if (missing.empty() && s.kind == "none") missing = "no analysis of any part";
     out << "<tr><td><span class=\"badge " << s.kind << "\">" << s.kind << "</span></td><td>"
         << esc(s.text) << "</td><td class=words>" << esc(missing) << "</td><td class=note>"
         << esc(s.source) << "</td></tr>\n";
   }
   out << "</table>\n";
+}
+
+// The sentences that are not covered completely first, where they are seen; every sentence
+// at the end of the page, folded.
+void uncovered_sentences(std::ostringstream& out, const Report& r) {
+  std::size_t n = 0;
+  for (const Sentence& s : r.sentences)
+    n += s.kind != "complete";
+  out << "<h2 id=uncovered>Sentences not covered completely: " << n << "</h2>\n";
+  if (n == 0) {
+    out << "<p class=note>Every sentence has a complete analysis.</p>\n";
+    return;
+  }
+  out << "<p class=note>Partial: the best cover has several roots; the words no multi-word root "
+         "covers are listed. None: no analysis at all.</p>\n";
+  sentence_rows(out, r, true);
+}
+
+void all_sentences(std::ostringstream& out, const Report& r) {
+  out << "<h2 id=sentences>All sentences</h2>\n<details><summary>" << r.sentences.size()
+      << " sentences</summary>\n";
+  sentence_rows(out, r, false);
+  out << "</details>\n";
 }
 
 }  // namespace
@@ -190,19 +218,25 @@ std::string format_html(const Report& r) {
   card(out, "schemas", counts(r.schemas));
   card(out, "tokens", counts(r.tokens));
   card(out, "word forms", counts(r.forms));
-  out << "</div>\n";
-  chart(out, r.constructions);
-  out << "<h2>Dead grammar</h2>\n<p class=note>Entries of the table that no sentence's best "
-         "analysis uses.</p>\n";
+  out << "</div>\n<p class=nav>On this page: <a href=#uncovered>sentences not covered</a> · "
+         "<a href=#dead>dead grammar</a> · <a href=#use>construction use</a> · "
+         "<a href=#in-use>schemas, tokens and forms in use</a> · <a href=#sentences>all "
+         "sentences</a></p>\n";
+  uncovered_sentences(out, r);
+  out << "<h2 id=dead>Dead grammar</h2>\n<p class=note>Entries of the table that no sentence's "
+         "best analysis uses. A general construction or a parent schema counts as used when "
+         "something below it is.</p>\n";
   dead(out, "Constructions", r.constructions, true, false);
   dead(out, "Schemas", r.schemas, false, false);
   dead(out, "Tokens", r.tokens, true, true);
   dead(out, "Word forms", r.forms, false, true);
-  out << "<h2>Schemas, tokens and word forms in use</h2>\n";
+  chart(out, r.constructions);
+  used_table(out, "General constructions", r.constructions, "general");
+  out << "<h2 id=in-use>Schemas, tokens and word forms in use</h2>\n";
   used_table(out, "Schemas", r.schemas);
   used_table(out, "Tokens", r.tokens);
   used_table(out, "Word forms", r.forms);
-  sentences(out, r);
+  all_sentences(out, r);
   out << "</body></html>\n";
   return out.str();
 }

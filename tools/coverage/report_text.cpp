@@ -47,8 +47,21 @@ void uses(std::ostringstream& out, const std::string& title, const std::vector<U
   const Counts c = counts(list);
   out << '\n' << title << ": " << c.used << " of " << c.total << " used (" << percent(c) << ")\n";
   std::vector<const Use*> used, unused;
-  for (const Use& u : list)
+  std::size_t general = 0, general_used = 0;
+  for (const Use& u : list) {
+    // General constructions count their subtypes' uses; listing them among the most used
+    // would crowd out the constructions that actually matched words.
+    if (u.kind == "general") {
+      ++general;
+      general_used += u.count > 0;
+      if (u.count) continue;
+    }
     (u.count ? used : unused).push_back(&u);
+  }
+  if (general) {
+    out << "  (" << general_used << " of " << general
+        << " general constructions are used through a subtype; the list is of the others)\n";
+  }
   std::stable_sort(used.begin(), used.end(),
                    [](const Use* a, const Use* b) { return a->count > b->count; });
   for (std::size_t i = 0; i < used.size() && i < top; ++i) {
