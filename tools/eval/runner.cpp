@@ -111,7 +111,9 @@ Result<std::vector<Observation>, Error> run_turns(const Config& config, const co
       lang = std::make_unique<LanguageOnly>(*config.table, std::move(spec).value(),
                                             std::move(sim).value());
     }
-    lang->discourse.clear();
+    // A fresh discourse rather than Discourse::clear(), which leaves the mention serials
+    // behind (they index a stack that is then empty: a later pronoun read past its end).
+    lang->discourse = Discourse(*config.table);
     for (const corpus::Turn& t : item.turns)
       out.push_back(lang->say(t.utterance));
     return out;
