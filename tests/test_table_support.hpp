@@ -5,6 +5,7 @@
 #pragma once
 
 #include <sys/wait.h>
+#include <unistd.h>
 #include <array>
 #include <cstdio>
 #include <cstring>
@@ -146,10 +147,29 @@ inline void write_file(const std::string& path, const std::vector<std::byte>& by
 }
 
 // A fresh empty folder under the build tree, named for the test.
+// The scratch folders of this process, removed when it exits.
+struct ScratchDirs {
+  std::vector<fs::path> dirs;
+  ScratchDirs() = default;
+  ScratchDirs(const ScratchDirs&) = delete;
+  ScratchDirs& operator=(const ScratchDirs&) = delete;
+  ~ScratchDirs() {
+    for (const fs::path& d : dirs) {
+      std::error_code ignored;
+      fs::remove_all(d, ignored);
+    }
+  }
+};
+
+// A folder of this test process's own: ctest runs the cases of one file as parallel
+// processes, and a shared folder would be emptied under another case's feet.
 inline std::string scratch_dir(const std::string& name) {
-  fs::path dir = fs::path(CONSTRUE_BINARY_DIR) / "test-scratch" / ("table-" + name);
+  static ScratchDirs made;
+  fs::path dir = fs::path(CONSTRUE_BINARY_DIR) / "test-scratch" /
+                 ("table-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
+  made.dirs.push_back(dir);
   return dir.string();
 }
 
