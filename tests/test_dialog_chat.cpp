@@ -97,7 +97,9 @@ TEST_CASE("chat: bad turns get a clear reply and the session goes on", "[dialog]
   dialog::Chat chat = open_chat();
   CHECK(chat.handle("").text == "Please say something.");
   CHECK(chat.handle("Robot1, fly to the blue box!").text == "Sorry, I don't know the word 'fly'.");
-  CHECK(chat.handle("blue the the box").text.rfind("Sorry, I did not understand", 0) == 0);
+  CHECK(chat.handle("blue the the box").text ==
+        "Sorry, I understood only parts of that: I could not fit 'blue' and 'the' in with the "
+        "rest.");
   CHECK(chat.handle("Robot1, move to location 40 40!").record.at("status") == "refused");
   CHECK(chat.handle(":frobnicate").text ==
         "I don't know the command ':frobnicate'; :help lists the commands.");

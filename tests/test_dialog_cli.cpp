@@ -165,7 +165,9 @@ TEST_CASE("ecg chat: bad turns never end the session", "[dialog][cli]") {
   CHECK(l[1] == "robot1: Sorry, I don't know the word 'fly'.");
   CHECK(l[2] == "you: ");
   CHECK(l[3] == "robot1: Please say something.");
-  CHECK(l[5].rfind("robot1: Sorry, I did not understand", 0) == 0);
+  CHECK(l[5] ==
+        "robot1: Sorry, I understood only parts of that: I could not fit 'blue' and 'the' in "
+        "with the rest.");
   CHECK(l[7].rfind("robot1: I can't move to (40.0, 40.0)", 0) == 0);
   CHECK(l[9] == "robot1: Sorry, I don't know what 'purple box' is.");
   CHECK(l[11] == "I don't know the command ':frobnicate'; :help lists the commands.");

@@ -32,20 +32,29 @@ solver::TypeOracle make_oracle(const Table& t) {
   };
 }
 
+// 'a', 'b' and 'c': the words at the given token positions.
+std::string quoted_words(const AnalysisResult& r, const std::vector<std::uint32_t>& positions) {
+  std::string words;
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    if (i > 0) words += i + 1 == positions.size() ? " and " : ", ";
+    words += "'" + r.tokens[positions[i]].text + "'";
+  }
+  return words;
+}
+
 // The reply for an utterance the language side could not turn into a request.
 std::string not_understood_reply(const AnalysisResult& r, std::string_view input) {
   if (input.find_first_not_of(" \t\r\n") == std::string_view::npos) return "Please say something.";
   if (!r.error.empty() && r.tokens.empty()) return "Sorry, I cannot read that: " + r.error + ".";
   if (!r.unknown_words.empty()) {
-    std::string words;
-    for (std::size_t i = 0; i < r.unknown_words.size(); ++i) {
-      if (i > 0) words += i + 1 == r.unknown_words.size() ? " and " : ", ";
-      words += "'" + r.tokens[r.unknown_words[i]].text + "'";
-    }
     return "Sorry, I don't know the word" + std::string(r.unknown_words.size() > 1 ? "s " : " ") +
-           words + ".";
+           quoted_words(r, r.unknown_words) + ".";
   }
   if (!r.error.empty()) return "Sorry, I could not understand that: " + r.error + ".";
+  if (r.partial && !r.left_out.empty()) {
+    return "Sorry, I understood only parts of that: I could not fit " +
+           quoted_words(r, r.left_out) + " in with the rest.";
+  }
   return "Sorry, I did not understand that.";
 }
 
