@@ -41,6 +41,7 @@ class Discourse {
   void ground(std::string_view pointer, const std::string& object);
   void clear() {
     stack_.clear();
+    serials_.clear();
     last_.clear();
   }
   // Most recent last.
