@@ -232,3 +232,19 @@ TEST_CASE("'one' takes the category of a named antecedent but not its name", "[d
   CHECK(n["process"]["acted_upon"]["type"] == "box");
   CHECK_FALSE(n["process"]["acted_upon"].contains("referent"));
 }
+
+TEST_CASE("clear() forgets every referent, and grounding after it is harmless", "[discourse]") {
+  const construe::Table* t = ontology_table();
+  if (!t) return;
+  Discourse d(*t);
+  d.resolve(push(box("blue")));
+  d.ground("/process/acted_upon", "box1");
+  d.clear();
+  CHECK(d.referents().empty());
+  d.ground("/process/acted_upon", "box1");
+  d.resolve(push(box("green")));
+  d.ground("/process/acted_upon", "box2");
+  json n = d.resolve(push(json{{"pronoun", "it"}, {"number", "singular"}}));
+  CHECK(n["process"]["acted_upon"]["referent"] == "box2");
+  CHECK(n["process"]["acted_upon"]["color"] == "green");
+}
