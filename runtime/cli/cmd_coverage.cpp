@@ -1,6 +1,6 @@
 // `ecg coverage [-t TABLE|--lang L] [--examples] [CORPUS...] [--html FILE] [--all]`: which
 // constructions, schemas, tokens and word forms the sentences use and which are dead; how
-// well each sentence is covered. See docs/coverage.md.
+// well each sentence is covered. See docs/eval.md, "ecg coverage".
 #include <filesystem>
 #include <fstream>
 #include <iostream>
