@@ -3,6 +3,6 @@
 # its C API. The compRobots test skips without ../shared; the screenshot test without
 # /usr/bin/chromium.
 construe_add_test(test_eval
-  SOURCES test_eval.cpp
+  SOURCES test_eval.cpp test_coverage.cpp
   LIBS SQLite::SQLite3 nlohmann_json::nlohmann_json)
 add_dependencies(test_eval ecg ecgc grammar_en-robot grammar_es-robot)
