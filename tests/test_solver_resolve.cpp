@@ -88,6 +88,32 @@ TEST_CASE("big and small are relative to the objects of the type", "[solver][res
         Names{"robot1", "robot2", "box4"});
 }
 
+TEST_CASE("big and small compare what the rest of the description picks out", "[solver][resolve]") {
+  // Boxes of 1.2, 0.8, 0.5 and 0.4 m: against every box the 0.8 m one is neither big nor
+  // small, but of the two yellow ones it is the big one.
+  Scene s;
+  auto box = [](const char* name, const char* color, double side, double x) {
+    ObjectInfo o;
+    o.name = name;
+    o.type = "box";
+    o.color = color;
+    o.size = side;
+    o.pose.x = x;
+    return o;
+  };
+  s.objects = {box("b1", "yellow", 0.8, 0.0), box("b2", "yellow", 0.4, 2.0),
+               box("b3", "green", 1.2, 4.0), box("b4", "blue", 0.5, 6.0)};
+  CHECK(resolve_names({{"type", "box"}, {"size", "big"}, {"color", "yellow"}}, s) == Names{"b1"});
+  CHECK(resolve_names({{"type", "box"}, {"size", "small"}, {"color", "yellow"}}, s) == Names{"b2"});
+  CHECK(resolve_names({{"type", "box"}, {"size", "big"}, {"number", "plural"}}, s) == Names{"b3"});
+  // A clarified description keeps that comparison class when the name is added.
+  CHECK(resolve_names({{"type", "box"}, {"size", "big"}, {"color", "yellow"}, {"referent", "b1"}},
+                      s) == Names{"b1"});
+  // One candidate alone is no comparison class: the type decides.
+  CHECK(resolve_names({{"type", "box"}, {"size", "big"}, {"color", "green"}}, s) == Names{"b3"});
+  CHECK(resolve_names({{"type", "box"}, {"size", "small"}, {"color", "green"}}, s) == Names{"?"});
+}
+
 TEST_CASE("a definite description that fits several asks which", "[solver][resolve]") {
   std::mt19937_64 rng(1);
   const Scene s = default_scene();

@@ -59,7 +59,11 @@ void filter_size(const ObjectDescriptor& d, const Scene& scene, std::vector<std:
     });
     return;
   }
-  const std::vector<ObjectInfo> kind = objects_of_type(scene, d.type);
+  // The comparison class (thresholds.hpp): the candidates when their sizes differ, so that
+  // "the big one" of two yellow boxes is the bigger of them whatever the other boxes are.
+  const std::vector<ObjectInfo> fitting = pick(scene, cands);
+  const std::vector<ObjectInfo> kind =
+      sizes_vary(fitting) ? fitting : objects_of_type(scene, d.type);
   const SizeClass wanted = big ? SizeClass::big : SizeClass::small;
   std::erase_if(cands, [&](std::size_t i) { return size_class(scene.objects[i], kind) != wanted; });
 }
@@ -86,7 +90,6 @@ Found find_matches(const ObjectDescriptor& d, const Scene& scene, std::mt19937_6
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const ObjectInfo& o = scene.objects[i];
     if (!scene.isa(o.type, d.type)) continue;
-    if (d.referent && !same_word(o.name, *d.referent)) continue;
     if (d.color && !same_word(o.color, *d.color)) continue;
     cands.push_back(i);
   }
@@ -94,6 +97,12 @@ Found find_matches(const ObjectDescriptor& d, const Scene& scene, std::mt19937_6
     if (auto problem = filter_location(*d.location, scene, rng, cands)) return *problem;
   }
   filter_size(d, scene, cands);
+  // The name last: a clarified description ("the big one": box1) keeps the comparison
+  // class its size word was chosen in.
+  if (d.referent) {
+    std::erase_if(cands,
+                  [&](std::size_t i) { return !same_word(scene.objects[i].name, *d.referent); });
+  }
   return Matches{cands};
 }
 

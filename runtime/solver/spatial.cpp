@@ -113,6 +113,17 @@ bool relation_holds(Relation r, const ObjectInfo& o, const std::vector<ObjectInf
   return true;
 }
 
+bool sizes_vary(const std::vector<ObjectInfo>& objects) {
+  if (objects.size() < 2) return false;
+  double lo = objects.front().size;
+  double hi = lo;
+  for (const ObjectInfo& o : objects) {
+    lo = std::min(lo, o.size);
+    hi = std::max(hi, o.size);
+  }
+  return hi - lo >= th::kRelativeSizeSpread * hi;
+}
+
 SizeClass size_class(const ObjectInfo& o, const std::vector<ObjectInfo>& kind) {
   double lo = o.size;
   double hi = o.size;

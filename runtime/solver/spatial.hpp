@@ -29,5 +29,7 @@ enum class SizeClass { big, small, neither };
 
 // big/small of `o` relative to `kind`, the objects of its descriptor's type.
 SizeClass size_class(const world::ObjectInfo& o, const std::vector<world::ObjectInfo>& kind);
+// Whether the sides of `objects` spread enough for big and small to be relative to them.
+bool sizes_vary(const std::vector<world::ObjectInfo>& objects);
 
 }  // namespace construe::solver

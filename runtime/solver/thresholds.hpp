@@ -26,8 +26,10 @@ inline constexpr double kAtPointGap = 0.5;
 // --- Sizes -------------------------------------------------------------------------
 // Two sizes differ (bigger, smaller, biggest) only by more than this.
 inline constexpr double kSizeTolerance = 0.01;
-// big/small are relative to the other objects of the type: an object is big when its side
-// is above the midpoint of the smallest and largest sides of that type, small when below.
+// big/small are relative to a comparison class: the objects the rest of the description
+// picks out ("the big yellow box": the yellow boxes) when their sizes differ, else the
+// objects of the type. An object is big when its side is above the midpoint of the
+// smallest and largest sides of that class, small when below.
 // When the type's sides spread by less than this fraction of the largest, there is no
 // relative difference, and the absolute threshold below decides.
 inline constexpr double kRelativeSizeSpread = 0.1;
