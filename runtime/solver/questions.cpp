@@ -204,9 +204,11 @@ Verdict answer_query(const Query& q, Context& ctx) {
     if (!std::holds_alternative<Matches>(found)) return unresolved(found);
     const std::size_t n = std::get<Matches>(found).objects.size();
     const std::string words = describe(p.protagonist);
-    return answered(
-        n > 0 ? "Yes, there is " + with_article(words) + "." : "No, I see no " + words + ".",
-        {{"value", n > 0}});
+    const bool plural = p.protagonist.number == Number::plural;
+    const std::string yes = !plural  ? "Yes, there is " + with_article(words) + "."
+                            : n == 1 ? "Yes, there is just one."
+                                     : "Yes, there are " + std::to_string(n) + " " + words + ".";
+    return answered(n > 0 ? yes : "No, I see no " + words + ".", {{"value", n > 0}});
   }
   if (!q.wh) {
     auto t = evaluate(q.predication, ctx);

@@ -167,8 +167,8 @@ json as_grounded(const json& antecedent, const json& pronoun) {
 void Discourse::walk(json& j, const std::string& path, bool hearer, const ReferenceQuery* world,
                      bool resolve) {
   if (j.is_array()) {
-    for (std::size_t i = 0; i < j.size(); ++i)
-      walk(j[i], path + "/" + std::to_string(i), false, world, resolve);
+    for (std::size_t i = 0; i < j.size(); ++i)  // a group spoken to is spoken to, each one
+      walk(j[i], path + "/" + std::to_string(i), hearer, world, resolve);
     return;
   }
   if (!j.is_object()) return;
