@@ -160,6 +160,19 @@ TEST_CASE("the robot spoken to is no referent for 'it'", "[discourse]") {
   json n = d.resolve(push(json{{"pronoun", "it"}, {"number", "singular"}}));
   CHECK(n["process"]["acted_upon"]["type"] == "box");
   CHECK(n["process"]["acted_upon"]["color"] == "blue");
+  // Nor is a group spoken to: "where is the green box?" "Robot1 and Robot2, move north!"
+  // "push it".
+  d.resolve(json{
+      {"predicate_type", "query"},
+      {"return_type", "location"},
+      {"query", {{"specific_wh", "where"}, {"predication", {{"protagonist", box("green")}}}}}});
+  d.resolve(
+      json{{"predicate_type", "command"},
+           {"return_type", "error_descriptor"},
+           {"addressee", json::array({robot1, json{{"type", "robot"}, {"referent", "robot2"}}})},
+           {"process", {{"kind", "motion"}, {"action", "move"}, {"heading", "north"}}}});
+  json g = d.resolve(push(json{{"pronoun", "it"}, {"number", "singular"}}));
+  CHECK(g["process"]["acted_upon"]["color"] == "green");
   // A robot mentioned otherwise (the goal of a motion) is one.
   d.resolve(
       json{{"predicate_type", "command"},

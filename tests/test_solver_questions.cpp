@@ -140,3 +140,10 @@ TEST_CASE("a what-size question asks which box, or gives the size", "[solver][qu
   CHECK(o.status == solver::Status::clarify);
   CHECK(o.reply == "Which red box do you mean: box3 or box4?");
 }
+
+TEST_CASE("an existence question in the plural is answered in the plural", "[solver][questions]") {
+  const solver::Outcome o = ask("are_there_red_boxes");
+  CHECK(o.status == solver::Status::answered);
+  CHECK(o.reply == "Yes, there are 2 red boxes.");
+  CHECK(o.answer["value"] == true);
+}
