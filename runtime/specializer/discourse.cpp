@@ -172,7 +172,7 @@ void Discourse::walk(json& j, const std::string& path, bool hearer, const Refere
     return;
   }
   if (!j.is_object()) return;
-  const bool process = j.contains("action");
+  const bool process = j.contains("kind");  // only processes have a kind
   for (auto& [key, value] : j.items()) {
     if (!key.empty() && key.front() == '_') continue;
     const bool spoken_to = key == "addressee" || (process && key == "protagonist");
