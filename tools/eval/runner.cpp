@@ -111,9 +111,7 @@ Result<std::vector<Observation>, Error> run_turns(const Config& config, const co
       lang = std::make_unique<LanguageOnly>(*config.table, std::move(spec).value(),
                                             std::move(sim).value());
     }
-    // A fresh discourse rather than Discourse::clear(), which leaves the mention serials
-    // behind (they index a stack that is then empty: a later pronoun read past its end).
-    lang->discourse = Discourse(*config.table);
+    lang->discourse.clear();  // each item is a dialog of its own
     for (const corpus::Turn& t : item.turns)
       out.push_back(lang->say(t.utterance));
     return out;
