@@ -141,6 +141,10 @@ TEST_CASE("chat: pictures after each command and an HTML page", "[dialog][chat][
   c.svg_dir = scratch("svg");
   c.html_file = scratch("page.html");
   dialog::Chat chat = open_chat(c);
+  chat.handle("# First a push,");
+  chat.handle("# then a question.");
+  chat.handle("#");
+  chat.handle("# A new paragraph.");
   chat.handle("Robot1, push the blue box East!");
   chat.handle("where is the blue box?");  // a question changes nothing: no picture
   dialog::ChatEvent ev = chat.handle("Robot1, move to the yellow box!");
@@ -169,6 +173,9 @@ TEST_CASE("chat: pictures after each command and an HTML page", "[dialog][chat][
   CHECK(page.find("&quot;predicate_type&quot;: &quot;command&quot;") != std::string::npos);
   CHECK(page.find("<svg") != std::string::npos);
   CHECK(page.find("src=\"") == std::string::npos);  // self-contained: nothing to fetch
+  // A script's comment lines run together into paragraphs; "#" alone ends one.
+  CHECK(page.find("<p class=\"comment\">First a push, then a question.</p>") != std::string::npos);
+  CHECK(page.find("<p class=\"comment\">A new paragraph.</p>") != std::string::npos);
   fs::remove_all(c.svg_dir);
   fs::remove(c.html_file);
 }

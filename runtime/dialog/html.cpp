@@ -81,19 +81,36 @@ std::optional<std::string> dot_to_svg(std::string_view dot) {
 
 HtmlTranscript::HtmlTranscript(std::string title) : title_(std::move(title)), dot_(have_dot()) {}
 
+// Consecutive comment lines of a script are one paragraph; an empty comment line ("#")
+// ends it.
 void HtmlTranscript::add_comment(std::string_view text) {
-  sections_.push_back("<p class=\"comment\">" + h(text) + "</p>\n");
+  const std::size_t start = text.find_first_not_of(" \t");
+  if (start == std::string_view::npos) {
+    comment_open_ = false;
+    return;
+  }
+  text.remove_prefix(start);
+  const std::string close = "</p>\n";
+  if (comment_open_ && !sections_.empty()) {
+    std::string& p = sections_.back();
+    p.insert(p.size() - close.size(), " " + h(text));
+    return;
+  }
+  sections_.push_back("<p class=\"comment\">" + h(text) + close);
+  comment_open_ = true;
 }
 
 void HtmlTranscript::add_command(std::string_view line, std::string_view output) {
   std::string s = "<div class=\"command\">" + speaker_line("you", line, "you");
   if (!output.empty()) s += "<pre>" + h(output) + "</pre>";
   sections_.push_back(s + "</div>\n");
+  comment_open_ = false;
 }
 
 void HtmlTranscript::add_scene(std::string_view heading, std::string_view scene) {
   sections_.push_back("<div class=\"scene\"><p>" + h(heading) + "</p><div class=\"picture\">" +
                       std::string(scene) + "</div></div>\n");
+  comment_open_ = false;
 }
 
 void HtmlTranscript::add_turn(const Table& table, const Turn& turn, std::string_view speaker,
@@ -121,6 +138,7 @@ void HtmlTranscript::add_turn(const Table& table, const Turn& turn, std::string_
   if (!scene.empty()) s << "<div class=\"picture\">" << scene << "</div>";
   s << "</div>\n";
   sections_.push_back(s.str());
+  comment_open_ = false;
 }
 
 std::string HtmlTranscript::page() const {

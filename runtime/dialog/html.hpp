@@ -28,6 +28,8 @@ class HtmlTranscript {
   std::string title_;
   std::vector<std::string> sections_;
   bool dot_;
+  // The last section is a paragraph of comment lines that the next comment line continues.
+  bool comment_open_ = false;
 };
 
 // Whether Graphviz's `dot` is on the PATH.
