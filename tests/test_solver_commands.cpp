@@ -344,3 +344,22 @@ TEST_CASE("the outcome names the objects singular descriptors were found to be",
   }
   CHECK(condition_grounded);
 }
+
+TEST_CASE("a group of objects is pushed member by member", "[solver][commands]") {
+  const Ran r = run("push_box1_and_box3_north");
+  CHECK(r.outcome.status == solver::Status::done);
+  CHECK(r.outcome.reply == "OK, I pushed box1 1.0 m north and pushed box3 1.0 m north.");
+  pushed_straight(r, "box1", {0, 1}, 1.0);
+  pushed_straight(r, "box3", {0, 1}, 1.0);
+  // A member that fits nothing refuses the whole request before anything moves.
+  json bad = ntuple("push_box1_and_box3_north");
+  bad["process"]["acted_upon"][1]["referent"] = "box9";
+  world::SimWorld w = default_world();
+  solver::Session s;
+  const std::vector<ObjectInfo> before = w.objects();
+  const solver::Outcome o = solver::solve(bad, w, s);
+  CHECK(o.status == solver::Status::refused);
+  CHECK(get(w.objects(), "box1").pose.y == get(before, "box1").pose.y);
+  bad["process"]["acted_upon"] = json::array();
+  CHECK(solver::solve(bad, w, s).status == solver::Status::error);
+}

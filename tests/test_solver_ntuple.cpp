@@ -25,12 +25,12 @@ TEST_CASE("a command n-tuple reads into typed parts", "[solver][ntuple]") {
   CHECK(p.heading == Heading::south);
   CHECK(*p.distance == Approx(0.5));
   CHECK(p.speed == 0.8);
-  REQUIRE(p.acted_upon);
-  CHECK(p.acted_upon->pointer == "/process/acted_upon");
-  CHECK(p.acted_upon->size == SizeWord::small);
-  REQUIRE(p.acted_upon->location);
-  CHECK(p.acted_upon->location->relation == Relation::near);
-  CHECK(p.acted_upon->location->landmarks.at(0).pointer == "/process/acted_upon/location/object");
+  REQUIRE(p.acted_upon.size() == 1);
+  CHECK(p.acted_upon[0].pointer == "/process/acted_upon");
+  CHECK(p.acted_upon[0].size == SizeWord::small);
+  REQUIRE(p.acted_upon[0].location);
+  CHECK(p.acted_upon[0].location->relation == Relation::near);
+  CHECK(p.acted_upon[0].location->landmarks.at(0).pointer == "/process/acted_upon/location/object");
 }
 
 TEST_CASE("distances convert to metres", "[solver][ntuple]") {

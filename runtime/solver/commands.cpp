@@ -36,16 +36,25 @@ Verdict run_motion(const Process& p, Context& ctx) {
 }
 
 Verdict run_caused_motion(const Process& p, Context& ctx) {
-  if (!p.acted_upon)
+  if (p.acted_upon.empty())
     return failed("The n-tuple asks to move something but not what (" + p.pointer + ").");
   if (!p.goal && !p.heading)
     return failed("The n-tuple asks to push but says neither where nor which way (" + p.pointer +
                   ").");
-  auto meant = objects_meant(*p.acted_upon, ctx);
-  if (auto* v = std::get_if<Verdict>(&meant)) return *v;
+  // Every member of a group is resolved before anything moves, so that a description
+  // that fits nothing refuses the whole request.
+  std::vector<std::pair<const ObjectDescriptor*, ObjectInfo>> boxes;
+  for (const ObjectDescriptor& d : p.acted_upon) {
+    auto meant = objects_meant(d, ctx);
+    if (auto* v = std::get_if<Verdict>(&meant)) return *v;
+    for (const ObjectInfo& o : std::get<std::vector<ObjectInfo>>(meant))
+      boxes.emplace_back(&d, o);
+  }
   std::vector<std::string> clauses;
-  for (const ObjectInfo& box : std::get<std::vector<ObjectInfo>>(meant)) {
-    const std::string mention_words = mention(*p.acted_upon, box);
+  for (const auto& [described, found] : boxes) {
+    // The box as it is now: an earlier push of the group may have bumped it.
+    const ObjectInfo box = ctx.world.object(found.name).value_or(found);
+    const std::string mention_words = mention(*described, box);
     if (box.body == world::BodyKind::robot) return refused("I can't push " + box.name + ".");
     Verdict v = p.goal ? push_to_goal(box, mention_words, *p.goal, p.speed, ctx)
                        : push_toward(box, mention_words, *p.heading,

@@ -177,12 +177,22 @@ Parsed<Process> parse_process(const json& j, const std::string& at) {
     if (!a) return failure(a.error());
     p.action = a.value();
   }
-  for (const auto& [key, slot] :
-       {std::pair{"protagonist", &p.protagonist}, std::pair{"acted_upon", &p.acted_upon}}) {
-    if (!j.contains(key)) continue;
-    auto o = parse_object(j.at(key), at + "/" + key);
+  if (j.contains("protagonist")) {
+    auto o = parse_object(j.at("protagonist"), at + "/protagonist");
     if (!o) return failure(o.error());
-    *slot = o.value();
+    p.protagonist = o.value();
+  }
+  if (j.contains("acted_upon")) {
+    const json& moved = j.at("acted_upon");
+    const bool group = moved.is_array();
+    if (group && moved.empty())
+      return failure(error_at(at + "/acted_upon", "a group of objects needs members"));
+    for (std::size_t i = 0; i < (group ? moved.size() : 1); ++i) {
+      const std::string where = at + "/acted_upon" + (group ? "/" + std::to_string(i) : "");
+      auto o = parse_object(group ? moved.at(i) : moved, where);
+      if (!o) return failure(o.error());
+      p.acted_upon.push_back(o.value());
+    }
   }
   if (j.contains("heading")) {
     auto h = enum_field(j, at, "heading", kHeading);

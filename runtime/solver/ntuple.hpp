@@ -73,7 +73,8 @@ struct Process {
   ProcessKind kind = ProcessKind::motion;
   std::string action;
   std::optional<ObjectDescriptor> protagonist;
-  std::optional<ObjectDescriptor> acted_upon;
+  // What is moved: one descriptor, or each member of a group ("box1 and box2").
+  std::vector<ObjectDescriptor> acted_upon;
   std::optional<Heading> heading;
   std::optional<double> distance;  // metres
   double speed = 0.5;              // 0..1
