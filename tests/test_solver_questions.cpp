@@ -147,3 +147,21 @@ TEST_CASE("an existence question in the plural is answered in the plural", "[sol
   CHECK(o.reply == "Yes, there are 2 red boxes.");
   CHECK(o.answer["value"] == true);
 }
+
+TEST_CASE("which-questions compare sizes among what the question is about", "[solver][questions]") {
+  auto spec = world::load_world(std::filesystem::path(CONSTRUE_SOURCE_DIR) /
+                                "tests/data/worlds/sizes.json");
+  REQUIRE(spec.has_value());
+  world::SimWorld w = world::SimWorld::create(spec.value()).value();
+  solver::Session session;
+  // The biggest blue box is b1, though the red one is bigger still.
+  const solver::Outcome biggest = solver::solve(ntuple("which_blue_box_biggest"), w, session);
+  CHECK(biggest.reply == "b1.");
+  json small = ntuple("which_blue_box_biggest");
+  small["query"]["predication"]["property"] = {{"name", "size"}, {"value", "small"}};
+  // Among the blue boxes (0.8 and 0.6 m) the 0.6 m one is small; among all it is too.
+  CHECK(solver::solve(small, w, session).reply == "b2.");
+  small["query"]["predication"]["property"]["value"] = "big";
+  // b1 (0.8 m) is big among the blue boxes, though not among all boxes (midpoint 0.9 m).
+  CHECK(solver::solve(small, w, session).reply == "b1.");
+}

@@ -31,11 +31,17 @@ Test color_test(const Property& p) {
   };
 }
 
-Test size_test(const Property& p, const std::string& type, const Scene& scene) {
-  const std::vector<ObjectInfo> kind = objects_of_type(scene, type);
+// `among`, when given, is the comparison class: the objects a which-question's protagonist
+// stands for ("which blue box is the smallest?": the blue boxes, `words` "blue box"); else
+// every object of the type.
+Test size_test(const Property& p, const std::string& type, const Scene& scene,
+               const std::vector<ObjectInfo>* among = nullptr, const std::string& words = "") {
+  const std::vector<ObjectInfo> of_type = objects_of_type(scene, type);
   const bool big = p.value == "big";
   if (p.degree == Degree::superlative || p.degree == Degree::comparative) {
-    return [kind, big, type](const ObjectInfo& o, const std::string& s) {
+    const std::vector<ObjectInfo> kind = among && !among->empty() ? *among : of_type;
+    const std::string label = among && !words.empty() ? words : type;
+    return [kind, big, type = label](const ObjectInfo& o, const std::string& s) {
       const auto best = std::max_element(kind.begin(), kind.end(),
                                          [big](const ObjectInfo& a, const ObjectInfo& b) {
                                            return big ? a.size < b.size : a.size > b.size;
@@ -46,6 +52,7 @@ Test size_test(const Property& p, const std::string& type, const Scene& scene) {
       return Truth{false, s + " is not the " + word + type + " (" + best->name + " is)"};
     };
   }
+  const std::vector<ObjectInfo> kind = among && sizes_vary(*among) ? *among : of_type;
   return [kind, big](const ObjectInfo& o, const std::string& s) {
     const SizeClass c = size_class(o, kind);
     const char* wanted = big ? "big" : "small";
@@ -90,13 +97,18 @@ Test category_test(const ObjectDescriptor& cat, const TypeOracle& isa) {
   };
 }
 
-// The test of a predication, its landmarks and compared objects resolved first.
-std::variant<Test, Verdict> make_test(const Predication& p, Context& ctx) {
+// The test of a predication, its landmarks and compared objects resolved first. `among`:
+// the comparison class of a size word (size_test).
+std::variant<Test, Verdict> make_test(const Predication& p, Context& ctx,
+                                      const std::vector<ObjectInfo>* among = nullptr) {
   const Scene scene = ctx.scene();
   if (p.property && p.property->value.empty())
     return failed("Sorry, I can't tell what " + p.property->name + " to check for.");
   if (p.property && p.property->name == "color") return color_test(*p.property);
-  if (p.property) return size_test(*p.property, p.protagonist.type, scene);
+  if (p.property) {
+    return size_test(*p.property, p.protagonist.type, scene, among,
+                     among ? describe(p.protagonist) : "");
+  }
   if (p.relation) {
     std::vector<ObjectInfo> marks;
     for (const ObjectDescriptor& d : p.relation->landmarks) {
@@ -122,15 +134,19 @@ Verdict answered(std::string reply, nlohmann::json answer) {
 }
 
 // The objects the wh-protagonist denotes that the predication holds of.
+// A size word compares the objects the protagonist stands for ("which blue box is the
+// smallest?": the smallest of the blue boxes).
 std::variant<std::vector<ObjectInfo>, Verdict> which(const Predication& p, Context& ctx) {
-  auto test = make_test(p, ctx);
-  if (auto* v = std::get_if<Verdict>(&test)) return *v;
   const Scene scene = ctx.scene();
   Found found = find_matches(p.protagonist, scene, ctx.rng);
   if (!std::holds_alternative<Matches>(found)) return unresolved(found);
+  std::vector<ObjectInfo> candidates;
+  for (std::size_t i : std::get<Matches>(found).objects)
+    candidates.push_back(scene.objects[i]);
+  auto test = make_test(p, ctx, &candidates);
+  if (auto* v = std::get_if<Verdict>(&test)) return *v;
   std::vector<ObjectInfo> out;
-  for (std::size_t i : std::get<Matches>(found).objects) {
-    const ObjectInfo& o = scene.objects[i];
+  for (const ObjectInfo& o : candidates) {
     if (std::get<Test>(test)(o, o.name).value) out.push_back(o);
   }
   return out;
