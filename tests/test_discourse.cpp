@@ -261,3 +261,25 @@ TEST_CASE("clear() forgets every referent, and grounding after it is harmless", 
   CHECK(n["process"]["acted_upon"]["referent"] == "box2");
   CHECK(n["process"]["acted_upon"]["color"] == "green");
 }
+
+TEST_CASE("'them' after a group is its members, as they were grounded", "[discourse]") {
+  const construe::Table* t = ontology_table();
+  if (!t) return;
+  Discourse d(*t);
+  const json box1{
+      {"type", "box"}, {"givenness", "definite"}, {"number", "singular"}, {"referent", "box1"}};
+  json group = push(json::array({box1, box("red", "small")}));
+  d.resolve(group);
+  d.ground("/process/acted_upon/1", "box4");
+  json n = d.resolve(push(json{{"pronoun", "them"}, {"number", "plural"}, {"_accepts", "@box"}}));
+  const json& them = n["process"]["acted_upon"];
+  REQUIRE(them.is_array());
+  REQUIRE(them.size() == 2);
+  CHECK(them[0]["referent"] == "box1");
+  CHECK(them[1]["referent"] == "box4");
+  CHECK(them[1]["color"] == "red");
+  CHECK_FALSE(them[1].contains("_accepts"));
+  // The mention of 'them' is the group again.
+  json again = d.resolve(push(json{{"pronoun", "them"}, {"number", "plural"}}));
+  CHECK(again["process"]["acted_upon"].size() == 2);
+}

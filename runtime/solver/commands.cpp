@@ -54,7 +54,9 @@ Verdict run_caused_motion(const Process& p, Context& ctx) {
   for (const auto& [described, found] : boxes) {
     // The box as it is now: an earlier push of the group may have bumped it.
     const ObjectInfo box = ctx.world.object(found.name).value_or(found);
-    const std::string mention_words = mention(*described, box);
+    // "it" twice would not say which went where: several pushed are named.
+    const std::string mention_words =
+        boxes.size() > 1 && described->pronoun ? box.name : mention(*described, box);
     if (box.body == world::BodyKind::robot) return refused("I can't push " + box.name + ".");
     Verdict v = p.goal ? push_to_goal(box, mention_words, *p.goal, p.speed, ctx)
                        : push_toward(box, mention_words, *p.heading,

@@ -104,7 +104,7 @@ std::string describe(const ObjectDescriptor& d) {
 }
 
 std::string mention(const ObjectDescriptor& d, const world::ObjectInfo& o) {
-  if (d.pronoun) return "it";
+  if (d.pronoun && d.number == Number::singular) return "it";  // "them": each by name
   if (d.referent || d.givenness == Givenness::indefinite || d.number == Number::plural ||
       d.givenness == Givenness::wh) {
     return o.name;

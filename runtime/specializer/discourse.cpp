@@ -1,5 +1,7 @@
 #include "specializer/discourse.hpp"
 
+#include <algorithm>
+
 #include "specializer/specializer.hpp"
 
 namespace construe {
@@ -162,6 +164,40 @@ json as_grounded(const json& antecedent, const json& pronoun) {
 
 }  // namespace
 
+// A list of two or more descriptors ("box1 and box2") is also one plural referent, for
+// "them": it names its members by their serials, so that it sees their grounding.
+void Discourse::push_group(const json& list, const std::string& path) {
+  if (list.size() < 2) return;
+  json serials = json::array();
+  std::string type;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    if (!is_descriptor(list[i])) return;
+    const std::string at = path + "/" + std::to_string(i);
+    auto it =
+        std::find_if(last_.begin(), last_.end(), [&](const auto& m) { return m.first == at; });
+    if (it == last_.end()) return;
+    serials.push_back(it->second);
+    const std::string t = list[i].value("type", kMostGeneralType);
+    type = i == 0 || t == type ? t : kMostGeneralType;
+  }
+  push(json{{"type", type}, {"number", "plural"}, {"_members", std::move(serials)}}, path);
+}
+
+// The members of a group referent as the pronoun's resolution (each as as_grounded makes
+// it), or nothing when one of them has left the discourse.
+std::optional<json> Discourse::group_members(const json& group, const json& pronoun) const {
+  json out = json::array();
+  for (const json& serial : group["_members"]) {
+    auto it = std::find(serials_.begin(), serials_.end(), serial.get<std::uint64_t>());
+    if (it == serials_.end()) return std::nullopt;
+    json member = as_grounded(stack_[static_cast<std::size_t>(it - serials_.begin())], pronoun);
+    member["number"] = "singular";
+    if (pronoun.contains("_accepts")) member["_accepts"] = pronoun["_accepts"];
+    out.push_back(std::move(member));
+  }
+  return out;
+}
+
 // `hearer`: the descriptor is the one spoken to (the addressee, or the protagonist of a
 // commanded process), who is "you", not a third-person referent for "it".
 void Discourse::walk(json& j, const std::string& path, bool hearer, const ReferenceQuery* world,
@@ -169,6 +205,7 @@ void Discourse::walk(json& j, const std::string& path, bool hearer, const Refere
   if (j.is_array()) {
     for (std::size_t i = 0; i < j.size(); ++i)  // a group spoken to is spoken to, each one
       walk(j[i], path + "/" + std::to_string(i), hearer, world, resolve);
+    if (!hearer) push_group(j, path);
     return;
   }
   if (!j.is_object()) return;
@@ -182,6 +219,13 @@ void Discourse::walk(json& j, const std::string& path, bool hearer, const Refere
   if (j.contains("protagonist") && !process) take_in_answer(j, path);
   if (!is_descriptor(j)) return;
   if (resolve && j.contains("pronoun")) {
+    if (auto a = antecedent_for(j); a && a->contains("_members")) {
+      if (auto members = group_members(*a, j)) {  // "them" after "push box1 and box2"
+        j = std::move(*members);
+        if (!hearer) push(*a, path);
+        return;
+      }
+    }
     if (auto a = antecedent_for(j)) {
       json resolved = as_grounded(*a, j);
       if (j.contains("_accepts")) resolved["_accepts"] = j["_accepts"];

@@ -54,6 +54,9 @@ class Discourse {
   void walk(nlohmann::json& j, const std::string& path, bool hearer, const ReferenceQuery* world,
             bool resolve);
   void push(nlohmann::json descriptor, const std::string& path);
+  void push_group(const nlohmann::json& list, const std::string& path);
+  std::optional<nlohmann::json> group_members(const nlohmann::json& group,
+                                              const nlohmann::json& pronoun) const;
   nlohmann::json* mentioned_at(std::string_view path);
   void take_in_answer(const nlohmann::json& predication, const std::string& path);
 
