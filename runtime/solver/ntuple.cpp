@@ -79,8 +79,11 @@ std::optional<NtupleError> only_known(const json& j, const std::string& at,
                                       std::initializer_list<std::string_view> known) {
   if (!j.is_object()) return error_at(at, "must be an object");
   for (const auto& [key, value] : j.items()) {
-    if (std::find(known.begin(), known.end(), key) == known.end())
-      return error_at(at + "/" + key, "unknown field '" + key + "'");
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      std::string message = "unknown field '";
+      message.append(key).append("'");
+      return error_at(at + "/" + key, message);
+    }
   }
   return std::nullopt;
 }

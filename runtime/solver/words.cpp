@@ -11,7 +11,6 @@ namespace {
 const char* relation_words(Relation r) {
   switch (r) {
     case Relation::at:
-      return "at";
     case Relation::location:
       return "at";
     case Relation::near:
@@ -62,14 +61,13 @@ std::string noun_phrase(const ObjectDescriptor& d) {
 
 std::string goal_phrase(const LocationDescriptor& l) {
   switch (l.relation) {
-    case Relation::at:
+    case Relation::at:  // "at the box" -> "to the box"
     case Relation::location:
-      return "to" + describe(l).substr(2);
-    case Relation::north_side:
+    case Relation::north_side:  // "on the north side" -> "to the north side"
     case Relation::south_side:
     case Relation::east_side:
     case Relation::west_side:
-      return "to" + describe(l).substr(2);  // "on the" -> "to the"
+      return "to" + describe(l).substr(2);
     default:
       return describe(l);
   }
