@@ -239,7 +239,7 @@ TEST_CASE("seeded random mutations of the corpus never crash the analyzer",
   SKIP_WITHOUT_COMP_ROBOTS();
   const Table& t = *analyzer_test::comp_robots();
   std::vector<std::string> seeds = analyzer_test::icsi_sentences();
-  seeds.push_back("robot1, muévete a la caja azul!");
+  seeds.emplace_back("robot1, muévete a la caja azul!");
   AnalyzerOptions o;
   o.timeout_ms = 200;
   Analyzer a(t, o);

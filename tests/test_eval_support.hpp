@@ -283,7 +283,7 @@ class Sql {
       std::vector<std::string> row;
       for (int i = 0; i < sqlite3_column_count(st); ++i) {
         const unsigned char* t = sqlite3_column_text(st, i);
-        row.push_back(t ? reinterpret_cast<const char*>(t) : "NULL");
+        row.emplace_back(t ? reinterpret_cast<const char*>(t) : "NULL");
       }
       out.push_back(std::move(row));
     }

@@ -48,7 +48,7 @@ std::vector<std::string> names(const Found& f, const Scene& s) {
     for (std::size_t i : m->objects)
       out.push_back(s.objects[i].name);
   } else {
-    out.push_back("?");
+    out.emplace_back("?");
   }
   return out;
 }

@@ -17,7 +17,7 @@ nlohmann::json understand(const Table& table, Analyzer& analyzer, const Speciali
   if (r.analyses.empty() || !r.ok) {
     std::vector<std::string> missing = unknown_word_messages(r);
     if (!r.error.empty()) missing.push_back(r.error);
-    if (missing.empty()) missing.push_back("a complete analysis of the sentence");
+    if (missing.empty()) missing.emplace_back("a complete analysis of the sentence");
     ntuple = Specializer::not_understood(sentence, std::move(missing));
   } else {
     ntuple = discourse.resolve(specializer.specialize(r.analyses.front().semspec, sentence), world);

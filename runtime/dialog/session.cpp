@@ -119,7 +119,7 @@ Turn Session::say(std::string_view utterance) {
         s.specializer->specialize(turn.analysis.analyses.front().semspec, utterance), &refs);
   } else {
     std::vector<std::string> missing = unknown_word_messages(turn.analysis);
-    if (missing.empty()) missing.push_back("a complete analysis of the utterance");
+    if (missing.empty()) missing.emplace_back("a complete analysis of the utterance");
     turn.ntuple = Specializer::not_understood(utterance, std::move(missing));
   }
   turn.specialization_us = micros_since(t1);

@@ -38,9 +38,10 @@ Verdict run_motion(const Process& p, Context& ctx) {
 Verdict run_caused_motion(const Process& p, Context& ctx) {
   if (p.acted_upon.empty())
     return failed("The n-tuple asks to move something but not what (" + p.pointer + ").");
-  if (!p.goal && !p.heading)
+  if (!p.goal && !p.heading) {
     return failed("The n-tuple asks to push but says neither where nor which way (" + p.pointer +
                   ").");
+  }
   // Every member of a group is resolved before anything moves, so that a description
   // that fits nothing refuses the whole request.
   std::vector<std::pair<const ObjectDescriptor*, ObjectInfo>> boxes;

@@ -242,9 +242,10 @@ Outcome complete_pending(const json& ntuple, const Request& r, world::RobotApi& 
     return ask_again(p, "That is not one of them.", ntuple, world, session);
   }
   auto desc = parse_object(*merged, p.pointer);
-  if (!desc)
+  if (!desc) {
     return plain(Status::error, "I can't use that answer: " + desc.error().message + ".", ntuple,
                  world);
+  }
   Context ctx{world, isa, session.rng, {}, first_robot(world).value_or(""), {}};
   Found found = find_matches(desc.value(), ctx.scene(), session.rng);
   json completed = p.ntuple;

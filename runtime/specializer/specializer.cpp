@@ -102,9 +102,10 @@ Result<std::unique_ptr<Program>, Error> compile(const Table& t, const json& j) {
       Program::Template tpl;
       if (!tj.at("for").is_null()) {
         tpl.for_type = find_named_type(t, tj.at("for").get<std::string>());
-        if (!tpl.for_type)
+        if (!tpl.for_type) {
           return Error{"template " + name + " is for " + tj.at("for").get<std::string>() +
                        ", which the table lacks"};
+        }
       }
       for (const json& w : tj.at("when"))
         tpl.when.push_back(w.get<std::string>());

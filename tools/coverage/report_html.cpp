@@ -129,18 +129,20 @@ void dead(std::ostringstream& out, const std::string& title, const std::vector<U
   for (const Use& u : list) {
     if (!u.count) unused.push_back(&u);
   }
-  if (folded)
+  if (folded) {
     out << "<details><summary>";
-  else
+  } else {
     out << "<h3>";
+  }
   out << esc(title) << " never used: " << unused.size() << (folded ? "</summary>\n" : "</h3>\n");
-  if (unused.empty())
+  if (unused.empty()) {
     out << "<p class=note>none</p>\n";
-  else {
+  } else {
     out << "<ul class=dead>";
-    for (const Use* u : unused)
+    for (const Use* u : unused) {
       out << "<li>" << esc(u->name) << (kind ? " <span class=note>" + esc(u->kind) + "</span>" : "")
           << "</li>";
+    }
     out << "</ul>\n";
   }
   if (folded) out << "</details>\n";

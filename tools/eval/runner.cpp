@@ -71,7 +71,7 @@ struct LanguageOnly {
           specializer.specialize(o.analysis.analyses.front().semspec, utterance), &refs);
     } else {
       std::vector<std::string> missing = unknown_word_messages(o.analysis);
-      if (missing.empty()) missing.push_back("a complete analysis of the utterance");
+      if (missing.empty()) missing.emplace_back("a complete analysis of the utterance");
       o.ntuple = Specializer::not_understood(utterance, std::move(missing));
     }
     o.specialization_us = micros_since(t1);
