@@ -103,14 +103,23 @@ void Discourse::push(json descriptor, const std::string& path) {
   }
 }
 
-json* Discourse::mentioned_at(std::string_view path) {
+std::optional<std::uint64_t> Discourse::serial_at(std::string_view path) const {
   for (const auto& [at, serial] : last_) {
-    if (at != path) continue;
-    for (std::size_t i = 0; i < serials_.size(); ++i) {
-      if (serials_[i] == serial) return &stack_[i];
-    }
+    if (at == path) return serial;
   }
-  return nullptr;
+  return std::nullopt;
+}
+
+std::optional<std::size_t> Discourse::index_of(std::uint64_t serial) const {
+  auto it = std::find(serials_.begin(), serials_.end(), serial);
+  if (it == serials_.end()) return std::nullopt;
+  return static_cast<std::size_t>(it - serials_.begin());
+}
+
+json* Discourse::mentioned_at(std::string_view path) {
+  const auto serial = serial_at(path);
+  const auto i = serial ? index_of(*serial) : std::nullopt;
+  return i ? &stack_[*i] : nullptr;
 }
 
 // The answer to "which boxes are red?" is the red boxes: a later "them" means the
@@ -172,11 +181,9 @@ void Discourse::push_group(const json& list, const std::string& path) {
   std::string type;
   for (std::size_t i = 0; i < list.size(); ++i) {
     if (!is_descriptor(list[i])) return;
-    const std::string at = path + "/" + std::to_string(i);
-    auto it =
-        std::find_if(last_.begin(), last_.end(), [&](const auto& m) { return m.first == at; });
-    if (it == last_.end()) return;
-    serials.push_back(it->second);
+    const auto serial = serial_at(path + "/" + std::to_string(i));
+    if (!serial) return;
+    serials.push_back(*serial);
     const std::string t = list[i].value("type", kMostGeneralType);
     type = i == 0 || t == type ? t : kMostGeneralType;
   }
@@ -188,9 +195,9 @@ void Discourse::push_group(const json& list, const std::string& path) {
 std::optional<json> Discourse::group_members(const json& group, const json& pronoun) const {
   json out = json::array();
   for (const json& serial : group["_members"]) {
-    auto it = std::find(serials_.begin(), serials_.end(), serial.get<std::uint64_t>());
-    if (it == serials_.end()) return std::nullopt;
-    json member = as_grounded(stack_[static_cast<std::size_t>(it - serials_.begin())], pronoun);
+    const auto i = index_of(serial.get<std::uint64_t>());
+    if (!i) return std::nullopt;
+    json member = as_grounded(stack_[*i], pronoun);
     member["number"] = "singular";
     if (pronoun.contains("_accepts")) member["_accepts"] = pronoun["_accepts"];
     out.push_back(std::move(member));
@@ -219,14 +226,14 @@ void Discourse::walk(json& j, const std::string& path, bool hearer, const Refere
   if (j.contains("protagonist") && !process) take_in_answer(j, path);
   if (!is_descriptor(j)) return;
   if (resolve && j.contains("pronoun")) {
-    if (auto a = antecedent_for(j); a && a->contains("_members")) {
-      if (auto members = group_members(*a, j)) {  // "them" after "push box1 and box2"
-        j = std::move(*members);
-        if (!hearer) push(*a, path);
-        return;
-      }
-    }
     if (auto a = antecedent_for(j)) {
+      if (a->contains("_members")) {
+        if (auto members = group_members(*a, j)) {  // "them" after "push box1 and box2"
+          j = std::move(*members);
+          if (!hearer) push(*a, path);
+          return;
+        }
+      }
       json resolved = as_grounded(*a, j);
       if (j.contains("_accepts")) resolved["_accepts"] = j["_accepts"];
       j = std::move(resolved);

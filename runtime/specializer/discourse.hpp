@@ -58,6 +58,10 @@ class Discourse {
   std::optional<nlohmann::json> group_members(const nlohmann::json& group,
                                               const nlohmann::json& pronoun) const;
   nlohmann::json* mentioned_at(std::string_view path);
+  // The serial of the referent the last n-tuple recorded at `path`, and a serial's place
+  // on the stack (none once it has left).
+  std::optional<std::uint64_t> serial_at(std::string_view path) const;
+  std::optional<std::size_t> index_of(std::uint64_t serial) const;
   void take_in_answer(const nlohmann::json& predication, const std::string& path);
 
   const Table* table_;
