@@ -12,8 +12,8 @@ target_link_libraries(construe_world
   PUBLIC construe_format nlohmann_json::nlohmann_json Boost::headers
   PRIVATE construe_warnings SimTKsimbody SimTKmath SimTKcommon)
 # Debian's Simbody is built without NDEBUG and its headers change class layouts with it:
-# a Simbody unit compiled with the Release flags' -DNDEBUG crashes (see
-# ../shared/docs/simbody-notes.md). -UNDEBUG comes after those flags on the command line;
+# a Simbody unit compiled with the Release flags' -DNDEBUG crashes (see docs/world.md,
+# "Simbody facts"). -UNDEBUG comes after those flags on the command line;
 # tests/test_world_sim.cpp ("the Simbody unit is compiled without NDEBUG") fails if it ever
 # stops working.
 target_compile_options(construe_world PRIVATE -UNDEBUG)
