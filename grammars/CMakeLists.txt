@@ -20,10 +20,8 @@ function(construe_grammar name prefs)
 endfunction()
 
 foreach(g en-robot es-robot)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${g}/${g}.prefs)
-    construe_grammar(${g} ${CMAKE_CURRENT_SOURCE_DIR}/${g}/${g}.prefs
-                     ${CMAKE_CURRENT_SOURCE_DIR}/${g}/*
-                     ${CMAKE_CURRENT_SOURCE_DIR}/robot.templates
-                     ${CMAKE_SOURCE_DIR}/tokens/${g}*)
-  endif()
+  construe_grammar(${g} ${CMAKE_CURRENT_SOURCE_DIR}/${g}/${g}.prefs
+                   ${CMAKE_CURRENT_SOURCE_DIR}/${g}/*
+                   ${CMAKE_CURRENT_SOURCE_DIR}/robot/*
+                   ${CMAKE_SOURCE_DIR}/tokens/${g}*)
 endforeach()

@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "analyzer/analyzer.hpp"
-#include "corpus/corpus.hpp"
-#include "table/table.hpp"
+#include "construe/analyzer/analyzer.hpp"
+#include "construe/corpus/corpus.hpp"
+#include "construe/table/table.hpp"
 
 namespace fs = std::filesystem;
 using construe::AnalysisResult;
@@ -235,14 +235,4 @@ TEST_CASE("the canonical meaning ignores form but not content", "[grammars][para
   CHECK(meaning(en, "push the red box north") != meaning(es, "empuja la caja azul al norte"));
   CHECK(meaning(en, "push the red box north") != meaning(es, "empuja las cajas rojas al norte"));
   CHECK(meaning(en, "move to the box") != meaning(en, "move behind the box"));
-}
-
-TEST_CASE("the meaning layer is one file shared by both grammars", "[grammars][parallel]") {
-  const fs::path g = fs::path(CONSTRUE_SOURCE_DIR) / "grammars";
-  for (const char* f : {"robot.ont", "meaning/robot-meaning.grm"}) {
-    INFO(f);
-    std::string en = read_file(g / "en-robot" / f), es = read_file(g / "es-robot" / f);
-    CHECK(!en.empty());
-    CHECK(en == es);
-  }
 }
