@@ -1,6 +1,6 @@
 // Parsers for every ECG file kind. Each reads one file already added to the SourceManager,
 // reports problems to `diags` (never throws, never stops at the first error) and returns
-// what it could read. See ../shared/docs/ecg-language.md for the formats and their quirks.
+// what it could read. See docs/ecg-language.md for the formats and their quirks.
 #pragma once
 
 #include <string>
