@@ -37,7 +37,7 @@ if(CONSTRUE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options filesystem)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -45,6 +45,7 @@ find_package(Simbody 3.7 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+pkg_check_modules(UTF8PROC REQUIRED IMPORTED_TARGET libutf8proc)
 
 # Where the public ICSI grammars live for compatibility tests (never copied here).
 set(CONSTRUE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH

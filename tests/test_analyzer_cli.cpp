@@ -12,6 +12,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include <boost/program_options/parsers.hpp>
+
+#include "support/process.hpp"
 #include "test_analyzer_support.hpp"
 
 namespace fs = std::filesystem;
@@ -19,22 +22,7 @@ using nlohmann::json;
 
 namespace {
 
-struct Ran {
-  int status = -1;
-  std::string out, err;
-};
-
-fs::path temp(const std::string& what) {
-  return fs::temp_directory_path() /
-         ("ecg_analyze_test_" + std::to_string(::getpid()) + "_" + what);
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test_support::Ran;
 
 std::string quoted(const std::string& s) {
   std::string out = "'";
@@ -43,25 +31,18 @@ std::string quoted(const std::string& s) {
   return out + "'";
 }
 
-// Runs `ecg analyze ARGS`, with `input` on stdin; `pipe_to` takes stdout when not empty.
+// Runs `ecg analyze ARGS`, with `input` on stdin; `pipe_to` (a command line) takes stdout
+// when not empty.
 Ran analyze(const std::string& args, const std::string& input = "",
             const std::string& pipe_to = "") {
-  const fs::path exe = fs::path(CONSTRUE_BINARY_DIR) / "bin" / "ecg";
+  const fs::path exe = test_support::binary("ecg");
   REQUIRE(fs::exists(exe));
-  const fs::path in = temp("in"), out = temp("out"), err = temp("err");
-  std::ofstream(in, std::ios::binary) << input;
-  std::string command =
-      exe.string() + " analyze " + args + " < " + in.string() + " 2> " + err.string();
-  command += pipe_to.empty() ? " > " + out.string() : " | " + pipe_to + " > " + out.string();
-  Ran r;
-  const int raw = std::system(command.c_str());
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  fs::remove(in);
-  fs::remove(out);
-  fs::remove(err);
-  return r;
+  Ran r = test_support::run_line(exe, "analyze " + args, input);
+  if (pipe_to.empty()) return r;
+  const auto words = boost::program_options::split_unix(pipe_to);
+  Ran piped = test_support::run(words.front(), {words.begin() + 1, words.end()}, r.out);
+  piped.err = r.err + piped.err;
+  return piped;
 }
 
 std::vector<json> records(const std::string& out) {

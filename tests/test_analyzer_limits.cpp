@@ -9,6 +9,7 @@
 #include <chrono>
 #include <random>
 
+#include "construe/text/utf8.hpp"
 #include "test_analyzer_support.hpp"
 
 using construe::AnalysisResult;
@@ -167,7 +168,7 @@ TEST_CASE("accents and ñ survive tokenizing and case folding", "[analyzer][limi
   CHECK(texts == std::vector<std::string>{"¡", "Muévete", ",", "ROBOT1", ",", "a", "la", "caja",
                                           "Ñandú", "2.5", "!"});
   CHECK(tokens.value()[9].kind == construe::Token::Kind::Number);
-  CHECK(construe::fold_case("ÑANDÚ MUÉVETE") == "ñandú muévete");
+  CHECK(construe::text::fold_case("ÑANDÚ MUÉVETE") == "ñandú muévete");
 }
 
 TEST_CASE("every word unknown: each reported by name and position", "[analyzer][limits]") {

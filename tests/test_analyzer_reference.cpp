@@ -11,8 +11,8 @@
 #include <random>
 #include <sstream>
 
-#include "analyzer/reference.hpp"
-#include "corpus/corpus.hpp"
+#include "construe/analyzer/reference.hpp"
+#include "construe/corpus/corpus.hpp"
 #include "test_analyzer_support.hpp"
 
 using construe::AnalysisResult;

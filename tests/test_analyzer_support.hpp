@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "analyzer/analyzer.hpp"
-#include "table/table.hpp"
+#include "construe/analyzer/analyzer.hpp"
+#include "construe/table/table.hpp"
 
 namespace analyzer_test {
 

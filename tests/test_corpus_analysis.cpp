@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "analyzer/analyzer.hpp"
-#include "corpus/corpus.hpp"
-#include "table/table.hpp"
+#include "construe/analyzer/analyzer.hpp"
+#include "construe/corpus/corpus.hpp"
+#include "construe/table/table.hpp"
 
 namespace fs = std::filesystem;
 using construe::AnalysisResult;

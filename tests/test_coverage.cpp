@@ -1,4 +1,4 @@
-// `ecg coverage` as a user runs it (issue 9; docs/eval.md): on the ICSI compRobots grammar with
+// `ecg coverage` as a user runs it (docs/eval.md): on the ICSI compRobots grammar with
 // its example sentences and on the project grammar with its corpus, as text and as
 // self-contained HTML, checked against `ecg analyze` as the oracle of which constructions
 // an analysis uses; and a headless Chromium screenshot of the HTML report.

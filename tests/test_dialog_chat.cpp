@@ -11,7 +11,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "dialog/chat.hpp"
+#include "construe/dialog/chat.hpp"
 
 using namespace construe;
 namespace fs = std::filesystem;

@@ -13,15 +13,14 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "support/process.hpp"
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
 
-struct Ran {
-  int status = -1;
-  std::string out, err;
-};
+using test_support::Ran;
 
 fs::path temp(const std::string& what) {
   return fs::temp_directory_path() / ("ecg_chat_test_" + std::to_string(getpid()) + "_" + what);
@@ -40,21 +39,9 @@ fs::path source(const std::string& rel) {
 
 // Runs `ecg chat ARGS` with `input` piped to its standard input.
 Ran chat(const std::string& args, const std::string& input = "") {
-  const fs::path exe = fs::path(CONSTRUE_BINARY_DIR) / "bin" / "ecg";
+  const fs::path exe = test_support::binary("ecg");
   REQUIRE(fs::exists(exe));
-  const fs::path in = temp("in"), out = temp("out"), err = temp("err");
-  std::ofstream(in, std::ios::binary) << input;
-  const std::string command = "cat " + in.string() + " | " + exe.string() + " chat " + args +
-                              " > " + out.string() + " 2> " + err.string();
-  Ran r;
-  const int raw = std::system(command.c_str());
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  fs::remove(in);
-  fs::remove(out);
-  fs::remove(err);
-  return r;
+  return test_support::run_line(exe, "chat " + args, input);
 }
 
 std::vector<std::string> lines_of(const std::string& text) {

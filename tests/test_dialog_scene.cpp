@@ -8,11 +8,11 @@
 #include <filesystem>
 #include <sstream>
 
-#include "dialog/explain.hpp"
-#include "dialog/recorder.hpp"
-#include "dialog/scene_svg.hpp"
-#include "world/sim_world.hpp"
-#include "world/world_file.hpp"
+#include "construe/dialog/explain.hpp"
+#include "construe/world/sim_world.hpp"
+#include "construe/world/world_file.hpp"
+#include "recorder.hpp"
+#include "scene_svg.hpp"
 
 using namespace construe;
 namespace pt = boost::property_tree;
@@ -177,7 +177,4 @@ TEST_CASE("world table and headings", "[dialog]") {
         std::string::npos);
   CHECK(dialog::heading_text(world::radians(-90)) == "270° (south)");
   CHECK(dialog::heading_text(world::radians(181)) == "181° (west)");
-  CHECK(dialog::xml_escape("a<b>&'\"\x01") == "a&lt;b&gt;&amp;&apos;&quot;");
-  CHECK(dialog::xml_escape("muévete ¿dónde?") == "muévete ¿dónde?");
-  CHECK(dialog::xml_escape("a\xff\xfe b \xc3") == "a\xEF\xBF\xBD\xEF\xBF\xBD b \xEF\xBF\xBD");
 }

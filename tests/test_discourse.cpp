@@ -3,7 +3,7 @@
 // make it unique, and a fragment answer completes a pending clarification.
 #include <catch2/catch.hpp>
 
-#include "specializer/discourse.hpp"
+#include "construe/specializer/discourse.hpp"
 #include "support/tables.hpp"
 
 using construe::Discourse;

@@ -13,6 +13,7 @@
 
 #include "ecgc/diagnostic.hpp"
 #include "ecgc/source.hpp"
+#include "support/process.hpp"
 #include "test_ecgc_files_support.hpp"
 
 namespace lint_test {
@@ -77,26 +78,10 @@ inline std::string ecgc_binary() {
   return std::string(CONSTRUE_BINARY_DIR) + "/bin/ecgc";
 }
 
-inline std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s)
-    q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-// Runs `ecgc ARGS...` with stdout and stderr captured in files of `tmp`.
-inline Run run_ecgc(const Strings& args, const files_test::TempDir& tmp) {
-  std::string cmd = shell_quote(ecgc_binary());
-  for (const std::string& a : args)
-    cmd += " " + shell_quote(a);
-  fs::path out = tmp.path() / "stdout.txt", err = tmp.path() / "stderr.txt";
-  cmd += " >" + shell_quote(out.string()) + " 2>" + shell_quote(err.string()) + " </dev/null";
-  int raw = std::system(cmd.c_str());
-  Run r;
-  if (raw != -1 && WIFEXITED(raw)) r.status = WEXITSTATUS(raw);
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
+// Runs `ecgc ARGS...` with stdout and stderr captured.
+inline Run run_ecgc(const Strings& args, const files_test::TempDir&) {
+  const test_support::Ran ran = test_support::run(ecgc_binary(), args);
+  return Run{ran.status, ran.out, ran.err};
 }
 
 }  // namespace lint_test

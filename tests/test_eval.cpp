@@ -1,4 +1,4 @@
-// The corpus tools as a user runs them (issue 9; docs/eval.md): `ecg eval` on the project's
+// The corpus tools as a user runs them (docs/eval.md): `ecg eval` on the project's
 // corpora end to end and what it stores in SQLite; a grammar with one construction removed
 // and `ecg compare` naming exactly the items that broke; a run killed with SIGKILL, then
 // finished with --resume; --update snapshot mode (`ecg coverage`: test_coverage.cpp). Every
@@ -89,13 +89,13 @@ TEST_CASE("ecg eval: the English and Spanish corpora pass end to end and are sto
 TEST_CASE("ecg compare: a grammar without one construction breaks exactly its items",
           "[eval][compare]") {
   TempDir dir("broken");
-  // The layout en-robot.prefs expects: grammars/en-robot/, grammars/robot.templates
-  // (TEMPLATE_PATH = ../robot.templates), tokens/en-robot.tokens (../../tokens/...).
+  // The layout en-robot.prefs expects: grammars/en-robot/, grammars/robot/ (the shared
+  // ontology, meaning schemas and templates), tokens/en-robot.tokens (../../tokens/...).
   const fs::path grammars = dir.path / "grammars";
   fs::create_directories(grammars);
   fs::create_directories(dir.path / "tokens");
   fs::copy(source("grammars/en-robot"), grammars / "en-robot", fs::copy_options::recursive);
-  fs::copy_file(source("grammars/robot.templates"), grammars / "robot.templates");
+  fs::copy(source("grammars/robot"), grammars / "robot", fs::copy_options::recursive);
   fs::copy_file(source("tokens/en-robot.tokens"), dir.path / "tokens/en-robot.tokens");
   // Remove BetweenPhrase ("between the red box and the blue box"): its header line and its
   // indented body.
@@ -181,27 +181,15 @@ TEST_CASE("ecg eval: a run killed with SIGKILL keeps whole items and --resume fi
   REQUIRE(whole_run.has_value());
 
   // One worker, so that the run lasts long enough to be caught midway.
-  const std::string exe = binary("ecg").string(), out = dir / "killed.out";
-  std::vector<std::string> args = {exe, "eval", corpus, "--db", db, "-j", "1"};
-  std::vector<char*> argv;
-  for (std::string& a : args)
-    argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t files;
-  posix_spawn_file_actions_init(&files);
-  posix_spawn_file_actions_addopen(&files, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&files, 2, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  REQUIRE(posix_spawn(&pid, exe.c_str(), &files, nullptr, argv.data(), environ) == 0);
-  posix_spawn_file_actions_destroy(&files);
+  test_support::Background killed(binary("ecg"), {"eval", corpus, "--db", db, "-j", "1"},
+                                  dir / "killed.out");
   const long killed_run = whole_run->run + 1;
   const long threshold = want.items / 4;
   long seen = 0;
   bool exited = false;
-  int status = 0;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (std::chrono::steady_clock::now() < deadline) {
-    if (waitpid(pid, &status, WNOHANG) == pid) {
+    if (!killed.child.running()) {
       exited = true;
       break;
     }
@@ -213,10 +201,9 @@ TEST_CASE("ecg eval: a run killed with SIGKILL keeps whole items and --resume fi
     if (seen >= threshold) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  if (!exited) {
-    kill(pid, SIGKILL);
-    waitpid(pid, &status, 0);
-  }
+  if (!exited) kill(killed.child.id(), SIGKILL);
+  killed.child.wait();
+  const int status = killed.child.native_exit_code();
   INFO("items stored when killed: " << seen);
   REQUIRE_FALSE(exited);  // the run finished before it could be killed
   REQUIRE(seen >= threshold);

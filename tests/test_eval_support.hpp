@@ -5,9 +5,7 @@
 
 #include <catch2/catch.hpp>
 
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sqlite3.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -25,16 +23,15 @@
 #include <sstream>
 #include <thread>
 
-extern char** environ;
+#include "construe/build_info.hpp"
+#include "support/process.hpp"
 
 namespace eval_test {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-inline fs::path binary(const char* name) {
-  return fs::path(CONSTRUE_BINARY_DIR) / "bin" / name;
-}
+using test_support::binary;
 
 inline fs::path source(const std::string& rel) {
   return fs::path(CONSTRUE_SOURCE_DIR) / rel;
@@ -78,37 +75,14 @@ inline std::vector<std::string> lines_of(const std::string& text) {
   return out;
 }
 
-inline std::string quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s)
-    out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
+using test_support::Ran;
 
-struct Ran {
-  int status = -1;
-  std::string out, err;
-  std::string both() const { return "stdout:\n" + out + "\nstderr:\n" + err; }
-};
-
-// Runs PROGRAM ARGS with stdout and stderr captured (and stdin from `input` when given).
-inline Ran run(const fs::path& program, const std::vector<std::string>& args, const TempDir& dir,
+// Runs PROGRAM ARGS with stdout and stderr captured (and stdin from the file `input` when
+// given).
+inline Ran run(const fs::path& program, const std::vector<std::string>& args, const TempDir&,
                const std::string& input = "") {
   REQUIRE(fs::exists(program));
-  std::string command = quote(program.string());
-  for (const std::string& a : args)
-    command += " " + quote(a);
-  const std::string out = dir / "run.out", err = dir / "run.err";
-  command += " > " + quote(out) + " 2> " + quote(err);
-  if (!input.empty()) command += " < " + quote(input);
-  Ran r;
-  const int raw = std::system(command.c_str());
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  fs::remove(out);
-  fs::remove(err);
-  return r;
+  return test_support::run(program, args, input.empty() ? std::string() : slurp(input));
 }
 
 inline Ran ecg(const std::vector<std::string>& args, const TempDir& dir,
@@ -337,6 +311,11 @@ inline void check_stored_run(const std::string& db_file, long run, const CorpusC
   CHECK(json::parse(info[0][4]).dump() ==
         json::array({fs::absolute(corpus).lexically_normal().string()}).dump());
   CHECK(info[0][5].size() == 16);  // the table's checksum, in hex
+  // The revision is the build's (fixed at configure time), NULL when it is unknown.
+  const std::string revision = db.text("SELECT git_revision FROM runs WHERE id = " + S(run));
+  CHECK(revision == (std::string(construe::kBuildRevision).empty()
+                         ? std::string("NULL")
+                         : std::string(construe::kBuildRevision)));
   const std::string in_run = " WHERE run_id = " + S(run);
   CHECK(db.integer("SELECT COUNT(*) FROM run_items" + in_run) == want.items);
   CHECK(db.integer("SELECT COUNT(*) FROM run_items" + in_run + " AND verdict = 'pass'") ==

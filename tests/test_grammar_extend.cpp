@@ -15,9 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "analyzer/analyzer.hpp"
-#include "corpus/corpus.hpp"
-#include "table/table.hpp"
+#include "construe/analyzer/analyzer.hpp"
+#include "construe/corpus/corpus.hpp"
+#include "construe/table/table.hpp"
+#include "support/process.hpp"
 
 namespace fs = std::filesystem;
 using construe::AnalysisResult;
@@ -47,18 +48,17 @@ struct Run {
   std::string output;
 };
 
-// Runs ecgc with the arguments; stdout and stderr together (through the file `log`).
+// Runs ecgc with the arguments (a command line split into words); stdout and stderr
+// together, also written to the file `log` for a failing test's message.
 Run ecgc(const std::string& args, const fs::path& log) {
-  std::string cmd = "\"" + (kBinary / "bin" / "ecgc").string() + "\" " + args + " > \"" +
-                    log.string() + "\" 2>&1";
-  Run r;
-  r.status = std::system(cmd.c_str());
-  r.output = read_file(log);
-  return r;
+  const test_support::Ran ran = test_support::run_line(kBinary / "bin" / "ecgc", args);
+  std::ofstream(log, std::ios::binary) << ran.merged();
+  return Run{ran.status, ran.merged()};
 }
 
-// A private copy of grammars/NAME, the files directly in grammars/ and tokens/NAME.tokens,
-// laid out as in the source tree (the prefs file names ../../tokens/NAME.tokens).
+// A private copy of grammars/NAME, grammars/robot (the files both robot grammars share) and
+// tokens/NAME.tokens, laid out as in the source tree (the prefs file names ../robot/... and
+// ../../tokens/NAME.tokens).
 class GrammarCopy {
  public:
   explicit GrammarCopy(const std::string& name) : name_(name) {
@@ -67,10 +67,8 @@ class GrammarCopy {
     fs::create_directories(root_ / "grammars");
     fs::create_directories(root_ / "tokens");
     fs::copy(kSource / "grammars" / name, root_ / "grammars" / name, fs::copy_options::recursive);
-    // Files the grammars share (the n-tuple templates, robot.templates).
-    for (const fs::directory_entry& e : fs::directory_iterator(kSource / "grammars")) {
-      if (e.is_regular_file()) fs::copy_file(e.path(), root_ / "grammars" / e.path().filename());
-    }
+    fs::copy(kSource / "grammars" / "robot", root_ / "grammars" / "robot",
+             fs::copy_options::recursive);
     fs::copy_file(kSource / "tokens" / (name + ".tokens"), tokens());
   }
   ~GrammarCopy() {

@@ -7,9 +7,9 @@
 #include <map>
 #include <sstream>
 
-#include "analyzer/analyzer.hpp"
-#include "specializer/discourse.hpp"
-#include "specializer/specializer.hpp"
+#include "construe/analyzer/analyzer.hpp"
+#include "construe/specializer/discourse.hpp"
+#include "construe/specializer/specializer.hpp"
 #include "support/json_schema.hpp"
 
 using nlohmann::json;

@@ -3,10 +3,10 @@
 // grammars' meanings).
 #include <catch2/catch.hpp>
 
-#include "analyzer/analyzer.hpp"
-#include "corpus/corpus.hpp"
-#include "specializer/discourse.hpp"
-#include "specializer/specializer.hpp"
+#include "construe/analyzer/analyzer.hpp"
+#include "construe/corpus/corpus.hpp"
+#include "construe/specializer/discourse.hpp"
+#include "construe/specializer/specializer.hpp"
 #include "support/json_schema.hpp"
 
 namespace {

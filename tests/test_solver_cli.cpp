@@ -5,7 +5,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "solver/run_loop.hpp"
+#include "construe/solver/run_loop.hpp"
+#include "support/process.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -20,21 +21,16 @@ struct Ran {
 
 // Runs build/bin/ecg with `args`, its stdout parsed as JSON lines.
 Ran ecg(const std::string& args) {
-  const fs::path exe = fs::path(CONSTRUE_BINARY_DIR) / "bin" / "ecg";
+  const fs::path exe = test_support::binary("ecg");
   REQUIRE(fs::exists(exe));
-  const fs::path out =
-      fs::temp_directory_path() / ("ecg_run_test_" + std::to_string(::getpid()) + ".out");
-  const std::string command = exe.string() + " run " + args + " > " + out.string() + " 2>&1";
+  const test_support::Ran ran = test_support::run_line(exe, "run " + args);
   Ran r;
-  const int raw = std::system(command.c_str());
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  std::ifstream in(out);
-  std::string line;
-  while (std::getline(in, line)) {
-    r.text += line + "\n";
+  r.status = ran.status;
+  r.text = ran.merged();
+  std::istringstream lines(ran.out);
+  for (std::string line; std::getline(lines, line);) {
     if (!line.empty() && line[0] == '{') r.records.push_back(json::parse(line));
   }
-  fs::remove(out);
   return r;
 }
 

@@ -5,9 +5,9 @@
 #include <fstream>
 #include <set>
 
-#include "solver/solver.hpp"
-#include "world/sim_world.hpp"
-#include "world/world_file.hpp"
+#include "construe/solver/solver.hpp"
+#include "construe/world/sim_world.hpp"
+#include "construe/world/world_file.hpp"
 
 using namespace construe;
 using nlohmann::json;

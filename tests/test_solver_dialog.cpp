@@ -4,10 +4,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "solver/run_loop.hpp"
-#include "solver/solver.hpp"
-#include "world/sim_world.hpp"
-#include "world/world_file.hpp"
+#include "construe/solver/run_loop.hpp"
+#include "construe/solver/solver.hpp"
+#include "construe/world/sim_world.hpp"
+#include "construe/world/world_file.hpp"
 
 using namespace construe;
 using nlohmann::json;

@@ -1,7 +1,7 @@
 // Reading n-tuples: the contract's shapes, units, and errors that name the field.
 #include <catch2/catch.hpp>
 
-#include "solver/ntuple.hpp"
+#include "ntuple.hpp"
 
 using namespace construe::solver;
 using nlohmann::json;

@@ -1,8 +1,8 @@
 // Path planning: robot paths around obstacles, push legs around obstacles.
 #include <catch2/catch.hpp>
 
-#include "solver/planner.hpp"
-#include "solver/thresholds.hpp"
+#include "planner.hpp"
+#include "thresholds.hpp"
 
 using namespace construe::solver;
 using construe::world::Footprint;

@@ -5,12 +5,12 @@
 #include <filesystem>
 #include <set>
 
-#include "solver/reference_query.hpp"
-#include "solver/resolve.hpp"
-#include "solver/spatial.hpp"
-#include "solver/words.hpp"
-#include "world/sim_world.hpp"
-#include "world/world_file.hpp"
+#include "construe/solver/reference_query.hpp"
+#include "construe/world/sim_world.hpp"
+#include "construe/world/world_file.hpp"
+#include "resolve.hpp"
+#include "spatial.hpp"
+#include "words.hpp"
 
 using namespace construe::solver;
 using construe::world::ObjectInfo;

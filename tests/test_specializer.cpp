@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "analyzer/analyzer.hpp"
-#include "specializer/specializer.hpp"
+#include "construe/analyzer/analyzer.hpp"
+#include "construe/specializer/specializer.hpp"
 #include "support/json_schema.hpp"
 #include "support/tables.hpp"
 

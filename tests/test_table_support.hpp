@@ -21,12 +21,13 @@
 
 #include <catch2/catch.hpp>
 
+#include "construe/table/table.hpp"
 #include "construe/table_format.hpp"
 #include "ecgc/diagnostic.hpp"
 #include "ecgc/grammar.hpp"
 #include "ecgc/load.hpp"
 #include "ecgc/lower.hpp"
-#include "table/table.hpp"
+#include "support/process.hpp"
 
 namespace table_test {
 
@@ -178,23 +179,18 @@ struct Run {
   std::string output;  // stdout and stderr together
 };
 
-// Runs `ecgc ARGS` (arguments already quoted as needed).
+// Runs `ecgc ARGS`, a command line split into words (quote words with shell_quote).
 inline Run run_ecgc(const std::string& args) {
-  Run r;
-  std::string cmd = std::string(ECGC_PATH) + " " + args + " 2>&1";
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0)
-    r.output.append(buf, n);
-  int raw = ::pclose(p);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
+  const test_support::Ran ran = test_support::run_line(ECGC_PATH, args);
+  return Run{ran.status, ran.merged()};
 }
 
+// One word of a run_ecgc command line, whatever it holds.
 inline std::string shell_quote(const std::string& s) {
-  return "'" + s + "'";
+  std::string q = "'";
+  for (char c : s)
+    q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
 }
 
 }  // namespace table_test

@@ -5,8 +5,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "world/located_json.hpp"
-#include "world/world_file.hpp"
+#include "construe/world/located_json.hpp"
+#include "construe/world/world_file.hpp"
 
 namespace fs = std::filesystem;
 using namespace construe::world;

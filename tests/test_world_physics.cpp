@@ -1,7 +1,7 @@
 // The planar force model on its own: friction, contact, walls and the drive controller.
 #include <catch2/catch.hpp>
 
-#include "world/physics.hpp"
+#include "physics.hpp"
 
 using namespace construe::world;
 using namespace construe::world::physics;

@@ -3,8 +3,8 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 
-#include "world/sim_world.hpp"
-#include "world/world_file.hpp"
+#include "construe/world/sim_world.hpp"
+#include "construe/world/world_file.hpp"
 
 using namespace construe::world;
 
@@ -30,7 +30,8 @@ void push_box4_south(SimWorld& w, double distance) {
 }  // namespace
 
 TEST_CASE("the Simbody unit is compiled without NDEBUG", "[world][sim]") {
-  // Debian's Simbody is built without NDEBUG; a unit with it crashes (simbody-notes.md).
+  // Debian's Simbody is built without NDEBUG; a unit with it crashes (docs/world.md, "Simbody
+  // facts").
   CHECK_FALSE(simbody_unit_has_ndebug());
 }
 

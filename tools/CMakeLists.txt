@@ -1,8 +1,5 @@
-# Benchmarks, corpus tools and visualisation helpers; one folder each.
-file(GLOB CONSTRUE_TOOL_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
-list(SORT CONSTRUE_TOOL_DIRS)
-foreach(dir ${CONSTRUE_TOOL_DIRS})
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+# Development programs: benchmarks and fuzz targets (set-up scripts sit beside them). Nothing
+# here is shipped; nothing in runtime/ or ecgc/ depends on this folder.
+foreach(dir bench_analyzer bench_specializer bench_table bench_world fuzz)
+  add_subdirectory(${dir})
 endforeach()

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "table/table.hpp"
+#include "construe/table/table.hpp"
 
 namespace ecgc::cli {
 namespace po = boost::program_options;

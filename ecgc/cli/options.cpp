@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <iostream>
 
+#include "construe/options/options.hpp"
 #include "ecgc/checks.hpp"
 
 namespace ecgc::cli {
@@ -27,24 +28,10 @@ void add_output_options(po::options_description& opts, OutputOptions& out) {
 
 int parse_command(Args args, po::options_description& opts, const char* positional_name,
                   std::string& positional) {
-  po::options_description all;
-  all.add(opts);
-  all.add_options()(positional_name, po::value<std::string>(&positional));
-  po::positional_options_description pos;
-  pos.add(positional_name, 1);
   po::variables_map vm;
-  try {
-    std::vector<std::string> words(args.begin(), args.end());
-    po::store(po::command_line_parser(words).options(all).positional(pos).run(), vm);
-    po::notify(vm);
-  } catch (const po::error& e) {
-    std::cerr << "ecgc: " << e.what() << "\n" << opts;
-    return 2;
-  }
-  if (vm.count("help")) {
-    std::cout << opts;
-    return 0;
-  }
+  const construe::options::Command command{"ecgc", "", positional_name, 1};
+  if (auto status = construe::options::parse(command, args, opts, vm)) return *status;
+  if (vm.count(positional_name) != 0) positional = vm[positional_name].as<std::string>();
   if (positional.empty()) {
     std::cerr << "ecgc: missing " << positional_name << " argument\n" << opts;
     return 2;

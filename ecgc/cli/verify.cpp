@@ -3,7 +3,7 @@
 #include <chrono>
 #include <iostream>
 
-#include "table/table.hpp"
+#include "construe/table/table.hpp"
 #include "verify/verify.hpp"
 
 namespace ecgc::cli {

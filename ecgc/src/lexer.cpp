@@ -58,19 +58,6 @@ Tok keyword_kind(std::string_view word) {
   return Tok::Ident;
 }
 
-// Non-letters among the non-ASCII code points that turn up in text: punctuation, spaces,
-// symbols, the byte-order mark. Everything else above U+00BF is taken as a letter, which
-// matches Java's Character.isLetter on every character seen in real grammars.
-bool is_non_ascii_letter(char32_t cp) {
-  if (cp < 0xC0) return cp == 0xAA || cp == 0xB5 || cp == 0xBA;
-  if (cp == 0xD7 || cp == 0xF7) return false;      // multiplication, division
-  if (cp >= 0x2000 && cp <= 0x2BFF) return false;  // punctuation and symbols
-  if (cp >= 0x3000 && cp <= 0x303F) return false;  // CJK punctuation
-  if (cp >= 0xFE00 && cp <= 0xFE0F) return false;  // variation selectors
-  if (cp == 0xFEFF || (cp >= 0xFFF0 && cp <= 0xFFFF)) return false;
-  return true;
-}
-
 // Whether `t` starts a definition as grammar files are laid out: `schema` or `construction`
 // first on its line, or after `general`/`abstract` or `feature`/`semantic`. Prose in a
 // comment often says "schema" or "construction"; it should not count as a lost definition.
@@ -389,42 +376,14 @@ class Lexer {
 
 }  // namespace
 
-std::size_t decode_utf8(std::string_view s, std::size_t pos, char32_t& cp) {
-  if (pos >= s.size()) return 0;
-  auto b0 = static_cast<unsigned char>(s[pos]);
-  if (b0 < 0x80) {
-    cp = b0;
-    return 1;
-  }
-  std::size_t n = 0;
-  char32_t min = 0;
-  if ((b0 & 0xE0u) == 0xC0u) {
-    n = 2, cp = b0 & 0x1Fu, min = 0x80;
-  } else if ((b0 & 0xF0u) == 0xE0u) {
-    n = 3, cp = b0 & 0x0Fu, min = 0x800;
-  } else if ((b0 & 0xF8u) == 0xF0u) {
-    n = 4, cp = b0 & 0x07u, min = 0x10000;
-  } else {
-    return 0;
-  }
-  if (pos + n > s.size()) return 0;
-  for (std::size_t i = 1; i < n; ++i) {
-    auto b = static_cast<unsigned char>(s[pos + i]);
-    if ((b & 0xC0u) != 0x80u) return 0;
-    cp = (cp << 6) | (b & 0x3Fu);
-  }
-  if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return 0;
-  return n;
-}
-
 bool is_identifier_start(char32_t cp) {
   if (cp < 0x80) return std::isalpha(static_cast<int>(cp)) || cp == '_';
-  return is_non_ascii_letter(cp);
+  return construe::text::is_letter(cp);
 }
 
 bool is_identifier_continue(char32_t cp) {
   if (cp < 0x80) return std::isalnum(static_cast<int>(cp)) || cp == '_' || cp == '-';
-  return is_non_ascii_letter(cp);
+  return construe::text::is_letter(cp);
 }
 
 bool is_identifier(std::string_view text) {

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "construe/text/utf8.hpp"
 #include "ecgc/diagnostic.hpp"
 #include "ecgc/source.hpp"
 
@@ -67,10 +68,9 @@ std::vector<Token> lex_grammar(FileId file, const SourceManager& sources, Diagno
 bool is_keyword(Tok t);
 std::string_view token_description(Tok t);  // "':'", "identifier", "keyword 'form'", ...
 
-// Identifier rules shared by every file kind (ecg-language.md section 2.4).
+// Identifier rules shared by every file kind (docs/ecg-language.md, "Identifiers").
 bool is_identifier(std::string_view text);
-// Decodes one UTF-8 code point at `pos`; returns its length in bytes (0 when invalid).
-std::size_t decode_utf8(std::string_view text, std::size_t pos, char32_t& cp);
+using construe::text::decode_utf8;
 bool is_identifier_start(char32_t cp);
 bool is_identifier_continue(char32_t cp);
 

@@ -6,20 +6,15 @@
 #include <nlohmann/json.hpp>
 #include <string_view>
 
+#include "construe/text/strings.hpp"
 #include "ecgc/templates.hpp"
 
 namespace ecgc {
+
+using construe::text::trim;
 namespace {
 
 using nlohmann::json;
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
-    s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
-    s.remove_suffix(1);
-  return s;
-}
 
 struct Line {
   std::string_view text;  // trimmed

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "construe/table/table.hpp"
 #include "ecgc/grammar.hpp"
 #include "ecgc/load.hpp"
-#include "table/table.hpp"
 
 namespace ecgc {
 

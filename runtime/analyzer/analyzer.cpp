@@ -1,9 +1,9 @@
-#include "analyzer/analyzer.hpp"
+#include "construe/analyzer/analyzer.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "analyzer/search.hpp"
+#include "search.hpp"
 
 namespace construe {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <bit>
 
-#include "analyzer/search.hpp"
+#include "search.hpp"
 
 namespace construe::analysis {
 

@@ -1,4 +1,4 @@
-#include "analyzer/fs.hpp"
+#include "fs.hpp"
 
 #include <algorithm>
 

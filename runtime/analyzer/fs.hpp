@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "table/table.hpp"
+#include "construe/table/table.hpp"
 
 namespace construe::analysis {
 

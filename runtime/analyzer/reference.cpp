@@ -1,13 +1,13 @@
 // The reference analyzer (reference.hpp): every analysis of every span, unified eagerly.
 // Written apart from chart.cpp and derive.cpp on purpose; it shares only the table, the
 // lexicon and the unification primitive with them.
-#include "analyzer/reference.hpp"
+#include "construe/analyzer/reference.hpp"
 
 #include <algorithm>
 #include <bit>
 
-#include "analyzer/fs.hpp"
-#include "analyzer/search.hpp"  // the named costs kSkippedWordCost and kImpossible only
+#include "fs.hpp"
+#include "search.hpp"  // the named costs kSkippedWordCost and kImpossible only
 
 namespace construe {
 namespace {

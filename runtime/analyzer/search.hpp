@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "analyzer/analyzer.hpp"
-#include "analyzer/fs.hpp"
+#include "construe/analyzer/analyzer.hpp"
+#include "fs.hpp"
 
 namespace construe::analysis {
 

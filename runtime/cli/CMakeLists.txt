@@ -1,14 +1,8 @@
-# The `ecg` tool. Each stage library that provides subcommands is linked when it exists.
-file(GLOB ECG_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(ecg main.cpp commands.cpp common.cpp ${ECG_COMMAND_SOURCES})
-target_include_directories(ecg PRIVATE ${CMAKE_SOURCE_DIR}/runtime)
+# The `ecg` tool: one cmd_<name>.cpp per subcommand over the stage libraries.
+add_executable(ecg main.cpp commands.cpp common.cpp
+  cmd_analyze.cpp cmd_chat.cpp cmd_compare.cpp cmd_coverage.cpp cmd_eval.cpp cmd_ntuple.cpp
+  cmd_run.cpp cmd_version.cpp)
 target_link_libraries(ecg PRIVATE construe_format construe_warnings Boost::program_options
-                      nlohmann_json::nlohmann_json)
-foreach(lib construe_table construe_lexicon construe_analyzer construe_semspec
-            construe_specializer construe_world construe_solver construe_dialog)
-  if(TARGET ${lib})
-    target_link_libraries(ecg PRIVATE ${lib})
-  endif()
-endforeach()
-# The corpus tools (tools/ is added after runtime/, so these are linked by name).
-target_link_libraries(ecg PRIVATE construe_corpus construe_store construe_eval construe_coverage)
+  nlohmann_json::nlohmann_json construe_table construe_lexicon construe_analyzer
+  construe_semspec construe_specializer construe_world construe_solver construe_dialog
+  construe_corpus construe_store construe_eval construe_coverage construe_options)

@@ -1,7 +1,7 @@
 // `ecg analyze`: sentences in, one JSON record per sentence out (docs/analyzer.md).
 #include <iostream>
 
-#include "cli/common.hpp"
+#include "common.hpp"
 
 namespace construe::cli {
 namespace po = boost::program_options;

@@ -10,11 +10,11 @@
 #include <fstream>
 #include <iostream>
 
-#include "cli/common.hpp"
-#include "dialog/chat.hpp"
-#include "dialog/explain.hpp"
-#include "dialog/line_reader.hpp"
-#include "world/world_file.hpp"
+#include "common.hpp"
+#include "construe/dialog/chat.hpp"
+#include "construe/dialog/explain.hpp"
+#include "construe/dialog/line_reader.hpp"
+#include "construe/world/world_file.hpp"
 
 namespace construe::cli {
 namespace po = boost::program_options;

@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <iostream>
 
-#include "cli/common.hpp"
-#include "eval/compare.hpp"
-#include "store/store.hpp"
+#include "common.hpp"
+#include "construe/eval/compare.hpp"
+#include "construe/store/store.hpp"
 
 namespace construe::cli {
 namespace {

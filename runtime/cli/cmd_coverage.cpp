@@ -5,9 +5,9 @@
 #include <fstream>
 #include <iostream>
 
-#include "cli/common.hpp"
-#include "corpus/corpus.hpp"
-#include "coverage/coverage.hpp"
+#include "common.hpp"
+#include "construe/corpus/corpus.hpp"
+#include "construe/coverage/coverage.hpp"
 
 namespace construe::cli {
 namespace {

@@ -13,12 +13,13 @@
 #include <set>
 #include <sstream>
 
-#include "cli/common.hpp"
-#include "eval/runner.hpp"
-#include "eval/snapshot.hpp"
-#include "eval/summary.hpp"
-#include "store/store.hpp"
-#include "world/world_file.hpp"
+#include "common.hpp"
+#include "construe/build_info.hpp"
+#include "construe/eval/runner.hpp"
+#include "construe/eval/snapshot.hpp"
+#include "construe/eval/summary.hpp"
+#include "construe/store/store.hpp"
+#include "construe/world/world_file.hpp"
 
 namespace construe::cli {
 namespace {
@@ -62,23 +63,6 @@ std::string hex(std::uint64_t v) {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
   return buf;
-}
-
-// `git describe` of the folder holding the first corpus, or "" outside a repository.
-std::string git_revision(const std::string& path) {
-  fs::path dir = fs::is_directory(path) ? fs::path(path) : fs::path(path).parent_path();
-  std::string cmd =
-      "git -C '" + dir.string() + "' describe --always --dirty --abbrev=12 2>/dev/null";
-  std::string out;
-  if (FILE* p = popen(cmd.c_str(), "r")) {
-    char buf[128];
-    while (std::fgets(buf, sizeof buf, p))
-      out += buf;
-    pclose(p);
-  }
-  while (!out.empty() && (out.back() == '\n' || out.back() == '\r'))
-    out.pop_back();
-  return out;
 }
 
 std::vector<std::string> split_tags(const std::vector<std::string>& given) {
@@ -234,7 +218,7 @@ int run_eval(Args args) {
     info.table_path = plan.sel.table;
     info.table_checksum = hex(table->checksum());
     info.table_source_hash = hex(table->source_hash());
-    info.git_revision = git_revision(plan.sel.corpora.front());
+    info.git_revision = construe::kBuildRevision;
     info.corpora = plan.sel.corpora;
     info.options_json = to_json(plan.sel).dump();
     info.items_selected = static_cast<std::int64_t>(loaded->items.size());

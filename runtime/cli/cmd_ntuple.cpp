@@ -2,9 +2,9 @@
 // (pronouns, "one", clarification fragments) shared across the sentences of one call.
 #include <iostream>
 
-#include "cli/common.hpp"
-#include "specializer/discourse.hpp"
-#include "specializer/specializer.hpp"
+#include "common.hpp"
+#include "construe/specializer/discourse.hpp"
+#include "construe/specializer/specializer.hpp"
 
 namespace construe::cli {
 namespace po = boost::program_options;

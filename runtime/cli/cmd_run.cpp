@@ -14,11 +14,11 @@
 #include <iostream>
 #include <sstream>
 
-#include "cli/common.hpp"
-#include "dialog/session.hpp"
-#include "solver/run_loop.hpp"
-#include "world/sim_world.hpp"
-#include "world/world_file.hpp"
+#include "common.hpp"
+#include "construe/dialog/session.hpp"
+#include "construe/solver/run_loop.hpp"
+#include "construe/world/sim_world.hpp"
+#include "construe/world/world_file.hpp"
 
 namespace construe::cli {
 

@@ -1,6 +1,6 @@
 #include <iostream>
 
-#include "cli/commands.hpp"
+#include "commands.hpp"
 #include "construe/version.hpp"
 
 namespace construe::cli {

@@ -1,8 +1,11 @@
-#include "cli/common.hpp"
+#include "common.hpp"
 
 #include <unistd.h>
+
 #include <filesystem>
 #include <iostream>
+
+#include "construe/options/options.hpp"
 
 namespace construe::cli {
 namespace po = boost::program_options;
@@ -45,24 +48,10 @@ std::optional<Table> open_table(const TableOptions& t, std::string_view command)
 
 int parse_args(Args args, po::options_description& opts, std::vector<std::string>& positional,
                std::string_view usage) {
-  po::options_description all;
-  all.add(opts);
-  all.add_options()("positional", po::value<std::vector<std::string>>(&positional));
-  po::positional_options_description pos;
-  pos.add("positional", -1);
   po::variables_map vm;
-  try {
-    std::vector<std::string> words(args.begin(), args.end());
-    po::store(po::command_line_parser(words).options(all).positional(pos).run(), vm);
-    po::notify(vm);
-  } catch (const po::error& e) {
-    std::cerr << "ecg: " << e.what() << "\nusage: " << usage << '\n' << opts;
-    return 2;
-  }
-  if (vm.count("help")) {
-    std::cout << "usage: " << usage << '\n' << opts;
-    return 0;
-  }
+  const options::Command command{"ecg", usage, "positional", -1};
+  if (auto status = options::parse(command, args, opts, vm)) return *status;
+  if (vm.count("positional") != 0) positional = vm["positional"].as<std::vector<std::string>>();
   return -1;
 }
 

@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "analyzer/analyzer.hpp"
-#include "cli/commands.hpp"
-#include "specializer/discourse.hpp"
-#include "specializer/specializer.hpp"
-#include "table/table.hpp"
+#include "commands.hpp"
+#include "construe/analyzer/analyzer.hpp"
+#include "construe/specializer/discourse.hpp"
+#include "construe/specializer/specializer.hpp"
+#include "construe/table/table.hpp"
 
 namespace construe::cli {
 

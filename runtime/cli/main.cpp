@@ -2,7 +2,7 @@
 #include <cstring>
 #include <iostream>
 
-#include "cli/commands.hpp"
+#include "commands.hpp"
 
 namespace {
 

@@ -4,6 +4,6 @@ pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
 
 add_library(construe_dialog STATIC session.cpp chat.cpp explain.cpp html.cpp line_reader.cpp
                                    recorder.cpp scene_svg.cpp)
-target_include_directories(construe_dialog PUBLIC ${CMAKE_SOURCE_DIR}/runtime)
-target_link_libraries(construe_dialog PUBLIC construe_analyzer construe_specializer construe_solver
+target_include_directories(construe_dialog PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(construe_dialog PUBLIC construe_format construe_analyzer construe_specializer construe_solver
                       construe_world PRIVATE construe_warnings PkgConfig::LIBEDIT)

@@ -1,18 +1,21 @@
-#include "dialog/chat.hpp"
+#include "construe/dialog/chat.hpp"
 
 #include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
 
-#include "dialog/explain.hpp"
-#include "dialog/html.hpp"
-#include "dialog/recorder.hpp"
-#include "dialog/scene_svg.hpp"
-#include "world/sim_world.hpp"
-#include "world/world_file.hpp"
+#include "construe/dialog/explain.hpp"
+#include "construe/text/strings.hpp"
+#include "construe/world/sim_world.hpp"
+#include "construe/world/world_file.hpp"
+#include "html.hpp"
+#include "recorder.hpp"
+#include "scene_svg.hpp"
 
 namespace construe::dialog {
+
+using construe::text::trim;
 
 using nlohmann::json;
 
@@ -22,13 +25,6 @@ std::string language_name(const std::string& lang) {
   if (lang == "en") return "English";
   if (lang == "es") return "Spanish";
   return lang;
-}
-
-std::string trim(std::string_view s) {
-  const std::size_t b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string_view::npos) return {};
-  const std::size_t e = s.find_last_not_of(" \t\r\n");
-  return std::string(s.substr(b, e - b + 1));
 }
 
 std::string pos_text(double x, double y) {
@@ -301,7 +297,7 @@ ChatEvent Chat::handle(std::string_view raw) {
   State& s = *state_;
   std::string line(raw);
   if (!line.empty() && line.back() == '\r') line.pop_back();
-  const std::string t = trim(line);
+  const std::string t(trim(line));
   ChatEvent ev;
   if (!t.empty() && t.front() == '#') {
     ev.kind = ChatEvent::Kind::comment;

@@ -1,4 +1,4 @@
-#include "dialog/explain.hpp"
+#include "construe/dialog/explain.hpp"
 
 #include <cmath>
 #include <cstdio>

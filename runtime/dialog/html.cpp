@@ -1,4 +1,4 @@
-#include "dialog/html.hpp"
+#include "html.hpp"
 
 #include <unistd.h>
 
@@ -8,10 +8,13 @@
 #include <fstream>
 #include <sstream>
 
-#include "dialog/explain.hpp"
-#include "dialog/scene_svg.hpp"
+#include "construe/dialog/explain.hpp"
+#include "construe/text/markup.hpp"
+#include "scene_svg.hpp"
 
 namespace construe::dialog {
+
+using text::escape_markup;
 
 namespace {
 
@@ -32,7 +35,7 @@ summary { cursor: pointer; color: #555; }
 )";
 
 std::string h(std::string_view s) {
-  return xml_escape(s);
+  return escape_markup(s);
 }
 
 // Cuts what comes before the <svg element (the XML prolog and doctype of dot's output).

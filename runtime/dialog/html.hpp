@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "dialog/session.hpp"
+#include "construe/dialog/session.hpp"
 
 namespace construe::dialog {
 

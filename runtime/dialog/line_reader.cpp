@@ -1,4 +1,4 @@
-#include "dialog/line_reader.hpp"
+#include "construe/dialog/line_reader.hpp"
 
 #include <editline/readline.h>
 

@@ -1,4 +1,4 @@
-#include "dialog/recorder.hpp"
+#include "recorder.hpp"
 
 namespace construe::dialog {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "world/world.hpp"
+#include "construe/world/world.hpp"
 
 namespace construe::dialog {
 

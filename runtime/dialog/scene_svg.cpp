@@ -1,4 +1,5 @@
-#include "dialog/scene_svg.hpp"
+#include "scene_svg.hpp"
+#include "construe/text/markup.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,6 +7,8 @@
 #include <sstream>
 
 namespace construe::dialog {
+
+using text::escape_markup;
 
 namespace {
 
@@ -137,9 +140,9 @@ void object(std::ostream& o, const Frame& f, const world::ObjectInfo& obj) {
   const std::string fill = robot ? "#9a9a9a" : fill_colour(obj.color);
   const double half = obj.size * f.scale / 2;
   o << "<g class=\"object " << (robot ? "robot" : "box") << "\" data-name=\""
-    << xml_escape(obj.name) << "\" data-x=\"" << metres(obj.pose.x) << "\" data-y=\""
+    << escape_markup(obj.name) << "\" data-x=\"" << metres(obj.pose.x) << "\" data-y=\""
     << metres(obj.pose.y) << "\" data-size=\"" << metres(obj.size) << "\" data-color=\""
-    << xml_escape(obj.color) << "\" transform=\"translate(" << num(f.px(obj.pose.x)) << " "
+    << escape_markup(obj.color) << "\" transform=\"translate(" << num(f.px(obj.pose.x)) << " "
     << num(f.py(obj.pose.y)) << ") rotate(" << num(-world::degrees(obj.pose.yaw)) << ")\">";
   o << "<rect x=\"" << num(-half) << "\" y=\"" << num(-half) << "\" width=\"" << num(2 * half)
     << "\" height=\"" << num(2 * half) << "\" rx=\"" << (robot ? num(half / 3) : "1")
@@ -198,7 +201,7 @@ void labels(std::ostream& o, const Frame& f, const std::vector<world::ObjectInfo
     }
     taken.push_back({at.x - w / 2, at.y - h / 2, at.x + w / 2, at.y + h / 2});
     o << "<text x=\"" << num(at.x) << "\" y=\"" << num(at.y + 4) << "\" text-anchor=\"middle\">"
-      << xml_escape(obj.name) << "</text>\n";
+      << escape_markup(obj.name) << "</text>\n";
   }
   o << "</g>\n";
 }
@@ -215,7 +218,7 @@ void was_outline(std::ostream& o, const Frame& f, const Track& t, const world::O
   const std::string colour = darker(fill_colour(obj.color));
   const world::Pose& s = t.poses.front();
   const double half = obj.size * f.scale / 2;
-  o << "<rect class=\"was\" data-name=\"" << xml_escape(t.name) << "\" x=\"" << num(-half)
+  o << "<rect class=\"was\" data-name=\"" << escape_markup(t.name) << "\" x=\"" << num(-half)
     << "\" y=\"" << num(-half) << "\" width=\"" << num(2 * half) << "\" height=\"" << num(2 * half)
     << "\" transform=\"translate(" << num(f.px(s.x)) << " " << num(f.py(s.y)) << ") rotate("
     << num(-world::degrees(s.yaw)) << ")\" fill=\"" << fill_colour(obj.color)
@@ -285,7 +288,7 @@ void draw(std::ostream& o, const Drawn& d) {
   std::vector<Vec2> pts = d.pts;
   if (!t.robot) pts.back() = pts.back() - 6.0 * dir;  // the arrowhead's tip is the end
   o << "<polyline class=\"" << (t.robot ? "path" : "track") << "\" data-name=\""
-    << xml_escape(t.name) << "\" fill=\"none\" stroke=\"" << d.colour << "\" stroke-width=\""
+    << escape_markup(t.name) << "\" fill=\"none\" stroke=\"" << d.colour << "\" stroke-width=\""
     << (t.robot ? "2" : "3") << "\"" << (t.robot ? " stroke-dasharray=\"7 4\"" : "")
     << " stroke-linejoin=\"round\" points=\"";
   for (std::size_t i = 0; i < pts.size(); ++i) {
@@ -365,64 +368,6 @@ std::string fill_colour(std::string_view word) {
   return "#c0b8a8";
 }
 
-namespace {
-
-// The length of the UTF-8 sequence starting at text[i], or 0 when it is not one.
-std::size_t utf8_length(std::string_view text, std::size_t i) {
-  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
-  const unsigned char c = byte(i);
-  std::size_t n = c < 0x80           ? 1
-                  : (c >> 5) == 0x6  ? 2
-                  : (c >> 4) == 0xE  ? 3
-                  : (c >> 3) == 0x1E ? 4
-                                     : 0;
-  if (n == 0 || i + n > text.size()) return 0;
-  for (std::size_t k = 1; k < n; ++k) {
-    if ((byte(i + k) & 0xC0) != 0x80) return 0;
-  }
-  return n;
-}
-
-}  // namespace
-
-std::string xml_escape(std::string_view text) {
-  std::string out;
-  for (std::size_t i = 0; i < text.size();) {
-    const std::size_t n = utf8_length(text, i);
-    if (n == 0) {  // not UTF-8: what the user typed is shown as U+FFFD
-      out += "\xEF\xBF\xBD";
-      ++i;
-      continue;
-    }
-    if (n > 1) {
-      out.append(text.substr(i, n));
-      i += n;
-      continue;
-    }
-    const char c = text[i++];
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:  // control characters are not allowed in XML 1.0
-        if (static_cast<unsigned char>(c) >= 0x20 || c == '\n' || c == '\t') out += c;
-    }
-  }
-  return out;
-}
-
 std::string scene_svg(const world::Room& room, const std::vector<world::ObjectInfo>& objects,
                       const std::vector<Track>& tracks, const SceneText& text) {
   Frame f;
@@ -441,13 +386,13 @@ std::string scene_svg(const world::Room& room, const std::vector<world::ObjectIn
   double y = 24.0;
   for (const std::string& line : title) {
     o << "<text class=\"title\" x=\"" << num(f.left) << "\" y=\"" << num(y)
-      << "\" font-size=\"15\" font-weight=\"bold\" fill=\"#111\">" << xml_escape(line)
+      << "\" font-size=\"15\" font-weight=\"bold\" fill=\"#111\">" << escape_markup(line)
       << "</text>\n";
     y += 19.0;
   }
   for (const std::string& line : caption) {
     o << "<text class=\"caption\" x=\"" << num(f.left) << "\" y=\"" << num(y)
-      << "\" font-size=\"13\" fill=\"#2a5d2a\">" << xml_escape(line) << "</text>\n";
+      << "\" font-size=\"13\" fill=\"#2a5d2a\">" << escape_markup(line) << "</text>\n";
     y += 19.0;
   }
   grid(o, f);

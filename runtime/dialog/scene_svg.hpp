@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "dialog/recorder.hpp"
-#include "world/world.hpp"
+#include "construe/world/world.hpp"
+#include "recorder.hpp"
 
 namespace construe::dialog {
 
@@ -24,8 +24,5 @@ std::string scene_svg(const world::Room& room, const std::vector<world::ObjectIn
 
 // A fill colour for a colour word (unknown words get a neutral grey).
 std::string fill_colour(std::string_view colour_word);
-
-// Text made safe for XML character data and attribute values.
-std::string xml_escape(std::string_view text);
 
 }  // namespace construe::dialog

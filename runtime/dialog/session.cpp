@@ -1,11 +1,11 @@
-#include "dialog/session.hpp"
+#include "construe/dialog/session.hpp"
 
 #include <chrono>
 #include <unordered_map>
 
-#include "solver/reference_query.hpp"
-#include "specializer/discourse.hpp"
-#include "specializer/specializer.hpp"
+#include "construe/solver/reference_query.hpp"
+#include "construe/specializer/discourse.hpp"
+#include "construe/specializer/specializer.hpp"
 
 namespace construe::dialog {
 

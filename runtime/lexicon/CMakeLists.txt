@@ -1,3 +1,3 @@
 add_library(construe_lexicon STATIC tokenizer.cpp lexicon.cpp)
-target_include_directories(construe_lexicon PUBLIC ${CMAKE_SOURCE_DIR}/runtime)
-target_link_libraries(construe_lexicon PUBLIC construe_table PRIVATE construe_warnings)
+target_include_directories(construe_lexicon PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(construe_lexicon PUBLIC construe_format construe_table PRIVATE construe_text construe_warnings)

@@ -1,7 +1,9 @@
-#include "lexicon/lexicon.hpp"
+#include "construe/lexicon/lexicon.hpp"
 
 #include <cmath>
 #include <cstdlib>
+
+#include "construe/text/utf8.hpp"
 
 namespace construe {
 namespace {
@@ -84,7 +86,7 @@ Lexicalized lexicalize(const Table& t, const std::vector<Token>& tokens) {
     lookup_word(t, tok.text, i, false, out);
     if (tok.kind == Token::Kind::Number) add_number(t, tok, i, out);
     if (out.empty()) {
-      std::string folded = fold_case(tok.text);
+      std::string folded = text::fold_case(tok.text);
       if (folded != tok.text) lookup_word(t, folded, i, true, out);
     }
     if (i + 1 < tokens.size()) {  // two-word items, `w1_w2` in the dictionary

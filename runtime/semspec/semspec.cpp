@@ -1,4 +1,4 @@
-#include "semspec/semspec.hpp"
+#include "construe/semspec/semspec.hpp"
 
 #include <algorithm>
 #include <sstream>

@@ -15,7 +15,7 @@ add_library(construe_solver STATIC
   solver.cpp
   spatial.cpp
   words.cpp)
-target_include_directories(construe_solver PUBLIC ${CMAKE_SOURCE_DIR}/runtime)
+target_include_directories(construe_solver PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(construe_solver
-  PUBLIC construe_world nlohmann_json::nlohmann_json Boost::headers
+  PUBLIC construe_format construe_world nlohmann_json::nlohmann_json Boost::headers
   PRIVATE construe_warnings)

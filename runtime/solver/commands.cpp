@@ -1,9 +1,9 @@
 // Commands: processes (motion, caused motion, serial, stop) for the robot in the context.
 #include <algorithm>
 
-#include "solver/internal.hpp"
-#include "solver/thresholds.hpp"
-#include "solver/words.hpp"
+#include "internal.hpp"
+#include "thresholds.hpp"
+#include "words.hpp"
 
 namespace construe::solver::detail {
 

@@ -8,10 +8,10 @@
 #include <variant>
 #include <vector>
 
-#include "solver/ntuple.hpp"
-#include "solver/resolve.hpp"
-#include "solver/solver.hpp"
-#include "world/world.hpp"
+#include "construe/solver/solver.hpp"
+#include "construe/world/world.hpp"
+#include "ntuple.hpp"
+#include "resolve.hpp"
 
 namespace construe::solver::detail {
 

@@ -2,11 +2,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "solver/internal.hpp"
-#include "solver/planner.hpp"
-#include "solver/spatial.hpp"
-#include "solver/thresholds.hpp"
-#include "solver/words.hpp"
+#include "internal.hpp"
+#include "planner.hpp"
+#include "spatial.hpp"
+#include "thresholds.hpp"
+#include "words.hpp"
 
 namespace construe::solver::detail {
 

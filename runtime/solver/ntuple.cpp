@@ -1,4 +1,4 @@
-#include "solver/ntuple.hpp"
+#include "ntuple.hpp"
 
 #include <algorithm>
 #include <array>

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "world/geometry.hpp"
-#include "world/result.hpp"
+#include "construe/world/geometry.hpp"
+#include "construe/world/result.hpp"
 
 namespace construe::solver {
 

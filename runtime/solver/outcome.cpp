@@ -1,5 +1,5 @@
 // Outcome records as JSON (docs/ntuple.md, "Outcomes").
-#include "solver/solver.hpp"
+#include "construe/solver/solver.hpp"
 
 namespace construe::solver {
 

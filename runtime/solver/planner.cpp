@@ -1,4 +1,4 @@
-#include "solver/planner.hpp"
+#include "planner.hpp"
 
 #include <algorithm>
 #include <boost/graph/astar_search.hpp>
@@ -8,7 +8,7 @@
 #include <functional>
 #include <limits>
 
-#include "solver/thresholds.hpp"
+#include "thresholds.hpp"
 
 namespace construe::solver {
 

@@ -6,8 +6,8 @@
 #include <optional>
 #include <vector>
 
-#include "solver/ntuple.hpp"
-#include "world/geometry.hpp"
+#include "construe/world/geometry.hpp"
+#include "ntuple.hpp"
 
 namespace construe::solver {
 

@@ -10,8 +10,8 @@
 #include <cmath>
 #include <limits>
 
-#include "solver/planner.hpp"
-#include "solver/thresholds.hpp"
+#include "planner.hpp"
+#include "thresholds.hpp"
 
 namespace construe::solver {
 

@@ -3,10 +3,10 @@
 #include <cmath>
 #include <functional>
 
-#include "solver/internal.hpp"
-#include "solver/spatial.hpp"
-#include "solver/thresholds.hpp"
-#include "solver/words.hpp"
+#include "internal.hpp"
+#include "spatial.hpp"
+#include "thresholds.hpp"
+#include "words.hpp"
 
 namespace construe::solver::detail {
 

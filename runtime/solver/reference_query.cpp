@@ -1,7 +1,7 @@
-#include "solver/reference_query.hpp"
+#include "construe/solver/reference_query.hpp"
 
-#include "solver/ntuple.hpp"
-#include "solver/resolve.hpp"
+#include "ntuple.hpp"
+#include "resolve.hpp"
 
 namespace construe::solver {
 

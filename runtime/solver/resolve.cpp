@@ -1,11 +1,11 @@
-#include "solver/resolve.hpp"
+#include "resolve.hpp"
 
 #include <algorithm>
 #include <cctype>
 
-#include "solver/spatial.hpp"
-#include "solver/thresholds.hpp"
-#include "solver/words.hpp"
+#include "spatial.hpp"
+#include "thresholds.hpp"
+#include "words.hpp"
 
 namespace construe::solver {
 

@@ -7,9 +7,9 @@
 #include <variant>
 #include <vector>
 
-#include "solver/ntuple.hpp"
-#include "solver/type_oracle.hpp"
-#include "world/world.hpp"
+#include "construe/solver/type_oracle.hpp"
+#include "construe/world/world.hpp"
+#include "ntuple.hpp"
 
 namespace construe::solver {
 

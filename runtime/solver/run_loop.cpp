@@ -1,8 +1,8 @@
-#include "solver/run_loop.hpp"
+#include "construe/solver/run_loop.hpp"
 
 #include <sstream>
 
-#include "world/located_json.hpp"
+#include "construe/world/located_json.hpp"
 
 namespace construe::solver {
 

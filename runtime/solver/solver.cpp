@@ -1,10 +1,10 @@
 // The solver's entry point: requests, addressees, conditionals, clarification turns.
-#include "solver/solver.hpp"
+#include "construe/solver/solver.hpp"
 
 #include <algorithm>
 
-#include "solver/internal.hpp"
-#include "solver/words.hpp"
+#include "internal.hpp"
+#include "words.hpp"
 
 namespace construe::solver {
 

@@ -1,9 +1,9 @@
-#include "solver/spatial.hpp"
+#include "spatial.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "solver/thresholds.hpp"
+#include "thresholds.hpp"
 
 namespace construe::solver {
 

@@ -5,8 +5,8 @@
 #include <optional>
 #include <vector>
 
-#include "solver/ntuple.hpp"
-#include "world/world.hpp"
+#include "construe/world/world.hpp"
+#include "ntuple.hpp"
 
 namespace construe::solver {
 

@@ -1,4 +1,4 @@
-#include "solver/words.hpp"
+#include "words.hpp"
 
 #include <cctype>
 #include <cmath>

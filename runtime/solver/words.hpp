@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "solver/ntuple.hpp"
-#include "world/world.hpp"
+#include "construe/world/world.hpp"
+#include "ntuple.hpp"
 
 namespace construe::solver {
 

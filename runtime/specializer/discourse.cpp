@@ -1,8 +1,8 @@
-#include "specializer/discourse.hpp"
+#include "construe/specializer/discourse.hpp"
 
 #include <algorithm>
 
-#include "specializer/specializer.hpp"
+#include "construe/specializer/specializer.hpp"
 
 namespace construe {
 
@@ -145,10 +145,7 @@ void Discourse::ground(std::string_view pointer, const std::string& object) {
 namespace {
 
 std::string child_path(const std::string& path, const std::string& key) {
-  std::string escaped;
-  for (char c : key)
-    escaped += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
-  return path + "/" + escaped;
+  return (json::json_pointer(path) / key).to_string();
 }
 
 // A pronoun's antecedent found in the world earlier stands for that object: it keeps what

@@ -1,4 +1,4 @@
-#include "specializer/specializer.hpp"
+#include "construe/specializer/specializer.hpp"
 
 #include <algorithm>
 #include <charconv>

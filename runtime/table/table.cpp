@@ -1,4 +1,4 @@
-#include "table/table.hpp"
+#include "construe/table/table.hpp"
 
 #include <fcntl.h>
 #include <sys/mman.h>

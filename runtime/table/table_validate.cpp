@@ -19,7 +19,7 @@
 #define CONSTRUE_XXH3_DISPATCH 1
 #endif
 
-#include "table/table.hpp"
+#include "construe/table/table.hpp"
 
 // The checks fold conditions with `&` on purpose: no short-circuit, so no branch per
 // condition in the per-record loops.

@@ -7,9 +7,9 @@ add_library(construe_world STATIC
   sim_world.cpp
   spec.cpp
   world_file.cpp)
-target_include_directories(construe_world PUBLIC ${CMAKE_SOURCE_DIR}/runtime)
+target_include_directories(construe_world PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(construe_world
-  PUBLIC construe_format nlohmann_json::nlohmann_json Boost::headers
+  PUBLIC construe_format construe_format nlohmann_json::nlohmann_json Boost::headers
   PRIVATE construe_warnings SimTKsimbody SimTKmath SimTKcommon)
 # Debian's Simbody is built without NDEBUG and its headers change class layouts with it:
 # a Simbody unit compiled with the Release flags' -DNDEBUG crashes (see docs/world.md,

@@ -1,4 +1,4 @@
-#include "world/geometry.hpp"
+#include "construe/world/geometry.hpp"
 
 #include <algorithm>
 #include <boost/geometry.hpp>

@@ -1,4 +1,4 @@
-#include "world/located_json.hpp"
+#include "construe/world/located_json.hpp"
 
 #include <cctype>
 #include <iterator>
@@ -40,19 +40,9 @@ class CountingIterator {
   std::size_t* consumed_;
 };
 
-// JSON pointer escaping of one reference token (RFC 6901).
-std::string escape_token(const std::string& key) {
-  std::string out;
-  for (const char c : key) {
-    if (c == '~') {
-      out += "~0";
-    } else if (c == '/') {
-      out += "~1";
-    } else {
-      out += c;
-    }
-  }
-  return out;
+// The pointer to member `key` of the object at `parent` (nlohmann escapes ~ and /).
+std::string child_pointer(const std::string& parent, const std::string& key) {
+  return (nlohmann::json::json_pointer(parent) / key).to_string();
 }
 
 // Follows the parser's events to know the JSON pointer of the value being read.
@@ -79,7 +69,7 @@ class PointerTracker {
       case Event::key:
         if (!frames_.empty()) {
           frames_.back().key = parsed.get<std::string>();
-          record(frames_.back().path + "/" + escape_token(frames_.back().key));
+          record(child_pointer(frames_.back().path, frames_.back().key));
         }
         break;
       case Event::value:
@@ -102,7 +92,7 @@ class PointerTracker {
     if (frames_.empty()) return "";
     Frame& f = frames_.back();
     if (f.is_array) return f.path + "/" + std::to_string(++f.index);
-    return f.path + "/" + escape_token(f.key);
+    return child_pointer(f.path, f.key);
   }
 
   void record(const std::string& pointer) {

@@ -1,4 +1,4 @@
-#include "world/physics.hpp"
+#include "physics.hpp"
 
 #include <algorithm>
 #include <cmath>

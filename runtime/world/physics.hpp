@@ -6,8 +6,8 @@
 
 #include <vector>
 
-#include "world/geometry.hpp"
-#include "world/spec.hpp"
+#include "construe/world/geometry.hpp"
+#include "construe/world/spec.hpp"
 
 namespace construe::world::physics {
 

@@ -1,7 +1,7 @@
 // The only translation unit that includes Simbody (compiling it costs about 6 s and
 // 350 MB). Each box and robot is a Planar mobilizer (yaw, x, y) on Ground; one custom
 // force element hands the states to physics::compute_loads and applies what it returns.
-#include "world/sim_world.hpp"
+#include "construe/world/sim_world.hpp"
 
 #include <Simbody.h>
 
@@ -9,7 +9,7 @@
 #include <cmath>
 #include <deque>
 
-#include "world/physics.hpp"
+#include "physics.hpp"
 
 namespace construe::world {
 

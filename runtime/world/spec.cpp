@@ -1,4 +1,4 @@
-#include "world/spec.hpp"
+#include "construe/world/spec.hpp"
 
 #include <algorithm>
 #include <cctype>

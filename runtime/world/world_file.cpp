@@ -1,11 +1,11 @@
-#include "world/world_file.hpp"
+#include "construe/world/world_file.hpp"
 
 #include <fstream>
 #include <optional>
 #include <set>
 #include <sstream>
 
-#include "world/located_json.hpp"
+#include "construe/world/located_json.hpp"
 
 #ifndef CONSTRUE_SOURCE_WORLDS_DIR
 #define CONSTRUE_SOURCE_WORLDS_DIR "corpora/worlds"

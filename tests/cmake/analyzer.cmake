@@ -1,4 +1,4 @@
-# The analyzer (runtime/lexicon, runtime/analyzer; issue 4): differential tests against the
+# The analyzer (runtime/lexicon, runtime/analyzer): differential tests against the
 # reference analyzer, the golden ICSI comparison, hostile input and `ecg analyze`.
 #
 # The ICSI compRobots grammar is compiled once by the build into build/tests/compRobots.ecgt

@@ -1,9 +1,10 @@
-# The dialog loop, its pictures and `ecg chat` (runtime/dialog, runtime/cli/cmd_chat.cpp;
-# issue 8). The in-process tests open the default tables the build puts in build/share;
+# The dialog loop, its pictures and `ecg chat` (runtime/dialog, runtime/cli/cmd_chat.cpp).
+# The in-process tests open the default tables the build puts in build/share;
 # test_dialog_cli runs build/bin/ecg itself.
 construe_add_test(test_dialog
   SOURCES test_dialog_scene.cpp test_dialog_chat.cpp
-  LIBS construe_dialog construe_world)
+  LIBS construe_dialog construe_world
+  INTERNALS dialog)
 add_dependencies(test_dialog grammar_en-robot grammar_es-robot)
 construe_add_test(test_dialog_cli
   SOURCES test_dialog_cli.cpp

@@ -1,8 +1,8 @@
-# The corpus tools (issue 9; docs/eval.md): `ecg eval`, `ecg compare` and `ecg coverage` as
+# The corpus tools (docs/eval.md): `ecg eval`, `ecg compare` and `ecg coverage` as
 # processes (build/bin/ecg, ecgc for the tables they build), the SQLite store read through
 # its C API. The compRobots test skips without ../shared; the screenshot test without
 # /usr/bin/chromium.
 construe_add_test(test_eval
   SOURCES test_eval.cpp test_coverage.cpp
-  LIBS SQLite::SQLite3 nlohmann_json::nlohmann_json)
+  LIBS SQLite::SQLite3 nlohmann_json::nlohmann_json construe_format)
 add_dependencies(test_eval ecg ecgc grammar_en-robot grammar_es-robot)

@@ -1,4 +1,4 @@
-# The project's robot grammars (grammars/en-robot, grammars/es-robot; issue 5): the corpora
+# The project's robot grammars (grammars/en-robot, grammars/es-robot): the corpora
 # through the analyzer, the English/Spanish parallel meanings, adding a word by one token
 # line, and a clean lint. They use the tables the build puts in build/share.
 construe_add_test(test_corpus_analysis

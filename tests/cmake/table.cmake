@@ -1,4 +1,4 @@
-# The construction table (issue 3): lowering and writer (ecgc), the validated loader
+# The construction table: lowering and writer (ecgc), the validated loader
 # (runtime/table), `ecgc build` and `ecgc dump`. The ICSI grammar tests skip when
 # ../shared is absent; the project's grammars are included when they exist.
 set(TABLE_TEST_DEFINES ECGC_PATH="$<TARGET_FILE:ecgc>")

@@ -1,11 +1,13 @@
-# The box world and the problem solver (runtime/world, runtime/solver; issue 7).
+# The box world and the problem solver (runtime/world, runtime/solver).
 construe_add_test(test_world
   SOURCES test_world_file.cpp test_world_physics.cpp test_world_sim.cpp
-  LIBS construe_world)
+  LIBS construe_world
+  INTERNALS world)
 construe_add_test(test_solver
   SOURCES test_solver_ntuple.cpp test_solver_resolve.cpp test_solver_planner.cpp
           test_solver_questions.cpp test_solver_commands.cpp test_solver_dialog.cpp
-  LIBS construe_solver construe_world)
+  LIBS construe_solver construe_world
+  INTERNALS solver)
 # Runs build/bin/ecg itself, so it needs the tool built first.
 construe_add_test(test_solver_cli
   SOURCES test_solver_cli.cpp

@@ -4,7 +4,7 @@
 #include <optional>
 #include <string>
 
-#include "table/table.hpp"
+#include "construe/table/table.hpp"
 
 namespace construe::testing {
 

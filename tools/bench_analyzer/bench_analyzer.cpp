@@ -16,18 +16,14 @@
 #include <string>
 #include <vector>
 
-#include "analyzer/analyzer.hpp"
-#include "corpus/corpus.hpp"
-#include "table/table.hpp"
+#include "construe/analyzer/analyzer.hpp"
+#include "construe/corpus/corpus.hpp"
+#include "construe/table/table.hpp"
+#include "construe/text/strings.hpp"
 
 namespace {
 
 using construe::Result;
-
-std::string trim(const std::string& s) {
-  std::size_t b = s.find_first_not_of(" \t\r"), e = s.find_last_not_of(" \t\r");
-  return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
-}
 
 // The EXAMPLE_SENTENCES ::== ... ; block of a prefs file.
 std::vector<std::string> prefs_examples(const std::string& path) {
@@ -35,7 +31,7 @@ std::vector<std::string> prefs_examples(const std::string& path) {
   std::ifstream in(path);
   bool inside = false;
   for (std::string line; std::getline(in, line);) {
-    std::string t = trim(line);
+    std::string t(construe::text::trim(line));
     if (!inside) {
       inside = t.rfind("EXAMPLE_SENTENCES", 0) == 0;
     } else if (t == ";") {
@@ -64,7 +60,7 @@ Result<std::vector<std::string>, construe::Error> read_sentences(const std::stri
   std::vector<std::string> out;
   std::ifstream in(path);
   for (std::string line; std::getline(in, line);) {
-    if (!trim(line).empty()) out.push_back(trim(line));
+    if (!construe::text::trim(line).empty()) out.emplace_back(construe::text::trim(line));
   }
   return out;
 }

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "analyzer/analyzer.hpp"
-#include "corpus/corpus.hpp"
-#include "specializer/discourse.hpp"
-#include "specializer/specializer.hpp"
+#include "construe/analyzer/analyzer.hpp"
+#include "construe/corpus/corpus.hpp"
+#include "construe/specializer/discourse.hpp"
+#include "construe/specializer/specializer.hpp"
 
 namespace {
 

@@ -22,7 +22,8 @@
 #include <string>
 #include <vector>
 
-#include "table/table.hpp"
+#include "construe/process/process.hpp"
+#include "construe/table/table.hpp"
 
 namespace {
 
@@ -66,12 +67,12 @@ bool parse(int argc, char** argv, Options& o) {
 
 // Runs `ecgc build` `n` times; returns the wall times in ms, or nothing if a build failed.
 std::vector<double> time_builds(const Options& o) {
-  std::string cmd =
-      std::string(ECGC_PATH) + " build '" + o.prefs + "' -o '" + o.table + "' > /dev/null 2>&1";
+  const std::vector<std::string> argv{ECGC_PATH, "build", o.prefs, "-o", o.table};
   std::vector<double> times;
   for (int i = 0; i < o.builds; ++i) {
     auto t0 = Clock::now();
-    if (std::system(cmd.c_str()) != 0) return {};
+    auto built = construe::process::run(argv);
+    if (!built || !built.value().ok()) return {};
     times.push_back(ms_since(t0));
   }
   return times;

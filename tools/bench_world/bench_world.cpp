@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "solver/solver.hpp"
-#include "world/sim_world.hpp"
-#include "world/world_file.hpp"
+#include "construe/solver/solver.hpp"
+#include "construe/world/sim_world.hpp"
+#include "construe/world/world_file.hpp"
 
 namespace {
 

@@ -9,12 +9,12 @@
 #include <string>
 #include <string_view>
 
-#include "analyzer/analyzer.hpp"
+#include "construe/analyzer/analyzer.hpp"
+#include "construe/table/table.hpp"
 #include "ecgc/diagnostic.hpp"
 #include "ecgc/grammar.hpp"
 #include "ecgc/load.hpp"
 #include "ecgc/lower.hpp"
-#include "table/table.hpp"
 
 namespace {
 

@@ -8,7 +8,7 @@
 #include <cstring>
 #include <vector>
 
-#include "table/table.hpp"
+#include "construe/table/table.hpp"
 #include "table_exercise.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

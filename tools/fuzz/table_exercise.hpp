@@ -8,7 +8,7 @@
 
 #include <cstdint>
 
-#include "table/table.hpp"
+#include "construe/table/table.hpp"
 
 namespace construe::fuzz {
 

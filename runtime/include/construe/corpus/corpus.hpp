@@ -1,0 +1,66 @@
+// Reading corpus files (docs/corpus.md) and checking SemSpec facts against an analysis.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "construe/result.hpp"
+#include "construe/semspec/semspec.hpp"
+
+namespace construe::corpus {
+
+struct Expectation {
+  enum class Kind {
+    Analysis,
+    Fact,
+    Construction,
+    Unknown,
+    NTuple,
+    NTupleFile,
+    Status,
+    Reply,
+    ReplyRegex,
+    World
+  };
+  Kind kind = Kind::Fact;
+  std::string text;  // after the "key:" prefix, trimmed
+  int line = 0;
+};
+
+struct Turn {
+  std::string utterance;
+  int line = 0;
+  std::vector<Expectation> expect;
+};
+
+struct Item {
+  std::string name;
+  std::string file;
+  int line = 0;
+  std::vector<std::string> tags;
+  std::optional<std::string> skip;
+  std::optional<std::string> expected_failure;
+  std::vector<Turn> turns;
+  bool has_tag(std::string_view t) const;
+};
+
+struct Corpus {
+  std::vector<std::string> files;
+  std::vector<Item> items;
+};
+
+// One file; errors name the file and line.
+Result<std::vector<Item>, Error> read_corpus_file(const std::string& path);
+// A file or a folder of .corpus files (sorted by name). An empty corpus is an error.
+Result<Corpus, Error> read_corpus(const std::string& path);
+
+// Checks a fact ("m.mood = \"Imperative\"") against a SemSpec; returns why it fails, or
+// nothing when it holds. A malformed fact is reported as failing with its reason.
+std::optional<std::string> check_fact(const SemSpec& s, std::string_view fact);
+
+// The set of nodes a fact path reaches (exposed for tools).
+std::vector<std::uint32_t> eval_path(const SemSpec& s, std::string_view path);
+
+}  // namespace construe::corpus

@@ -1,0 +1,29 @@
+// Text views of a dialog for people: the last turn's analysis (`:why`) and the world as a
+// table (`:world`). The HTML transcript reuses the pieces.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "construe/dialog/session.hpp"
+
+namespace construe::dialog {
+
+// The construction tree of the best analysis: one line per construction with its role in
+// the parent, its token span [begin, end) and its words, indented by depth.
+std::string tree_text(const Table& table, const AnalysisResult& r);
+// The SemSpec's meaning as an indented tree from the root: schema instances and the role
+// fillers that say something (a string, or a type more specific than the role declares);
+// constructions are left out (they are the form, shown by the tree).
+std::string semspec_text(const SemSpec& s);
+// What `:why` prints: the tree, the SemSpec and the n-tuple, or why there is no analysis.
+std::string why_text(const Table& table, const Turn& turn);
+// One row per object: name, type, colour, size, x, y, heading.
+std::string world_table(const std::vector<world::ObjectInfo>& objects);
+// JSON text that never throws: bytes that are not UTF-8 (a user can type anything) become
+// U+FFFD.
+std::string json_text(const nlohmann::json& j, int indent = -1);
+// A heading as degrees and the nearest compass point, e.g. "63° (northeast)".
+std::string heading_text(double yaw);
+
+}  // namespace construe::dialog

@@ -1,0 +1,81 @@
+// The problem solver: one n-tuple in, one outcome out. It resolves the n-tuple's
+// descriptors against the world, answers questions, evaluates conditions, plans and runs
+// commands through the Robot API, and asks back when a definite description is
+// ambiguous, keeping the request so that the next fragment ("the small one") completes it.
+// See docs/solver.md.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "construe/solver/type_oracle.hpp"
+#include "construe/world/world.hpp"
+
+namespace construe::solver {
+
+enum class Status { done, answered, clarify, refused, error };
+std::string_view to_string(Status s);
+
+// One thing a robot did.
+struct Action {
+  std::string robot;
+  std::string action;              // move_to, back_off, push
+  std::vector<world::Vec2> path;   // move_to: the planned waypoints, start first
+  std::string object;              // push: the box
+  std::string heading;             // push: north, south, east, west
+  double distance = 0.0;           // push: asked (m); back_off: driven backwards (m)
+  double moved = 0.0;              // push: how far the box actually went that way (m)
+  std::string result = "reached";  // reached, blocked, stopped_at_wall, ...
+};
+
+// A clarification question waiting for its answer.
+struct Pending {
+  nlohmann::json ntuple;                // the request, as far as it is known
+  std::string pointer;                  // JSON pointer of the ambiguous descriptor in it
+  std::vector<std::string> candidates;  // the objects it could mean
+};
+
+// A definite or indefinite descriptor of the n-tuple and the one object it was found to be.
+struct Grounding {
+  std::string pointer;  // JSON pointer of the descriptor in the n-tuple
+  std::string object;
+};
+
+struct Outcome {
+  Status status = Status::error;
+  std::string reply;
+  std::vector<Action> actions;
+  nlohmann::json answer;                 // questions: {"value": true}, {"objects": [...]}, ...
+  std::optional<Pending> pending;        // status clarify
+  nlohmann::json ntuple;                 // the n-tuple acted on (completed after a clarification)
+  std::vector<world::ObjectInfo> world;  // the world after the actions
+  // The singular descriptors resolved on the way, in order, so that the dialog's discourse
+  // can bind later pronouns to the objects rather than to their descriptions.
+  std::vector<Grounding> grounded;
+};
+
+// What lasts from one n-tuple to the next in a dialog: the open question and the
+// generator that picks among indefinite matches.
+struct Session {
+  explicit Session(std::uint64_t seed = 1) : rng(seed) {}
+  std::optional<Pending> pending;
+  std::mt19937_64 rng;
+};
+
+// Handles one n-tuple. A "fragment" n-tuple answers session.pending when there is one.
+// A refused or clarifying command leaves the world as it was.
+Outcome solve(const nlohmann::json& ntuple, world::RobotApi& world, Session& session,
+              const TypeOracle& isa = default_isa);
+
+nlohmann::json to_json(const Action& a);
+nlohmann::json to_json(const Pending& p);
+// {"objects": [{"name", "type", "color", "size", "x", "y", "yaw" (degrees)}, ...]}
+nlohmann::json world_to_json(const std::vector<world::ObjectInfo>& objects);
+// The outcome record: reply, status, ntuple, actions, world, and answer/pending when set.
+nlohmann::json to_json(const Outcome& o);
+
+}  // namespace construe::solver

@@ -1,0 +1,46 @@
+// The specializer: SemSpec in, n-tuple out (docs/ntuple.md), driven entirely by the grammar's
+// templates (docs/templates.md) compiled into the table. It knows no schema of any domain.
+// Discourse (pronouns, the anaphoric "one", clarification answers) is in discourse.hpp.
+#pragma once
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+
+#include "construe/result.hpp"
+#include "construe/semspec/semspec.hpp"
+#include "construe/table/table.hpp"
+
+namespace construe {
+
+class Specializer {
+ public:
+  // Reads the table's template section; an error when it is missing or does not fit the
+  // table (a template names a type the table lacks).
+  static Result<Specializer, Error> create(const Table& table);
+  ~Specializer();
+  Specializer(Specializer&&) noexcept;
+  Specializer& operator=(Specializer&&) noexcept;
+
+  // The n-tuple of one analysis. A SemSpec the templates do not cover gives a
+  // `not_understood` n-tuple whose `missing` says what was not found. The result still
+  // carries the templates' internal `_` fields for Discourse::resolve; strip_internal()
+  // removes them.
+  nlohmann::json specialize(const SemSpec& semspec, std::string_view utterance = {}) const;
+
+  // An n-tuple for an utterance with no analysis at all.
+  static nlohmann::json not_understood(std::string_view utterance,
+                                       std::vector<std::string> missing);
+
+  struct Program;  // the compiled templates (defined in specializer.cpp)
+
+ private:
+  explicit Specializer(std::unique_ptr<Program> p);
+  std::unique_ptr<Program> program_;
+};
+
+// Removes the fields whose names start with '_' (discourse information), recursively.
+void strip_internal(nlohmann::json& j);
+
+}  // namespace construe
