@@ -44,6 +44,10 @@ int run_build(Args args) {
     std::cerr << "ecgc build: " << diags.error_count() << " error(s); no table written\n";
     return 1;
   }
+  if (bytes.empty()) {  // no error, yet nothing to write: never leave an empty table behind
+    std::cerr << "ecgc build: the table could not be built; no table written\n";
+    return 1;
+  }
   if (auto error = write_file_atomically(output, bytes)) {
     std::cerr << "ecgc build: " << *error << '\n';
     return 2;

@@ -138,7 +138,8 @@ int run_stats(Args args) {
 int run_checks(Args) {
   for (const CheckInfo& c : check_catalogue()) {
     std::cout << c.id << "  " << (c.severity == Severity::Error ? "error  " : "warning") << "  "
-              << c.summary << '\n';
+              << c.summary << (c.icsi_tolerates ? " [ICSI tolerates; an error with --strict]" : "")
+              << '\n';
   }
   return 0;
 }

@@ -20,10 +20,13 @@ void add_output_options(po::options_description& opts, OutputOptions& out) {
       }),
       "diagnostics as text (on stderr) or json (on stdout)")(
       "Werror", po::bool_switch(&out.warnings_as_errors), "treat warnings as errors")(
+      "strict", po::bool_switch(&out.strict),
+      "treat as errors the warnings for input the ICSI reader tolerates")(
       "no-warnings,w", po::bool_switch(&out.no_warnings), "do not report warnings")(
       "disable", po::value<std::vector<std::string>>(&out.disabled)->composing(),
-      "do not report this check id (repeatable; see `ecgc checks`)")(
-      "summary", po::bool_switch(&out.summary), "always print the error/warning counts");
+      "do not report this warning's check id (repeatable; see `ecgc checks`; errors cannot be "
+      "disabled)")("summary", po::bool_switch(&out.summary),
+                   "always print the error/warning counts");
 }
 
 int parse_command(Args args, po::options_description& opts, const char* positional_name,
@@ -38,8 +41,16 @@ int parse_command(Args args, po::options_description& opts, const char* position
   }
   if (vm.count("disable")) {
     for (const auto& id : vm["disable"].as<std::vector<std::string>>()) {
-      if (!find_check(id)) {
+      const CheckInfo* check = find_check(id);
+      if (!check) {
         std::cerr << "ecgc: unknown check id '" << id << "' (see `ecgc checks`)\n";
+        return 2;
+      }
+      // An error means the grammar cannot be built as written; hiding it would leave no
+      // table, or a table that does not say what the files say.
+      if (check->severity == Severity::Error) {
+        std::cerr << "ecgc: '" << id << "' is an error and cannot be disabled; only warnings "
+                  << "can (see `ecgc checks`)\n";
         return 2;
       }
     }
@@ -47,18 +58,30 @@ int parse_command(Args args, po::options_description& opts, const char* position
   return -1;
 }
 
+namespace {
+
+// A warning that --strict makes an error is reported whatever -w says.
+bool promoted(const Diagnostic& d, const OutputOptions& out) {
+  const CheckInfo* check = find_check(d.check);
+  return out.strict && check && check->icsi_tolerates;
+}
+
+}  // namespace
+
 void apply_severity_options(Diagnostics& diags, const OutputOptions& out) {
   auto& items = diags.items();
   items.erase(std::remove_if(items.begin(), items.end(),
                              [&](const Diagnostic& d) {
-                               if (out.no_warnings && d.severity == Severity::Warning) return true;
+                               if (d.severity == Severity::Error || promoted(d, out)) {
+                                 return false;
+                               }
+                               if (out.no_warnings) return true;
                                return std::find(out.disabled.begin(), out.disabled.end(),
                                                 d.check) != out.disabled.end();
                              }),
               items.end());
-  if (out.warnings_as_errors) {
-    for (Diagnostic& d : items)
-      d.severity = Severity::Error;
+  for (Diagnostic& d : items) {
+    if (out.warnings_as_errors || promoted(d, out)) d.severity = Severity::Error;
   }
 }
 

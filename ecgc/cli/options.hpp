@@ -15,6 +15,7 @@ struct OutputOptions {
   bool summary = false;
   bool warnings_as_errors = false;
   bool no_warnings = false;
+  bool strict = false;                // what the ICSI reader tolerates is an error
   std::vector<std::string> disabled;  // check ids not to report
 };
 
@@ -25,7 +26,7 @@ void add_output_options(boost::program_options::options_description& opts, Outpu
 int parse_command(Args args, boost::program_options::options_description& opts,
                   const char* positional_name, std::string& positional);
 
-// Drops disabled checks and applies -Werror / -w.
+// Drops disabled warnings and applies -Werror, --strict and -w (errors are never dropped).
 void apply_severity_options(Diagnostics& diags, const OutputOptions& out);
 
 }  // namespace ecgc::cli

@@ -4,6 +4,7 @@
 #include <array>
 #include <cctype>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "ecgc/parse.hpp"
@@ -159,7 +160,8 @@ class Lexer {
   }
 
   // An open comment hides everything after it; say how much, and whether definitions hide
-  // there (then the grammar silently loses them, which the ICSI reader does not report).
+  // there. The ICSI reader refuses the file ("Unclosed comment") only when a hidden line ends
+  // with `*`; otherwise it silently drops the rest of the file, and so does ecgc, warning.
   // Reported past the per-file limit too: it is at most one, and the one that matters.
   void report_unterminated_comment(std::size_t start) {
     std::string_view rest = text_.substr(start);
@@ -175,17 +177,34 @@ class Lexer {
     for (const Token& t : hidden) {
       if (begins_definition(inner_text, t)) ++definitions;
     }
-    if (definitions > 0) {
-      diags_.report("unterminated-comment", span(start, start + 2),
-                    "unterminated block comment swallows the rest of the file (" +
-                        std::to_string(lines) + (lines == 1 ? " line, " : " lines, ") +
-                        std::to_string(definitions) +
-                        (definitions == 1 ? " definition" : " definitions") +
-                        " would be lost); close it with '*/'");
+    std::string lost = std::to_string(lines) + (lines == 1 ? " line, " : " lines, ") +
+                       std::to_string(definitions) +
+                       (definitions == 1 ? " definition" : " definitions");
+    if (std::optional<std::size_t> star = line_ending_in_star(inner_text)) {
+      auto& d = diags_.report("unterminated-comment", span(start, start + 2),
+                              "unterminated block comment swallows the rest of the file (" + lost +
+                                  "); the ICSI reader refuses the file (\"Unclosed "
+                                  "comment\") because a line inside it ends with '*'");
+      std::size_t at = start + 2 + *star;
+      d.notes.push_back({span(at, at + 1), "this line inside the comment ends with '*'"});
+    } else if (definitions > 0) {
+      diags_.report("comment-swallows-definitions", span(start, start + 2),
+                    "unterminated block comment swallows the rest of the file (" + lost +
+                        " lost, as the ICSI reader loses them); close it with '*/'");
     } else {
       diags_.report("unterminated-comment-at-eof", span(start, start + 2),
                     "block comment is never closed; it runs to the end of the file");
     }
+  }
+
+  // The offset in `text` of the last character of the first line that ends with `*`.
+  static std::optional<std::size_t> line_ending_in_star(std::string_view text) {
+    for (std::size_t i = 0; i < text.size(); ++i) {
+      bool line_end = text[i] == '\n' || text[i] == '\r';
+      if (line_end && i > 0 && text[i - 1] == '*') return i - 1;
+    }
+    if (!text.empty() && text.back() == '*') return text.size() - 1;
+    return std::nullopt;
   }
 
   bool lex_token(Token& t) {

@@ -199,6 +199,20 @@ class InflectionTableReader {
     return true;
   }
 
+  // `"plural",, self.voice`: split at ", " as the ICSI reader splits, the doubled comma stays
+  // on the value. ecgc reads the value without it, as the author meant.
+  void drop_stray_commas(std::vector<std::string_view>& parts) {
+    for (std::string_view& part : parts) {
+      std::size_t keep = part.find_last_not_of(',');
+      if (keep == std::string_view::npos || keep + 1 == part.size()) continue;
+      out_.report("inflection-stray-comma", part.substr(keep + 1),
+                  "a stray ',' after " + in_quotes(part.substr(0, keep + 1)) +
+                      " (a doubled comma); the ICSI reader splits at ', ' and keeps it on "
+                      "the value; ecgc reads the value without it");
+      part = part.substr(0, keep + 1);
+    }
+  }
+
   // `chain, value, chain, value ...` split at ", "; a lone "," means no constraints.
   bool read_constraints(std::string_view field, ast::InflectionEntry& entry) {
     if (field == ",") return true;
@@ -209,11 +223,14 @@ class InflectionTableReader {
     }
     std::vector<std::string_view> parts;
     text_files::split_trimmed(field, ", ", parts);
+    drop_stray_commas(parts);
     if (parts.size() % 2 != 0) {
-      out_.report("inflection-bad-format", field,
-                  "the constraints are not chain, value pairs (" + std::to_string(parts.size()) +
-                      " items split at ', '); items are separated by a comma and one blank");
-      return false;
+      // The ICSI analyzer walks the items two by two and never reaches a last, unpaired one.
+      out_.report("inflection-unpaired-item", parts.back().empty() ? field : parts.back(),
+                  "the constraints are chain, value pairs, and " + in_quotes(parts.back()) +
+                      " is left over (" + std::to_string(parts.size()) +
+                      " items split at ', '); the ICSI analyzer ignores it, and so does ecgc");
+      parts.pop_back();
     }
     for (std::size_t i = 0; i < parts.size(); i += 2) {
       ast::TokenConstraint c;

@@ -21,13 +21,44 @@ Span project_span(const ResolveContext& ctx) {
   return Span{};
 }
 
+// Where a construction named ROOT exists but is not selected: its package, and why that
+// package is out of the grammar (the note on the error gives the place).
+std::string root_unreachable_reason(const ResolveContext& ctx) {
+  auto range = ctx.all_definitions.equal_range("ROOT");
+  for (auto it = range.first; it != range.second; ++it) {
+    const ast::Definition& def = *it->second.def;
+    if (def.kind != ast::DefinitionKind::Construction) continue;
+    const std::string& p = def.package;
+    if (ctx.unreached_packages.contains(p)) {
+      return ": ROOT is in package '" + p +
+             "', which the ICSI loader's import passes do not "
+             "reach";
+    }
+    if (ctx.unselected_packages.contains(p)) {
+      auto imp = ctx.importers.find(p);
+      std::string importers;
+      if (imp != ctx.importers.end()) {
+        for (const std::string& q : imp->second)
+          importers += (importers.empty() ? "'" : ", '") + q + "'";
+      }
+      return ": ROOT is in package '" + p + "', which no PACKAGE_NAME entry names" +
+             (importers.empty()
+                  ? std::string(" and no package imports")
+                  : " and whose importers (" + importers + ") are not selected either");
+    }
+  }
+  return "";
+}
+
 void check_required_names(ResolveContext& ctx) {
   const Grammar& g = ctx.grammar;
   if (g.root == kNoIndex) {
     auto& d = ctx.report("missing-root", project_span(ctx),
                          "the selected packages define no construction named ROOT, where every "
-                         "analysis starts; the ICSI analyzer refuses such a grammar (\"Grammar "
-                         "missing a root construction\")");
+                         "analysis starts" +
+                             root_unreachable_reason(ctx) +
+                             "; the ICSI analyzer refuses such a grammar (\"Grammar missing a root "
+                             "construction definition of type ROOT\")");
     add_where_defined_note(ctx, d, "ROOT");
   } else if (g.constructions[g.root].constituents.empty()) {
     ctx.report("root-without-constituent", g.constructions[g.root].def->name.span,

@@ -1,6 +1,7 @@
 // Shared state of the resolution passes (resolve*.cpp). Private to ecgc.
 #pragma once
 
+#include <map>
 #include <set>
 #include <string>
 #include <unordered_map>
@@ -26,6 +27,10 @@ struct ResolveContext {
   // Every definition read, selected or not, by name (all lattices).
   std::unordered_multimap<std::string, DefinitionRef> all_definitions;
   std::set<std::string, std::less<>> unselected_packages;  // defined but not wanted
+  // Wanted by the closure of the imports, but not reached by the ICSI loader's passes.
+  std::set<std::string, std::less<>> unreached_packages;
+  // package -> the packages whose files import it
+  std::map<std::string, std::vector<std::string>, std::less<>> importers;
   // Undefined names reported so far: the first use is an error, later uses become notes
   // on it, so that one missing package does not bury the output under its consequences.
   struct MissingName {
@@ -74,6 +79,9 @@ inline void mark_incomplete(ResolveContext& ctx) {
 // Whether `t` or one of its ancestors has a name that did not resolve.
 bool incomplete(const ResolveContext& ctx, Type t);
 
+// resolve_icsi_packages.cpp: for each import path group, the packages the ICSI loader has
+// selected when it takes that group's definitions.
+std::vector<std::set<std::string, std::less<>>> icsi_declared_packages(const Project& project);
 // resolve_packages.cpp: chooses the definitions to keep and fills the lattices' members.
 void select_definitions(ResolveContext& ctx);
 // resolve_ontology.cpp

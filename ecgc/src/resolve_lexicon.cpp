@@ -161,10 +161,13 @@ void resolve_inflections(ResolveContext& ctx) {
       if (auto c = g.find(Lattice::Construction, n.text)) {
         info.constructions.push_back(c->index);
       } else {
-        report_missing(ctx, "undefined-type", n.span,
-                       "inflection '" + e.key + "' admits '" + n.text +
-                           "', which is not a defined construction",
-                       n.text);
+        // The ICSI analyzer compares the names of a word's construction and its ancestors
+        // with this list; a name no construction has never matches, and nothing else happens.
+        auto& d = ctx.report("inflection-unknown-construction", n.span,
+                             "inflection '" + e.key + "' admits '" + n.text +
+                                 "', which is not a defined construction; the ICSI analyzer "
+                                 "never matches it, and neither does ecgc");
+        add_where_defined_note(ctx, d, n.text);
       }
     }
   }

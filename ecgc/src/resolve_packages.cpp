@@ -139,6 +139,35 @@ void report_file_without_package(ResolveContext& ctx) {
   }
 }
 
+// Packages that a closure of the imports selects and the ICSI loader's passes do not reach:
+// reported once each, at an import of it by a selected package.
+void report_unreached(ResolveContext& ctx, const PackageIndex& ix,
+                      const std::set<std::string, std::less<>>& wanted,
+                      const std::map<std::string, std::size_t, std::less<>>& counts) {
+  for (const auto& [package, count] : counts) {
+    const ast::ImportDecl* at = nullptr;
+    for (const auto& [key, imports] : ix.imports) {
+      if (!wanted.contains(key.first) || ctx.unreached_packages.contains(key.first)) continue;
+      for (const ast::ImportDecl* imp : imports) {
+        if (imp->name.text == package && !at) at = imp;
+      }
+    }
+    if (!at) {  // imported only by packages that are themselves out of reach
+      for (const auto& [key, imports] : ix.imports) {
+        for (const ast::ImportDecl* imp : imports) {
+          if (imp->name.text == package && !at) at = imp;
+        }
+      }
+    }
+    ctx.report("import-not-followed", at ? at->name.span : Span{},
+               "package '" + package + "' is imported by " + (at ? "'" + at->package + "'" : "") +
+                   ", but the ICSI loader, which follows imports only one step per import path, "
+                   "does not reach it: its " +
+                   std::to_string(count) + (count == 1 ? " definition is" : " definitions are") +
+                   " not part of the grammar (select it in PACKAGE_NAME to keep them)");
+  }
+}
+
 Lattice lattice_of(ast::DefinitionKind k) {
   switch (k) {
     case ast::DefinitionKind::Schema:
@@ -194,17 +223,35 @@ void select_definitions(ResolveContext& ctx) {
   const Project& project = ctx.project;
   PackageIndex ix = index_packages(project);
   std::set<std::string, std::less<>> wanted = wanted_packages(ctx, ix);
+  // A file checked on its own has no import passes: everything in it is wanted.
+  std::vector<std::set<std::string, std::less<>>> reached;
+  if (project.prefs) reached = icsi_declared_packages(project);
   report_shadowed(ctx, ix, wanted);
   report_file_without_package(ctx);
+  for (const auto& [key, imports] : ix.imports) {
+    for (const ast::ImportDecl* imp : imports) {
+      auto& list = ctx.importers[imp->name.text];
+      if (std::find(list.begin(), list.end(), key.first) == list.end()) {
+        list.push_back(key.first);
+      }
+    }
+  }
 
+  std::map<std::string, std::size_t, std::less<>> unreached_counts;
   for (std::size_t gi = 0; gi < project.groups.size(); ++gi) {
     for (const ast::GrammarFile& f : project.groups[gi].files) {
       for (const ast::Definition& d : f.definitions) {
         std::optional<std::size_t> owner = owner_group(ix, d.package, project.groups.size());
-        bool selected = wanted.contains(d.package) && owner && *owner == gi;
+        bool mine = owner && *owner == gi;
+        bool in_reach = !project.prefs || reached[gi].contains(d.package);
+        bool selected = wanted.contains(d.package) && mine && in_reach;
         ctx.all_definitions.emplace(d.name.text, DefinitionRef{&d, gi, selected});
         if (!selected) {
           if (!wanted.contains(d.package)) ctx.unselected_packages.insert(d.package);
+          if (wanted.contains(d.package) && mine && !in_reach) {
+            ctx.unreached_packages.insert(d.package);
+            ++unreached_counts[d.package];
+          }
           continue;
         }
         if (d.kind == ast::DefinitionKind::Map || d.kind == ast::DefinitionKind::Situation) {
@@ -219,6 +266,9 @@ void select_definitions(ResolveContext& ctx) {
       }
     }
   }
+  report_unreached(ctx, ix, wanted, unreached_counts);
+  for (const auto& p : ctx.unreached_packages)
+    wanted.erase(p);
   ctx.grammar.packages.assign(wanted.begin(), wanted.end());
 }
 
@@ -235,6 +285,26 @@ bool room_for_definition(ResolveContext& ctx, Lattice l, Span span) {
   return false;
 }
 
+namespace {
+
+// Why `package` is not selected: no PACKAGE_NAME names it, and its importers (if any) are not
+// selected either, which is what makes a name such as ROOT unreachable.
+std::string why_unselected(const ResolveContext& ctx, const std::string& package) {
+  auto it = ctx.importers.find(package);
+  if (it == ctx.importers.end() || it->second.empty()) {
+    return "no PACKAGE_NAME entry names it and no package imports it";
+  }
+  std::string list;
+  for (std::size_t i = 0; i < it->second.size() && i < 4; ++i) {
+    list += (i ? ", '" : "'") + it->second[i] + "'";
+  }
+  if (it->second.size() > 4) list += " and " + std::to_string(it->second.size() - 4) + " more";
+  return "no PACKAGE_NAME entry names it, and the packages that import it (" + list +
+         ") are not selected either";
+}
+
+}  // namespace
+
 void add_where_defined_note(ResolveContext& ctx, Diagnostic& d, std::string_view name) {
   auto range = ctx.all_definitions.equal_range(std::string(name));
   for (auto it = range.first; it != range.second; ++it) {
@@ -248,9 +318,10 @@ void add_where_defined_note(ResolveContext& ctx, Diagnostic& d, std::string_view
       continue;
     }
     std::string why =
-        ctx.unselected_packages.contains(ref.def->package)
-            ? "which is not selected (neither named in PACKAGE_NAME nor imported by a "
-              "selected package)"
+        ctx.unreached_packages.contains(ref.def->package)
+            ? "which the ICSI loader's import passes do not reach (see import-not-followed)"
+        : ctx.unselected_packages.contains(ref.def->package)
+            ? "which is not selected: " + why_unselected(ctx, ref.def->package)
             : "which is hidden by a package of the same name under an earlier import path";
     d.notes.push_back({ref.def->name.span, "'" + std::string(name) + "' is " + kind +
                                                " in package '" + ref.def->package + "', " + why});

@@ -13,6 +13,9 @@ struct CheckInfo {
   std::string_view id;
   Severity severity;
   std::string_view summary;
+  // A warning for input the ICSI reader accepts and ecgc reads as it does; `--strict` makes
+  // these errors again.
+  bool icsi_tolerates = false;
 };
 
 // All checks, sorted by id.
