@@ -2,6 +2,7 @@
 // the text format (`path:line:col: error|warning: message [id]`, the line, a caret), JSON
 // output, sorting, and recovery after a syntax error.
 #include <catch2/catch.hpp>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
 
@@ -77,6 +78,45 @@ TEST_CASE("cli: exit status 0 without errors, 1 with errors, 2 for unusable argu
   CHECK(run_ecgc({"check-file", tmp.path().string()}, tmp).status == 2);  // a folder
   CHECK(run_ecgc({"stats", (tmp.path() / "absent.prefs").string()}, tmp).status == 2);
   CHECK(run_ecgc({"lint", "--help"}, tmp).status == 0);
+}
+
+TEST_CASE("cli: a disabled check never changes what is built", "[lint][cli]") {
+  files_test::TempDir tmp;
+  const std::string missing_root = (kLintDir / "projects/missing-root/project.prefs").string();
+  const fs::path table = tmp.path() / "out.ecgt";
+  // An error's id cannot be disabled: refused as a usage error, nothing written.
+  Run refused =
+      run_ecgc({"build", missing_root, "-o", table.string(), "--disable", "missing-root"}, tmp);
+  CHECK(refused.status == 2);
+  CHECK(refused.err.find("'missing-root' is an error and cannot be disabled") != std::string::npos);
+  CHECK_FALSE(fs::exists(table));
+  CHECK(run_ecgc({"lint", missing_root, "--disable", "missing-root"}, tmp).status == 2);
+  // With the error: exit 1, no table, and an existing table is left as it was.
+  { std::ofstream(table) << "previous"; }
+  CHECK(run_ecgc({"build", missing_root, "-o", table.string()}, tmp).status == 1);
+  CHECK(slurp(table) == "previous");
+  // A warning's id can be disabled; the table is the same with and without it.
+  const std::string nested = (kLintDir / "projects/inflection-stray-comma/project.prefs").string();
+  const fs::path a = tmp.path() / "a.ecgt", b = tmp.path() / "b.ecgt";
+  CHECK(run_ecgc({"build", nested, "-o", a.string()}, tmp).status == 0);
+  Run quiet =
+      run_ecgc({"build", nested, "-o", b.string(), "--disable", "inflection-stray-comma"}, tmp);
+  CHECK(quiet.status == 0);
+  CHECK(quiet.err.find("inflection-stray-comma") == std::string::npos);
+  CHECK(fs::file_size(a) > 0);
+  CHECK(slurp(a) == slurp(b));
+  // --strict makes it an error again, whatever -w or --disable say: no table.
+  const fs::path c = tmp.path() / "c.ecgt";
+  Run strict = run_ecgc(
+      {"build", nested, "-o", c.string(), "--strict", "-w", "--disable", "inflection-stray-comma"},
+      tmp);
+  CHECK(strict.status == 1);
+  CHECK(strict.err.find("error: ") != std::string::npos);
+  CHECK_FALSE(fs::exists(c));
+  // No temporary file is left behind in the target's folder.
+  for (const auto& e : fs::directory_iterator(tmp.path())) {
+    CHECK(e.path().filename().string().find(".tmp.") == std::string::npos);
+  }
 }
 
 TEST_CASE("cli: text diagnostics with the line and a caret, sorted by file and line",

@@ -129,7 +129,7 @@ TEST_CASE("inflection table: malformed entries", "[files][table]") {
                  "Plural :: self.features.number\n"                          // 3: two fields
                  "Plural :: , :: Noun :: Verb\n"                             // 4: four fields
                  "Singular,Plural :: , :: Noun\n"                            // 5: not canonical
-                 "Plural :: self.features.number, \"pl\", self.x :: Noun\n"  // 6: odd list
+                 "Plural :: self.features.number, \"pl\", self.x :: Noun\n"  // 6: odd: x ignored
                  "Plural ::  :: Noun\n"                                      // 7: empty constraints
                  "Plural :: self.x, self.y :: Noun\n"                        // 8: chain value
                  "Plural :: self.x <-- @a, @b :: Noun\n"                     // 9: not a chain
@@ -140,13 +140,30 @@ TEST_CASE("inflection table: malformed entries", "[files][table]") {
                  "Plural :: , :: Noun\n");
   CHECK(summary(p) == Strings{"inflection-bad-format 1", "inflection-bad-format 3",
                               "inflection-bad-format 4", "inflection-bad-format 5",
-                              "inflection-in-one-section 5", "inflection-bad-format 6",
+                              "inflection-in-one-section 5", "inflection-unpaired-item 6",
                               "inflection-bad-format 7", "inflection-bad-format 8",
                               "inflection-bad-format 9", "inflection-bad-format 10",
                               "inflection-bad-format 11", "inflection-bad-format 12"});
-  // The non-canonical key is kept in canonical form (and reported).
-  REQUIRE(t.entries.size() == 2);
+  // The non-canonical key is kept in canonical form (and reported); the odd list keeps its
+  // pair and drops the unpaired item, as the ICSI analyzer does.
+  REQUIRE(t.entries.size() == 3);
   CHECK(t.entries[0].key == "Plural,Singular");
+  REQUIRE(t.entries[1].constraints.size() == 1);
+  CHECK(t.entries[1].constraints[0].value.text == "\"pl\"");
+}
+
+TEST_CASE("inflection table: a doubled comma is read as one", "[files][table]") {
+  Parsed p;
+  auto t = table(p,
+                 "Constructional\n"
+                 "Plural :: self.a, \"pl\",, self.b, @x,,, :: Noun\n"
+                 "Meaning\n"
+                 "Plural :: , :: Noun\n");
+  CHECK(summary(p) == Strings{"inflection-stray-comma 2", "inflection-stray-comma 2"});
+  REQUIRE(t.entries.size() == 2);
+  REQUIRE(t.entries[0].constraints.size() == 2);
+  CHECK(t.entries[0].constraints[0].value.text == "\"pl\"");
+  CHECK(t.entries[0].constraints[1].value.text == "x");
 }
 
 TEST_CASE("inflection table: sections and repeated keys", "[files][table]") {

@@ -155,7 +155,7 @@ TEST_CASE("garbage: 100,000 definitions", "[lint][garbage]") {
   }
   SECTION("100,000 comments opened and never closed") {
     Outcome o = check_text(repeat("/* ", kMany) + "\nschema S\n");
-    CHECK(has(o, "unterminated-comment"));
+    CHECK(has(o, "comment-swallows-definitions"));
     CHECK(o.summary.size() <= 60);
     CHECK(o.seconds < kSeconds);
   }

@@ -5,7 +5,10 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <ctime>
+#include <fstream>
+#include <map>
 #include <regex>
+#include <set>
 
 #include "ecgc/grammar.hpp"
 #include "ecgc/load.hpp"
@@ -127,4 +130,86 @@ TEST_CASE("icsi: linting compRobots takes well under a second", "[lint][icsi][sp
   INFO("lint compRobots.prefs: " << r.cpu_ms << " ms of processor time");
   CHECK(r.cpu_ms < 1000);
 #endif
+}
+
+namespace {
+
+// The undefined names the ICSI analyzer reports for a grammar it refuses, from
+// reference/icsi-more-verdicts.txt: "... undefined type constraint: X" and "Parent type X of
+// type Y is undefined.".
+std::map<std::string, std::set<std::string>> icsi_refusal_causes() {
+  std::ifstream in(kGrammars / "reference/icsi-more-verdicts.txt");
+  std::map<std::string, std::set<std::string>> out;
+  std::string prefs;
+  const std::regex role(R"(undefined type constraint: (\S+))");
+  const std::regex parent(R"(Parent type (\S+) of type \S+ is undefined)");
+  for (std::string line; std::getline(in, line);) {
+    std::smatch m;
+    if (line.rfind("=== ", 0) == 0 && line.ends_with(".prefs")) {
+      prefs = line.substr(4);
+    } else if (line.rfind("verdict: refused", 0) == 0) {
+      out[prefs];
+    } else if (line.rfind("error: ", 0) == 0 &&
+               (std::regex_search(line, m, role) || std::regex_search(line, m, parent))) {
+      out[prefs].insert(m[1].str());
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("icsi: every prefs file gets the ICSI analyzer's verdict from ecgc lint",
+          "[lint][icsi][cli]") {
+  if (skip_without_grammars()) return;
+  files_test::TempDir tmp;
+  // Loaded by the ICSI analyzer: exit 0, warnings only.
+  for (const char* prefs : {"compRobots.prefs", "core.prefs", "base_old.prefs"}) {
+    INFO(prefs);
+    Run r = run_ecgc({"lint", (kGrammars / prefs).string()}, tmp);
+    CHECK(r.status == 0);
+    CHECK(r.err.find(" error: ") == std::string::npos);
+  }
+  // Refused: exit 1, and every type the ICSI analyzer names as undefined is named as such.
+  const auto causes = icsi_refusal_causes();
+  REQUIRE(causes.size() == 3);  // starcraft, winograd, research_speech
+  for (const auto& [prefs, names] : causes) {
+    INFO(prefs);
+    Run r = run_ecgc({"lint", (kGrammars / prefs).string()}, tmp);
+    CHECK(r.status == 1);
+    CHECK(!names.empty());
+    for (const std::string& name : names) {
+      INFO(name);
+      std::regex named("error: (role type|parent) '" + name +
+                       "' .*is not a defined (schema|construction)");
+      CHECK(std::regex_search(r.err, named));
+    }
+  }
+  // research.prefs: ICSI's "Grammar missing a root construction", with why ROOT is not
+  // reachable, and the PACKAGE_NAME entries no file defines still named.
+  Run research = run_ecgc({"lint", (kGrammars / "research.prefs").string()}, tmp);
+  CHECK(research.status == 1);
+  CHECK(research.err.find("ROOT is in package 'root', which no PACKAGE_NAME entry names and "
+                          "whose importers ('base') are not selected either") != std::string::npos);
+  CHECK(research.err.find("Grammar missing a root construction") != std::string::npos);
+  for (const char* p : {"motion", "universal-schemas", "universal-constructions"}) {
+    CHECK(research.err.find("package '" + std::string(p) + "' named in PACKAGE_NAME") !=
+          std::string::npos);
+  }
+}
+
+TEST_CASE("icsi: --strict refuses what the ICSI reader tolerates in base_old",
+          "[lint][icsi][cli]") {
+  if (skip_without_grammars()) return;
+  files_test::TempDir tmp;
+  Run r = run_ecgc({"lint", "--strict", (kGrammars / "base_old.prefs").string()}, tmp);
+  CHECK(r.status == 1);
+  for (const char* id : {"inflection-stray-comma", "inflection-unknown-construction",
+                         "comment-swallows-definitions", "unknown-package"}) {
+    INFO(id);
+    CHECK(r.err.find(std::string("error: ")) != std::string::npos);
+    CHECK(std::regex_search(r.err, std::regex(std::string("error: [^\n]*\\[") + id + "\\]")));
+  }
+  // Warnings the ICSI reader has no say in stay warnings.
+  CHECK(std::regex_search(r.err, std::regex("warning: [^\n]*\\[file-without-package\\]")));
 }

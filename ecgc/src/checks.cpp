@@ -90,8 +90,6 @@ constexpr std::array kChecks{
     CheckInfo{"type-clash-in-binding", E, "an identification of incompatible types"},
     CheckInfo{"undefined-type", E, "a reference to a type that is not defined"},
     CheckInfo{"unexpected-token", E, "a token that cannot appear here"},
-    CheckInfo{"unfillable-constituent", W,
-              "constraints no filler of a constituent can satisfy (ICSI loads it)", true},
     CheckInfo{"unknown-character", E, "a character outside the ECG token set"},
     CheckInfo{"unknown-import", W, "an import of a package that no file defines"},
     CheckInfo{"unknown-ontology-type", E, "an @type not in the ontology"},

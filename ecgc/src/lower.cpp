@@ -110,17 +110,6 @@ void find_reached_constituents(Lowering& L) {
   }
 }
 
-// The constituent of `x` that the constraint's first slot chain starts with, if any.
-std::string constituent_reached(const ConstructionInfo& x, const ConstraintInfo& k) {
-  for (const std::vector<std::string>* chain : {&k.lhs, &k.rhs}) {
-    if (chain->empty()) continue;
-    for (const ConstituentInfo& ki : x.constituents) {
-      if (ki.name == chain->front()) return ki.name;
-    }
-  }
-  return {};
-}
-
 void instantiate_all(Lowering& L) {
   const Grammar& g = L.g;
   L.instances.resize(g.constructions.size());
@@ -152,21 +141,11 @@ void instantiate_all(Lowering& L) {
     if (parent_failed || x.def->damaged) continue;
     const Failure& f = *failures[c];
     bool here = f.failed && f.failed->written_in == c;
-    std::string constituent = f.failed ? constituent_reached(x, *f.failed) : std::string();
-    // Through a constituent the ICSI analyzer meets the contradiction only when it fills that
-    // constituent, so it loads the grammar and the construction never completes; without a
-    // constituent it fails at start-up ("Error instantiating construction").
-    std::string message =
+    auto& d = L.diags.report(
+        "constraints-do-not-unify", here ? f.failed->source->span : x.def->name.span,
         "the constraints of '" + x.name + "' contradict each other: " + f.why +
-        (f.failed ? " (applying '" + f.failed->source->lhs.text() + " ...')" : "") +
-        (constituent.empty() ? "; no instance of it can ever be built"
-                             : "; no filler of constituent '" + constituent +
-                                   "' can satisfy them, so the construction never completes "
-                                   "an analysis (in the ICSI analyzer too, which loads it); "
-                                   "the table leaves it out");
-    auto& d =
-        L.diags.report(constituent.empty() ? "constraints-do-not-unify" : "unfillable-constituent",
-                       here ? f.failed->source->span : x.def->name.span, message);
+            (f.failed ? " (applying '" + f.failed->source->lhs.text() + " ...')" : "") +
+            "; no instance of it can ever be built");
     if (f.failed && !here) d.notes.push_back({f.failed->source->span, "the constraint applied"});
   }
 }

@@ -66,11 +66,13 @@ void add_block_constraints(ResolveContext& ctx, std::vector<ConstraintInfo>& out
   }
 }
 
-// What makes two constraints the same member of a definition's constraint set.
+// What makes two constraints the same member of a definition's constraint set. As in the
+// ICSI reader, whose constraints compare equal whatever their `ignore` flag, a subcase's
+// `ignore c` keeps out an inherited `c`: its own copy comes first and is skipped.
 std::string constraint_key(const ConstraintInfo& k) {
   const ast::Constraint& c = *k.source;
   std::string key{static_cast<char>('0' + static_cast<int>(k.block)),
-                  static_cast<char>('0' + static_cast<int>(c.op)), c.ignored ? 'i' : '-'};
+                  static_cast<char>('0' + static_cast<int>(c.op))};
   key += c.lhs.text();
   key += '\n';
   if (c.rhs) key += c.rhs->text();

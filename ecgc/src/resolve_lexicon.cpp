@@ -139,6 +139,7 @@ void resolve_inflections(ResolveContext& ctx) {
   Grammar& g = ctx.grammar;
   if (!ctx.project.inflections) return;
   std::map<std::string, std::size_t> by_key;
+  std::map<std::string, std::size_t> unknown_admitted;  // name -> its diagnostic
   for (const ast::InflectionEntry& e : ctx.project.inflections->entries) {
     auto [it, fresh] = by_key.try_emplace(e.key, g.inflections.size());
     if (fresh) {
@@ -163,6 +164,13 @@ void resolve_inflections(ResolveContext& ctx) {
       } else {
         // The ICSI analyzer compares the names of a word's construction and its ancestors
         // with this list; a name no construction has never matches, and nothing else happens.
+        // Reported once per name; later entries admitting it are notes.
+        auto [seen, first] = unknown_admitted.try_emplace(n.text, ctx.diags.items().size());
+        if (!first) {
+          ctx.diags.items()[seen->second].notes.push_back(
+              {n.span, "'" + n.text + "' is also admitted here"});
+          continue;
+        }
         auto& d = ctx.report("inflection-unknown-construction", n.span,
                              "inflection '" + e.key + "' admits '" + n.text +
                                  "', which is not a defined construction; the ICSI analyzer "

@@ -15,7 +15,18 @@ if(EXISTS ${CONSTRUE_COMP_ROBOTS_PREFS})
     DEPENDS ecgc ${CONSTRUE_COMP_ROBOTS_PREFS} ${comp_robots_sources}
     COMMENT "ecgc build compRobots (for the analyzer tests)"
     VERBATIM)
-  add_custom_target(analyzer_test_tables DEPENDS ${CONSTRUE_COMP_ROBOTS_TABLE})
+  # base_old.prefs (master's older base grammar, which the ICSI analyzer loads) as well.
+  set(CONSTRUE_BASE_OLD_TABLE ${CMAKE_BINARY_DIR}/tests/base_old.ecgt)
+  file(GLOB_RECURSE base_old_sources CONFIGURE_DEPENDS ${CONSTRUE_SHARED_DIR}/ecg-grammars/base/*)
+  add_custom_command(
+    OUTPUT ${CONSTRUE_BASE_OLD_TABLE}
+    COMMAND ecgc build ${CONSTRUE_SHARED_DIR}/ecg-grammars/base_old.prefs -o
+            ${CONSTRUE_BASE_OLD_TABLE} -w
+    DEPENDS ecgc ${CONSTRUE_SHARED_DIR}/ecg-grammars/base_old.prefs ${base_old_sources}
+    COMMENT "ecgc build base_old (for the analyzer tests)"
+    VERBATIM)
+  add_custom_target(analyzer_test_tables DEPENDS ${CONSTRUE_COMP_ROBOTS_TABLE}
+                                                 ${CONSTRUE_BASE_OLD_TABLE})
 else()
   add_custom_target(analyzer_test_tables)
 endif()
@@ -26,6 +37,9 @@ construe_add_test(test_analyzer_reference
 construe_add_test(test_analyzer_icsi
   SOURCES test_analyzer_icsi.cpp
   LIBS construe_reference construe_corpus)
+construe_add_test(test_analyzer_icsi_more
+  SOURCES test_analyzer_icsi_more.cpp
+  LIBS construe_analyzer)
 construe_add_test(test_analyzer_limits
   SOURCES test_analyzer_limits.cpp
   LIBS construe_analyzer)
@@ -34,7 +48,8 @@ construe_add_test(test_analyzer_cli
   SOURCES test_analyzer_cli.cpp
   LIBS construe_analyzer nlohmann_json::nlohmann_json)
 add_dependencies(test_analyzer_cli ecg)
-foreach(t test_analyzer_reference test_analyzer_icsi test_analyzer_limits test_analyzer_cli)
+foreach(t test_analyzer_reference test_analyzer_icsi test_analyzer_icsi_more test_analyzer_limits
+          test_analyzer_cli)
   add_dependencies(${t} analyzer_test_tables)
 endforeach()
 # The project's grammars join the differential tests when they are built.
