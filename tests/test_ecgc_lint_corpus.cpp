@@ -152,3 +152,38 @@ TEST_CASE("docs/lint.md gives each check the catalogue's severity", "[lint][docs
     CHECK(entry.find("Severity: " + severity) != std::string::npos);
   }
 }
+
+TEST_CASE("ignore keeps an identical inherited constraint out, as in the ICSI reader",
+          "[lint][build]") {
+  // Clause binds its meaning (a Giving) to the verb's; MoveClause binds the verb's meaning to
+  // a Moving it evokes instead, and writes `ignore` for the inherited binding. The ICSI
+  // reader's constraint sets compare constraints without their ignore flag, so the parent's
+  // copy is not inherited and the subcase builds (base_old's ActiveDitransitiveCauseMotion).
+  files_test::TempDir tmp;
+  const std::string base = (kLintDir / "projects/base").string();
+  tmp.write("project.prefs", "PACKAGE_NAME ::==\n  base\n  case\n;\nIMPORT_PATHS ::==\n  " + base +
+                                 "/grammar\n  ./grammar\n;\nONTOLOGY_PATHS ::==\n  " + base +
+                                 "/base.ont\n;\nTOKEN_PATH ::==\n  " + base +
+                                 "/base.tokens\n;\nMORPHOLOGY_PATH ::==\n  " + base +
+                                 "/base.ecgmorph\n;\nTABLE_PATH = " + base + "/base.morph\n");
+  const std::string grammar =
+      "package case\nimport base\n"
+      "schema Event\n  roles\n    agent: @entity\n"
+      "schema Giving\n  subcase of Event\n"
+      "schema Moving\n  subcase of Event\n"
+      "general construction Verb\n  subcase of Word\n  meaning: Event\n"
+      "construction Acts\n  subcase of Verb\n  form\n    constraints\n"
+      "      self.f.orth <-- \"acts\"\n"
+      "general construction Clause\n  subcase of Word\n  constructional\n    constituents\n"
+      "      v: Verb\n  meaning: Giving\n    constraints\n      self.m <--> v.m\n"
+      "construction MoveClause\n  subcase of Clause\n  meaning\n    evokes Moving as g\n"
+      "    constraints\n      ignore self.m <--> v.m\n      g <--> v.m\n";
+  tmp.write("grammar/case.grm", grammar);
+  CHECK(check_project(tmp.path(), true).empty());
+  // Without the `ignore` line the inherited binding stays, and the subcase cannot be built.
+  std::string without = grammar;
+  without.erase(without.find("      ignore self.m <--> v.m\n"), 29);
+  tmp.write("grammar/case.grm", without);
+  CHECK(check_project(tmp.path(), true) ==
+        Strings{"constraints-do-not-unify grammar/case.grm:26"});
+}
