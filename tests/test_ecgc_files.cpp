@@ -154,7 +154,7 @@ TEST_CASE("ontology: lexical errors are reported and skipped", "[files][ont]") {
   Parsed p;
   auto ont =
       ontology(p, "DEFS:\n(type cup % sub thing)\n(type \xff\xfe x)\n(type s \"open\nINSTS:\n");
-  CHECK(summary(p) == Strings{"unknown-character 2", "invalid-utf8 3", "ontology-syntax 4",
+  CHECK(summary(p) == Strings{"ontology-unknown-character 2", "invalid-utf8 3", "ontology-syntax 4",
                               "unterminated-string 4"});
   REQUIRE(ont.types.size() >= 2);
   CHECK(parent_names(ont.types[0]) == Strings{"thing"});
@@ -185,8 +185,8 @@ TEST_CASE("ontology: a part of several files drops DEFS: and INSTS: lines", "[fi
   // With its line dropped, the '/*' on line 2 is gone: `(type x) */` is read as code.
   Parsed q;
   auto lost = ontology(q, "(type a)\n/* DEFS:\n(type x) */\n", true);
-  CHECK(summary(q) ==
-        Strings{"ontology-line-dropped 2", "unknown-character 3", "unknown-character 3"});
+  CHECK(summary(q) == Strings{"ontology-line-dropped 2", "ontology-unknown-character 3",
+                              "ontology-unknown-character 3"});
   CHECK(lost.types.size() == 2);
 }
 
@@ -375,7 +375,7 @@ TEST_CASE("garbage: a byte-order mark is reported, and read as the ICSI readers 
   CHECK(file.entries[0].lemma.text == bom + "mug");  // part of the lemma, as in the ICSI reader
   Parsed ont;
   ontology(ont, bom + "DEFS:\n(type a)\nINSTS:\n");
-  CHECK(summary(ont) == Strings{"unknown-character 1"});
+  CHECK(summary(ont) == Strings{"ontology-unknown-character 1"});  // skipped there
   CHECK(ont.diags.items()[0].message.find("U+FEFF") != std::string::npos);
   Parsed pr;
   add(pr, bom + "BEAM_SIZE = 3\n", "test.prefs");

@@ -117,6 +117,7 @@ TEST_CASE("golden: every corpus file gives exactly its expected diagnostics", "[
                          "morph-bad-format",
                          "ontology-line-dropped",
                          "ontology-syntax",
+                         "ontology-unknown-character",
                          "prefs-bad-value",
                          "prefs-repeated-setting",
                          "prefs-syntax",

@@ -66,6 +66,8 @@ constexpr std::array kChecks{
     CheckInfo{"non-order-in-phrasal-form", E, "a phrasal form block holds other than before/meets"},
     CheckInfo{"ontology-line-dropped", W, "text lost with a DEFS:/INSTS: line (several files)"},
     CheckInfo{"ontology-syntax", E, "a malformed ontology statement"},
+    CheckInfo{"ontology-unknown-character", W,
+              "a character outside the ontology token set (skipped)", true},
     CheckInfo{"order-cycle", E, "before/meets constraints that form a cycle"},
     CheckInfo{"order-outside-form", E, "before/meets outside a form block"},
     CheckInfo{"prefs-bad-value", E, "a prefs setting whose value is not of its type"},

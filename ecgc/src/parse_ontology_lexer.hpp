@@ -189,9 +189,9 @@ class OntologyLexer {
     }
     pos_ += n;
     if (out_.full()) return;
-    out_.report("unknown-character", out_.span(b, pos_),
+    out_.report("ontology-unknown-character", out_.span(b, pos_),
                 "unknown character " + text_files::describe_character(cp, text_.substr(b, n)) +
-                    " in an ontology (the ICSI reader skips it)");
+                    " in an ontology; the ICSI reader skips it, and so does ecgc");
   }
 
   FileReporter& out_;
