@@ -121,35 +121,48 @@ TEST_CASE("inflection table: the layout of section 7.2", "[files][table]") {
   CHECK_FALSE(t.entries[5].meaning_section);
 }
 
-TEST_CASE("inflection table: malformed entries", "[files][table]") {
+TEST_CASE("inflection table: malformed entries, and those the ICSI reader tolerates",
+          "[files][table]") {
   Parsed p;
   auto t = table(p,
-                 "Plural :: , :: Noun\n"  // 1: before a section
+                 "Plural :: , :: Noun\n"  // 1: before a section: read as Constructional
                  "Constructional\n"
-                 "Plural :: self.features.number\n"                          // 3: two fields
-                 "Plural :: , :: Noun :: Verb\n"                             // 4: four fields
-                 "Singular,Plural :: , :: Noun\n"                            // 5: not canonical
+                 "Plural :: self.features.number\n"  // 3: two fields
+                 "Plural :: , :: Noun :: Verb\n"     // 4: four: last dropped
+                 "Singular,Plural :: , :: Noun\n"    // 5: not canonical
                  "Plural :: self.features.number, \"pl\", self.x :: Noun\n"  // 6: odd: x ignored
                  "Plural ::  :: Noun\n"                                      // 7: empty constraints
                  "Plural :: self.x, self.y :: Noun\n"                        // 8: chain value
                  "Plural :: self.x <-- @a, @b :: Noun\n"                     // 9: not a chain
-                 "Plural :: , :: Noun,Verb\n"  // 10: ',' without blank
+                 "Plural :: , :: Noun,Verb\n"  // 10: one name 'Noun,Verb'
                  "Pl ural :: , :: Noun\n"      // 11: a blank in the key
                  "Plural :: , ::\n"            // 12: no constructions
                  "Meaning\n"
                  "Plural :: , :: Noun\n");
-  CHECK(summary(p) == Strings{"inflection-bad-format 1", "inflection-bad-format 3",
-                              "inflection-bad-format 4", "inflection-bad-format 5",
-                              "inflection-in-one-section 5", "inflection-unpaired-item 6",
-                              "inflection-bad-format 7", "inflection-bad-format 8",
-                              "inflection-bad-format 9", "inflection-bad-format 10",
-                              "inflection-bad-format 11", "inflection-bad-format 12"});
-  // The non-canonical key is kept in canonical form (and reported); the odd list keeps its
-  // pair and drops the unpaired item, as the ICSI analyzer does.
-  REQUIRE(t.entries.size() == 3);
-  CHECK(t.entries[0].key == "Plural,Singular");
-  REQUIRE(t.entries[1].constraints.size() == 1);
-  CHECK(t.entries[1].constraints[0].value.text == "\"pl\"");
+  CHECK(summary(p) == Strings{"inflection-before-section 1", "inflection-bad-format 3",
+                              "inflection-repeated-key 4", "inflection-extra-field 4",
+                              "inflection-in-one-section 5", "inflection-key-never-matches 5",
+                              "inflection-repeated-key 6", "inflection-unpaired-item 6",
+                              "inflection-empty-constraints 7", "inflection-repeated-key 7",
+                              "inflection-bad-format 8", "inflection-bad-format 9",
+                              "inflection-repeated-key 10", "inflection-in-one-section 11",
+                              "inflection-key-never-matches 11", "inflection-bad-format 12"});
+  // Entries 1, 4, 5, 6, 7, 10, 11 and the Meaning one are kept, read as the ICSI reader
+  // reads them: the non-canonical key as written (so that it never matches), the odd list
+  // without its unpaired item, the extra field dropped, 'Noun,Verb' as one name.
+  REQUIRE(t.entries.size() == 8);
+  CHECK(t.entries[0].key == "Plural");
+  CHECK_FALSE(t.entries[0].meaning_section);
+  REQUIRE(t.entries[1].constructions.size() == 1);
+  CHECK(t.entries[1].constructions[0].text == "Noun");
+  CHECK(t.entries[2].key == "Singular,Plural");
+  REQUIRE(t.entries[3].constraints.size() == 1);
+  CHECK(t.entries[3].constraints[0].value.text == "\"pl\"");
+  CHECK(t.entries[4].constraints.empty());
+  REQUIRE(t.entries[5].constructions.size() == 1);
+  CHECK(t.entries[5].constructions[0].text == "Noun,Verb");
+  CHECK(t.entries[6].key == "Pl ural");
+  CHECK(t.entries[7].meaning_section);
 }
 
 TEST_CASE("inflection table: a doubled comma is read as one", "[files][table]") {

@@ -100,10 +100,14 @@ class InflectionTableReader {
       return;
     }
     if (!in_section_) {
-      out_.report("inflection-bad-format", line,
-                  "an entry before the first section: the table starts with a line "
-                  "'Constructional' or 'Meaning'");
-      return;
+      // The ICSI reader takes every line before 'Meaning' for the Constructional section,
+      // whether or not a 'Constructional' line opens it.
+      out_.report("inflection-before-section", line,
+                  "an entry before the first section line; the ICSI reader reads it as part of "
+                  "the Constructional section, and so does ecgc");
+      implicit_constructional_ = true;
+      in_section_ = true;
+      meaning_ = false;
     }
     ast::InflectionEntry entry;
     bool ok = read_entry(line, entry);
@@ -120,7 +124,7 @@ class InflectionTableReader {
 
   void finish() {
     Span at_end = out_.end_of_text();
-    if (!seen_constructional_) {
+    if (!seen_constructional_ && !implicit_constructional_) {
       out_.report("inflection-bad-format", at_end,
                   "the table has no 'Constructional' section; the analyzer needs both "
                   "sections");
@@ -129,7 +133,9 @@ class InflectionTableReader {
       out_.report("inflection-bad-format", at_end,
                   "the table has no 'Meaning' section; the analyzer needs both sections");
     }
-    if (seen_constructional_ && seen_meaning_) report_unpaired_keys();
+    if ((seen_constructional_ || implicit_constructional_) && seen_meaning_) {
+      report_unpaired_keys();
+    }
   }
 
  private:
@@ -139,6 +145,10 @@ class InflectionTableReader {
     if (seen) {
       out_.report("inflection-bad-format", name,
                   "a second '" + std::string(name) + "' section line");
+    } else if (!meaning && seen_meaning_) {
+      out_.report("inflection-bad-format", name,
+                  "a 'Constructional' line after 'Meaning': the ICSI reader reads the Meaning "
+                  "section to the end of the file and stops at this line");
     }
     seen = true;
     in_section_ = true;
@@ -147,14 +157,18 @@ class InflectionTableReader {
 
   bool read_entry(std::string_view line, ast::InflectionEntry& entry) {
     text_files::split_trimmed(line, "::", fields_);
-    if (fields_.size() != 3) {
+    if (fields_.size() < 3) {
       out_.report("inflection-bad-format", line,
-                  fields_.size() < 3
-                      ? "an inflection entry needs three '::'-separated fields: "
-                        "Key :: chain, value, ... :: Construction, ..."
-                      : "an inflection entry has exactly three '::'-separated fields; the "
-                        "ICSI reader ignores everything after the third");
+                  "an inflection entry needs three '::'-separated fields: "
+                  "Key :: chain, value, ... :: Construction, ...");
       return false;
+    }
+    if (fields_.size() > 3) {
+      auto extra = static_cast<std::size_t>(fields_[3].data() - line.data());
+      out_.report("inflection-extra-field", line.substr(extra),
+                  "an inflection entry has three '::'-separated fields; the ICSI reader "
+                  "ignores everything after the third, and so does ecgc");
+      fields_.resize(3);
     }
     entry.meaning_section = meaning_;
     entry.span = out_.span(line);
@@ -166,35 +180,31 @@ class InflectionTableReader {
   // blanks): the analyzer looks keys up in that form, so any other spelling never matches.
   bool read_key(std::string_view field, std::string_view line, ast::InflectionEntry& entry) {
     if (field.empty()) {
-      out_.report("inflection-bad-format", out_.span(line.substr(0, 0)),
-                  "the inflection key is missing");
+      out_.report("inflection-key-never-matches", out_.span(line.substr(0, 0)),
+                  "the inflection key is missing; no word form ever matches the entry, in the "
+                  "ICSI analyzer or in ecgc");
       return false;
     }
     std::vector<std::string_view> names;
     text_files::split_trimmed(field, ",", names);
-    for (std::string_view name : names) {
-      if (!text_files::is_name(name)) {
-        out_.report(
-            "inflection-bad-format", name.empty() ? field : name,
-            "the inflection key " + in_quotes(field) + " holds " +
-                (name.empty() ? std::string("an empty name") : "the non-name " + in_quotes(name)));
-        return false;
-      }
-    }
+    bool all_names = std::all_of(names.begin(), names.end(), text_files::is_name);
     std::sort(names.begin(), names.end());
     std::string canonical;
     for (std::string_view name : names) {
       if (!canonical.empty()) canonical += ',';
       canonical += name;
     }
-    entry.key = canonical;
+    // Kept as written: the ICSI reader keeps it so, and a key in any other form than the
+    // canonical one is never looked up, in the ICSI analyzer or in ours.
+    entry.key = std::string(field);
     entry.key_span = out_.span(field);
-    if (canonical != field) {
-      out_.report("inflection-bad-format", field,
-                  "the inflection key " + in_quotes(field) + " is not in canonical form; write " +
-                      in_quotes(canonical) +
-                      " (names sorted, ',' without blanks) or no word "
-                      "form will ever match it");
+    if (canonical != field || !all_names) {
+      out_.report("inflection-key-never-matches", field,
+                  "the inflection key " + in_quotes(field) +
+                      (all_names ? " is not in canonical form (write " + in_quotes(canonical) +
+                                       ": names sorted, ',' without blanks)"
+                                 : " holds a blank or an empty name") +
+                      "; no word form ever matches it, in the ICSI analyzer or in ecgc");
     }
     return true;
   }
@@ -217,9 +227,10 @@ class InflectionTableReader {
   bool read_constraints(std::string_view field, ast::InflectionEntry& entry) {
     if (field == ",") return true;
     if (field.empty()) {
-      out_.report("inflection-bad-format", field,
-                  "the constraint field is empty; write ',' for an entry without constraints");
-      return false;
+      out_.report("inflection-empty-constraints", entry.span,
+                  "the constraint field is empty; the ICSI reader reads no constraint from it, "
+                  "and so does ecgc (write ',' for an entry without constraints)");
+      return true;
     }
     std::vector<std::string_view> parts;
     text_files::split_trimmed(field, ", ", parts);
@@ -263,13 +274,10 @@ class InflectionTableReader {
     }
     std::vector<std::string_view> names;
     text_files::split_trimmed(field, ", ", names);
+    // Any text is kept as a name, as the ICSI reader keeps it: `Noun,Verb` (no blank after the
+    // comma) is one name that no construction has (inflection-unknown-construction).
     for (std::string_view name : names) {
-      if (!text_files::is_name(name)) {
-        out_.report("inflection-bad-format", name.empty() ? field : name,
-                    "expected a construction name, found " + in_quotes(name) +
-                        " (names are separated by a comma and one blank)");
-        return false;
-      }
+      if (name.empty()) continue;
       entry.constructions.push_back(ast::Name{std::string(name), out_.span(name)});
     }
     return true;
@@ -315,6 +323,7 @@ class InflectionTableReader {
   bool in_section_ = false;
   bool meaning_ = false;
   bool seen_constructional_ = false;
+  bool implicit_constructional_ = false;  // entries came before any section line
   bool seen_meaning_ = false;
   // Per section: every key read (first span), and the first complete entry of each key.
   std::map<std::string, Span> constructional_keys_;
