@@ -2,7 +2,7 @@
 // every count is checked against an independent count of the files made with simple string
 // code here, and the only diagnostics of the file readers are the justified warnings listed.
 #include <catch2/catch.hpp>
-#include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -236,13 +236,15 @@ TEST_CASE("icsi: core.prefs and research.prefs", "[files][icsi]") {
 
 TEST_CASE("icsi: the whole compRobots project loads in well under a second", "[files][icsi]") {
   SKIP_WITHOUT_SHARED_GRAMMARS();
-  auto start = std::chrono::steady_clock::now();
+  // Processor time, not wall time: the machine is shared, and a busy moment must not fail it.
+  std::clock_t start = std::clock();
   ecgc::Diagnostics diags;
   auto project = ecgc::load_project(files_test::shared_grammars() + "/compRobots.prefs", diags);
-  auto ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start);
+  double ms = 1000.0 * static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
   REQUIRE(project);
 #if defined(NDEBUG) && !defined(__SANITIZE_ADDRESS__)
-  CHECK(ms.count() < 1000.0);  // measured: about 0.2 s on the shared 2-core machine
+  INFO("load compRobots.prefs: " << ms << " ms of processor time");
+  CHECK(ms < 1000.0);  // measured: about 0.2 s
 #else
   (void)ms;
 #endif
