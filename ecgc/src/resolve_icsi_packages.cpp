@@ -12,37 +12,29 @@
 #include <cstdint>
 #include <map>
 
+#include "construe/text/utf8.hpp"
 #include "resolve_internal.hpp"
 
 namespace ecgc::detail {
 namespace {
 
-// java.lang.String.hashCode over the UTF-16 code units of a UTF-8 name.
+// java.lang.String.hashCode over the UTF-16 code units of a UTF-8 name (a byte that is not
+// UTF-8 counts as one unit of its own value; the readers have reported it already).
 std::int32_t java_string_hash(std::string_view s) {
   std::uint32_t h = 0;
   auto add = [&](std::uint32_t unit) { h = 31u * h + unit; };
   for (std::size_t i = 0; i < s.size();) {
-    auto c = static_cast<unsigned char>(s[i]);
-    std::uint32_t cp = c;
-    std::size_t len = 1;
-    if (c >= 0xF0 && i + 3 < s.size()) {
-      cp = ((c & 0x07u) << 18) | ((static_cast<unsigned char>(s[i + 1]) & 0x3Fu) << 12) |
-           ((static_cast<unsigned char>(s[i + 2]) & 0x3Fu) << 6) |
-           (static_cast<unsigned char>(s[i + 3]) & 0x3Fu);
-      len = 4;
-    } else if (c >= 0xE0 && i + 2 < s.size()) {
-      cp = ((c & 0x0Fu) << 12) | ((static_cast<unsigned char>(s[i + 1]) & 0x3Fu) << 6) |
-           (static_cast<unsigned char>(s[i + 2]) & 0x3Fu);
-      len = 3;
-    } else if (c >= 0xC0 && i + 1 < s.size()) {
-      cp = ((c & 0x1Fu) << 6) | (static_cast<unsigned char>(s[i + 1]) & 0x3Fu);
-      len = 2;
+    char32_t cp = 0;
+    std::size_t len = construe::text::decode_utf8(s, i, cp);
+    if (len == 0) {
+      cp = static_cast<unsigned char>(s[i]);
+      len = 1;
     }
     if (cp >= 0x10000) {
-      add(0xD800u + ((cp - 0x10000u) >> 10));
-      add(0xDC00u + ((cp - 0x10000u) & 0x3FFu));
+      add(0xD800u + ((static_cast<std::uint32_t>(cp) - 0x10000u) >> 10));
+      add(0xDC00u + ((static_cast<std::uint32_t>(cp) - 0x10000u) & 0x3FFu));
     } else {
-      add(cp);
+      add(static_cast<std::uint32_t>(cp));
     }
     i += len;
   }
