@@ -14,6 +14,7 @@
 
 #include <boost/program_options/parsers.hpp>
 
+#include "construe/process/process.hpp"
 #include "support/process.hpp"
 #include "test_analyzer_support.hpp"
 
@@ -113,7 +114,7 @@ TEST_CASE("ecg analyze --dot prints DOT that Graphviz renders", "[analyzer][cli]
   CHECK(r.status == 0);
   CHECK(r.out.rfind("digraph", 0) == 0);
   CHECK(r.out.find("MotionPath") != std::string::npos);
-  if (std::system("command -v dot > /dev/null 2>&1") != 0) {
+  if (!construe::process::find_program("dot")) {
     WARN("skipped rendering: Graphviz `dot` is not installed");
     return;
   }

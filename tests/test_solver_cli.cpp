@@ -96,6 +96,6 @@ TEST_CASE("ecg run takes a world file and reports a bad one", "[solver][cli]") {
   CHECK(bad.status == 2);
   CHECK(bad.text.find("/objects/2/size") != std::string::npos);
   CHECK(ecg("--ntuple /nonexistent.json").status == 2);
-  CHECK(ecg("< /dev/null").status == 2);  // nothing to run
+  CHECK(ecg("").status == 2);  // nothing to run: no arguments, empty standard input
   CHECK(ecg("--ntuple " + data("ntuples/bad_heading.json")).status == 1);
 }
