@@ -8,7 +8,8 @@ target_link_libraries(ecgc_lib PUBLIC construe_format nlohmann_json::nlohmann_js
                       PRIVATE construe_warnings)
 
 add_subdirectory(verify)
+add_subdirectory(lsp)
 
 file(GLOB ECGC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(ecgc ${ECGC_CLI_SOURCES})
-target_link_libraries(ecgc PRIVATE ecgc_lib ecgc_verify construe_warnings Boost::program_options)
+target_link_libraries(ecgc PRIVATE ecgc_lib ecgc_lsp ecgc_verify construe_warnings Boost::program_options)

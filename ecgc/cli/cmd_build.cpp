@@ -7,6 +7,7 @@
 #include "ecgc/grammar.hpp"
 #include "ecgc/load.hpp"
 #include "ecgc/lower.hpp"
+#include "ecgc/suppress.hpp"
 #include "options.hpp"
 #include "verify.hpp"
 
@@ -37,6 +38,7 @@ int run_build(Args args) {
   TableSummary summary;
   std::vector<std::byte> bytes;
   if (!diags.has_errors()) bytes = build_table(grammar, *project, diags, summary);
+  apply_suppressions(diags, project->sources);
   apply_severity_options(diags, out);
   diags.sort_and_dedupe(project->sources);
   print_text(std::cerr, diags, project->sources);

@@ -10,6 +10,7 @@
 #include "ecgc/checks.hpp"
 #include "ecgc/grammar.hpp"
 #include "ecgc/load.hpp"
+#include "ecgc/suppress.hpp"
 #include "options.hpp"
 
 namespace ecgc::cli {
@@ -24,6 +25,7 @@ double ms_since(Clock::time_point t0) {
 }
 
 int finish(Diagnostics& diags, const SourceManager& sources, const OutputOptions& out) {
+  apply_suppressions(diags, sources);
   apply_severity_options(diags, out);
   diags.sort_and_dedupe(sources);
   if (out.json) {

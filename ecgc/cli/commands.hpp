@@ -13,5 +13,6 @@ int run_stats(Args args);
 int run_build(Args args);
 int run_dump(Args args);
 int run_checks(Args args);
+int run_lsp(Args args);
 
 }  // namespace ecgc::cli

@@ -1,4 +1,5 @@
-// `ecgc`: the offline ECG compiler. Subcommands: lint, check-file, stats, build, dump, checks.
+// `ecgc`: the offline ECG compiler. Subcommands: lint, check-file, stats, build, dump, checks,
+// lsp.
 // Exit status: 0 no errors, 1 errors in the input, 2 unusable arguments or unreadable files.
 #include <cstring>
 #include <iostream>
@@ -16,7 +17,8 @@ void usage(std::ostream& out) {
          "  stats PREFS          counts and phase timings for a project\n"
          "  build PREFS -o OUT   compile a project into a construction table (.ecgt)\n"
          "  dump TABLE           show what a table holds\n"
-         "  checks               list the lint catalogue\n\n"
+         "  checks               list the lint catalogue\n"
+         "  lsp                  a language server for editors, over stdin and stdout\n\n"
          "`ecgc COMMAND --help` lists a command's options.\n";
 }
 
@@ -39,6 +41,7 @@ int main(int argc, char** argv) {
   if (cmd == "build") return ecgc::cli::run_build(args);
   if (cmd == "dump") return ecgc::cli::run_dump(args);
   if (cmd == "checks") return ecgc::cli::run_checks(args);
+  if (cmd == "lsp") return ecgc::cli::run_lsp(args);
   std::cerr << "ecgc: unknown command '" << cmd << "'\n";
   usage(std::cerr);
   return 2;

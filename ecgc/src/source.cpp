@@ -36,6 +36,20 @@ FileId SourceManager::add(std::string path, std::string text) {
   return FileId{static_cast<std::uint32_t>(files_.size() - 1)};
 }
 
+void SourceManager::replace_text(FileId id, std::string text) {
+  if (!id.valid() || id.value >= files_.size()) return;
+  File& f = files_[id.value];
+  f.text = std::move(text);
+  f.line_starts = compute_line_starts(f.text);
+}
+
+FileId SourceManager::find_path(std::string_view path) const {
+  for (std::size_t i = 0; i < files_.size(); ++i) {
+    if (files_[i].path == path) return FileId{static_cast<std::uint32_t>(i)};
+  }
+  return FileId{};
+}
+
 const SourceManager::File* SourceManager::find(FileId id) const {
   if (!id.valid() || id.value >= files_.size()) return nullptr;
   return &files_[id.value];

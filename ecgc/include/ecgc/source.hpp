@@ -32,10 +32,14 @@ struct LineCol {
 };
 
 // Owns the text of every file read in one compilation, so that spans can be turned back
-// into paths, lines and columns for diagnostics. Files are never removed.
+// into paths, lines and columns for diagnostics. Files are never removed; an editor's change
+// replaces a file's text in place (incremental.hpp), which invalidates the spans into it.
 class SourceManager {
  public:
   FileId add(std::string path, std::string text);
+  void replace_text(FileId id, std::string text);
+  // The file added under exactly `path`, if any.
+  FileId find_path(std::string_view path) const;
   std::string_view path(FileId id) const;
   std::string_view text(FileId id) const;
   LineCol line_col(FileId id, std::uint32_t offset) const;
