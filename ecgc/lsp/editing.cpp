@@ -154,12 +154,12 @@ std::vector<std::string_view> names_of(const Grammar& g, std::initializer_list<L
 
 json quick_fix(const std::string& title, const std::string& uri, const json& range,
                const std::string& new_text, const json& diagnostic) {
-  return {
-      {"title", title},
-      {"kind", "quickfix"},
-      {"diagnostics", json::array({diagnostic})},
-      {"isPreferred", true},
-      {"edit", {{"changes", {{uri, json::array({{{"range", range}, {"newText", new_text}}})}}}}}};
+  return {{"title", title},
+          {"kind", "quickfix"},
+          {"diagnostics", json::array({diagnostic})},
+          {"isPreferred", true},
+          {"edit",
+           {{"changes", {{uri, json::array({json{{"range", range}, {"newText", new_text}}})}}}}}};
 }
 
 std::optional<json> fix_for(const Session& s, const LoadedProject& p, FileId file,

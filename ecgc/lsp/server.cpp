@@ -131,7 +131,13 @@ void publish(Session& s, std::size_t index) {
              {"method", "textDocument/publishDiagnostics"},
              {"params", {{"uri", uri}, {"diagnostics", items}}}});
   }
-  for (const std::string& uri : s.published[index]) {
+  // Open documents always get their list, empty or not; files that had diagnostics get an
+  // empty one when theirs are gone.
+  std::set<std::string> cleared = s.published[index];
+  for (const auto& [path, doc] : s.documents) {
+    if (p.file(path).valid()) cleared.insert(uri_from_path(path));
+  }
+  for (const std::string& uri : cleared) {
     if (now.count(uri) != 0) continue;
     send(s, {{"jsonrpc", "2.0"},
              {"method", "textDocument/publishDiagnostics"},
