@@ -19,7 +19,8 @@ json read_json(const fs::path& p) {
 }
 
 // Every match/begin/end pattern of a grammar, by where it sits.
-void patterns(const json& j, const std::string& where, std::vector<std::pair<std::string, std::string>>& out) {
+void patterns(const json& j, const std::string& where,
+              std::vector<std::pair<std::string, std::string>>& out) {
   if (j.is_object()) {
     for (auto it = j.begin(); it != j.end(); ++it) {
       if ((it.key() == "match" || it.key() == "begin" || it.key() == "end") && it->is_string()) {

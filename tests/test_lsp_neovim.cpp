@@ -60,9 +60,9 @@ TEST_CASE("lsp neovim: diagnostics and a go-to-definition jump in a real client"
   CHECK(found["error"].empty());
   CHECK(found["initialized"] == "true");
   CHECK(found["defect_reported"] == "true");
-  CHECK(found["defect_line"] == std::to_string(1 + static_cast<int>(position_of(
-                                                       slurp(grm), "construction CountNounType",
-                                                       "subcase of Kernel")["line"])));
+  CHECK(found["defect_line"] ==
+        std::to_string(1 + static_cast<int>(position_of(slurp(grm), "construction CountNounType",
+                                                        "subcase of Kernel")["line"])));
   CHECK(found["defect_cleared"] == "true");
   CHECK(found["jumped"] == "true");
   CHECK(found["definition_file"] == "robot-meaning.grm");

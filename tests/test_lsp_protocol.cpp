@@ -209,3 +209,64 @@ TEST_CASE("lsp: a session on the ICSI compRobots grammar", "[lsp][icsi]") {
     }
   }
 }
+
+TEST_CASE("lsp: the lexicon on hover, completion after ':' and 'evokes', save, a package fix",
+          "[lsp]") {
+  const fs::path tokens = kSource / "tokens/en-robot.tokens";
+  const std::string token_text = slurp(tokens);
+  const std::string token_uri = uri_of(tokens);
+  const std::string text = slurp(kNominal);
+  const std::string uri = uri_of(kNominal);
+  Script s;
+  s.initialize();
+  s.open(token_uri, token_text);
+  int word = s.at("textDocument/hover", token_uri, position_of(token_text, "box ::", "box", 1));
+  int parent =
+      s.at("textDocument/completion", token_uri, position_of(token_text, "box ::", ":: ", 3));
+  s.open(uri, text);
+  std::string typing = text +
+                       "\nconstruction Typing\n  constructional\n    constituents\n      x: Colo\n"
+                       "  meaning\n    evokes Refe";
+  s.change(uri, 2, typing);
+  int constituent =
+      s.at("textDocument/completion", uri, position_of(typing, "      x: Colo", "Colo", 4));
+  int evoked =
+      s.at("textDocument/completion", uri, position_of(typing, "    evokes Refe", "Refe", 4));
+  s.notify("textDocument/didSave", {{"textDocument", {{"uri", uri}}}});
+  std::string no_package = text.substr(text.find("\nimport robot-meaning") + 1);
+  s.change(uri, 3, no_package);
+  json start = {{"line", 0}, {"character", 0}};
+  int fix = s.request(
+      "textDocument/codeAction",
+      {{"textDocument", {{"uri", uri}}},
+       {"range", {{"start", start}, {"end", start}}},
+       {"context",
+        {{"diagnostics",
+          json::array({json{{"range", {{"start", start}, {"end", start}}},
+                            {"code", "file-without-package"},
+                            {"message",
+                             "this file has no 'package' statement before its first "
+                             "definition, so its definitions get the package in force "
+                             "from the previous file ('en-base'); declare a package"}}})}}}});
+  Transcript t = run_session(s.finish());
+  REQUIRE_FALSE(t.run.timed_out);
+  std::string lexicon = t.result(word)["contents"]["value"];
+  CHECK(lexicon.find("**lexicon** `box`") != std::string::npos);
+  CHECK(lexicon.find("token `box` :: CountNounType :: m.category <-- @box") != std::string::npos);
+  CHECK(lexicon.find("form `boxes`: box Plural") != std::string::npos);
+  CHECK(has_label(t.result(parent), "CountNounType"));
+  CHECK(has_label(t.result(constituent), "ColorAdjType"));
+  CHECK_FALSE(has_label(t.result(constituent), "Referent"));
+  CHECK(has_label(t.result(evoked), "Referent"));
+  CHECK_FALSE(has_label(t.result(evoked), "ColorAdjType"));
+  // The change, the save and the last change each publish the document's diagnostics.
+  std::vector<json> published = t.diagnostics(uri);
+  CHECK(published.size() >= 4);
+  bool without_package = false;
+  for (const json& d : published.back())
+    without_package = without_package || d["code"] == "file-without-package";
+  CHECK(without_package);
+  json actions = t.result(fix);
+  REQUIRE(actions.size() == 1);
+  CHECK(actions[0]["edit"]["changes"][uri][0]["newText"] == "package en-base\n");
+}

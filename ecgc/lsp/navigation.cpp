@@ -148,7 +148,9 @@ std::string lexicon_hover(const LoadedProject& p, const std::string& word) {
       std::string chain;
       for (const std::string& part : c.lhs)
         chain += (chain.empty() ? "" : ".") + part;
-      out << " :: " << chain << " <-- " << c.value_text;
+      bool at =
+          c.value_kind == ConstraintInfo::ValueKind::Ontology && !c.value_text.starts_with('@');
+      out << " :: " << chain << " <-- " << (at ? "@" : "") << c.value_text;
     }
   }
   for (const WordForm& f : g.word_forms) {

@@ -27,6 +27,7 @@ constexpr int kServerNotInitialized = -32002;
 // How far up from a file's folder a prefs file is looked for, and how many are tried.
 constexpr int kMaxFolderLevels = 16;
 constexpr std::size_t kMaxPrefsTried = 16;
+constexpr std::size_t kMaxFolderEntries = 4000;
 
 struct Failure {
   int code;
@@ -87,6 +88,34 @@ std::vector<std::string> prefs_in(const fs::path& dir) {
     if (it->path().extension() == ".prefs") out.push_back(it->path().string());
   }
   std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The prefs files one and two folder levels below `dir`, in name order, skipping hidden
+// folders: a token file beside the grammars' folders (tokens/ next to grammars/en-robot/)
+// belongs to a project whose prefs is not in a folder above it. At most `budget` folder
+// entries are read.
+std::vector<std::string> prefs_below(const fs::path& dir, int depth, std::size_t& budget) {
+  std::vector<fs::path> subfolders;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end && budget > 0; it.increment(ec)) {
+    --budget;
+    std::string name = it->path().filename().string();
+    std::error_code entry_ec;
+    if (!name.starts_with('.') && name != "node_modules" && it->is_directory(entry_ec)) {
+      subfolders.push_back(it->path());
+    }
+  }
+  std::sort(subfolders.begin(), subfolders.end());
+  std::vector<std::string> out;
+  for (const fs::path& sub : subfolders) {
+    for (std::string& p : prefs_in(sub))
+      out.push_back(std::move(p));
+    if (depth > 1) {
+      for (std::string& p : prefs_below(sub, depth - 1, budget))
+        out.push_back(std::move(p));
+    }
+  }
   return out;
 }
 
@@ -386,15 +415,29 @@ std::optional<std::size_t> project_for(Session& s, const std::string& normal) {
   for (std::size_t i = 0; i < s.projects.size(); ++i) {
     if (s.projects[i]->file(normal).valid()) return i;
   }
-  fs::path dir = fs::path(normal).parent_path();
+  // The folders above the file, nearest first; then the folders beside them.
+  std::vector<fs::path> above;
+  for (fs::path dir = fs::path(normal).parent_path();
+       !dir.empty() && above.size() < static_cast<std::size_t>(kMaxFolderLevels);
+       dir = dir.parent_path()) {
+    above.push_back(dir);
+    if (dir == dir.root_path()) break;
+  }
   std::size_t tried = 0;
-  for (int level = 0; level < kMaxFolderLevels && !dir.empty(); ++level) {
-    for (const std::string& prefs : prefs_in(dir)) {
-      if (tried++ == kMaxPrefsTried) break;
+  auto try_all = [&](const std::vector<std::string>& candidates) -> std::optional<std::size_t> {
+    for (const std::string& prefs : candidates) {
+      if (tried++ >= kMaxPrefsTried) return std::nullopt;
       if (auto i = try_prefs(s, prefs); i && s.projects[*i]->file(normal).valid()) return i;
     }
+    return std::nullopt;
+  };
+  for (const fs::path& dir : above) {
+    if (auto i = try_all(prefs_in(dir))) return i;
+  }
+  std::size_t budget = kMaxFolderEntries;
+  for (const fs::path& dir : above) {
     if (dir == dir.root_path()) break;
-    dir = dir.parent_path();
+    if (auto i = try_all(prefs_below(dir, 2, budget))) return i;
   }
   if (!is_grammar_path(normal)) {
     log_message(s, 2, "no prefs file includes " + normal + "; it is not checked");
