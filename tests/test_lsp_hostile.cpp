@@ -38,6 +38,8 @@ TEST_CASE("lsp hostile: malformed JSON-RPC gets error responses and the session 
       s.request("textDocument/hover", {{"textDocument", {{"uri", "file:///nowhere.grm"}}},
                                        {"position", {{"line", -1}, {"character", 0}}}});
   int later = s.request("workspace/symbol", {{"query", ""}});
+  s.request("shutdown", nullptr);
+  int after_shutdown = s.request("workspace/symbol", {{"query", ""}});
   Transcript t = run_session(s.finish());
   REQUIRE_FALSE(t.run.timed_out);
   CHECK(t.run.status == 0);
@@ -52,6 +54,8 @@ TEST_CASE("lsp hostile: malformed JSON-RPC gets error responses and the session 
   REQUIRE(t.response(negative));
   CHECK(t.result(negative).is_null());
   CHECK(t.result(later).is_array());
+  REQUIRE(error_of(t, after_shutdown));
+  CHECK((*error_of(t, after_shutdown))["code"] == -32600);
 }
 
 TEST_CASE("lsp hostile: a Content-Length that lies", "[lsp][hostile]") {

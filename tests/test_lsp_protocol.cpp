@@ -3,6 +3,7 @@
 // didChange with a defect, diagnostics published, definition, references, hover,
 // completion, symbols, code actions, shutdown and exit.
 #include <catch2/catch.hpp>
+#include <functional>
 
 #include "test_lsp_support.hpp"
 
@@ -135,33 +136,63 @@ TEST_CASE("lsp: a session on the robot grammar", "[lsp]") {
   CHECK(t.logged("nominal.grm: parsed in"));
 }
 
-TEST_CASE("lsp: the project comes from initializationOptions, notes become related information",
-          "[lsp]") {
+namespace {
+
+// The codes published last for `uri` in a session on `a.grm`, started with `configure`.
+std::vector<json> last_diagnostics(const fs::path& file,
+                                   const std::function<void(Script&)>& configure) {
+  Script s;
+  configure(s);
+  s.open(uri_of(file), slurp(file));
+  Transcript t = run_session(s.finish());
+  REQUIRE_FALSE(t.run.timed_out);
+  std::vector<json> published = t.diagnostics(uri_of(file));
+  REQUIRE_FALSE(published.empty());
+  return {published.back().begin(), published.back().end()};
+}
+
+bool has_code(const std::vector<json>& diags, const std::string& code) {
+  return std::any_of(diags.begin(), diags.end(), [&](const json& d) { return d["code"] == code; });
+}
+
+}  // namespace
+
+TEST_CASE(
+    "lsp: the project named by the client wins over the nearest; notes become related "
+    "information",
+    "[lsp]") {
   fs::path dir = fs::temp_directory_path() / ("construe-lsp-" + std::to_string(getpid()));
   fs::create_directories(dir / "g");
-  std::ofstream(dir / "g/a.grm") << "package p\nschema Thing\n  roles\n    x\nschema Thing\n";
+  fs::path grm = dir / "g/a.grm";
+  std::ofstream(grm) << "package p\nschema Thing\n  roles\n    x\nschema Thing\n";
+  // The nearest prefs selects a package no file defines; the other one selects p.
+  std::ofstream(dir / "g/near.prefs") << "PACKAGE_NAME ::==\n  q\n;\nIMPORT_PATHS ::==\n  .\n;\n"
+                                         "TABLE_PATH = ../t.morph\n";
   std::ofstream(dir / "other.prefs") << "PACKAGE_NAME ::==\n  p\n;\nIMPORT_PATHS ::==\n  g\n;\n"
                                         "TABLE_PATH = t.morph\n";
   std::ofstream(dir / "t.morph") << "Constructional\nMeaning\n";
-  // The nearest prefs (none beside a.grm, other.prefs above it) is found without options;
-  // with options the named one is used.
-  Script s;
-  s.initialize({{"prefs", (dir / "other.prefs").string()}});
-  std::string uri = uri_of(dir / "g/a.grm");
-  s.open(uri, slurp(dir / "g/a.grm"));
-  Transcript t = run_session(s.finish());
+  std::string other = (dir / "other.prefs").string();
+  std::vector<json> nearest = last_diagnostics(grm, [](Script& s) { s.initialize(); });
+  std::vector<json> by_options = last_diagnostics(grm, [&](Script& s) {
+    s.initialize({{"prefs", other}});
+  });
+  std::vector<json> by_settings = last_diagnostics(grm, [&](Script& s) {
+    s.initialize();
+    s.notify("workspace/didChangeConfiguration", {{"settings", {{"ecg", {{"prefs", other}}}}}});
+  });
   fs::remove_all(dir);
-  REQUIRE_FALSE(t.run.timed_out);
-  std::vector<json> published = t.diagnostics(uri);
-  REQUIRE_FALSE(published.empty());
-  const json* duplicate = nullptr;
-  for (const json& d : published.back()) {
-    if (d["code"] == "duplicate-definition") duplicate = &d;
+  // With near.prefs package p is not selected, so its duplicate is not reported.
+  CHECK_FALSE(has_code(nearest, "duplicate-definition"));
+  for (const std::vector<json>* diags : {&by_options, &by_settings}) {
+    const json* duplicate = nullptr;
+    for (const json& d : *diags) {
+      if (d["code"] == "duplicate-definition") duplicate = &d;
+    }
+    REQUIRE(duplicate);
+    REQUIRE((*duplicate)["relatedInformation"].size() == 1);
+    CHECK((*duplicate)["relatedInformation"][0]["location"]["uri"] == uri_of(grm));
+    CHECK((*duplicate)["relatedInformation"][0]["location"]["range"]["start"]["line"] == 1);
   }
-  REQUIRE(duplicate);
-  REQUIRE((*duplicate)["relatedInformation"].size() == 1);
-  CHECK((*duplicate)["relatedInformation"][0]["location"]["uri"] == uri);
-  CHECK((*duplicate)["relatedInformation"][0]["location"]["range"]["start"]["line"] == 1);
 }
 
 TEST_CASE("lsp: a session on the ICSI compRobots grammar", "[lsp][icsi]") {

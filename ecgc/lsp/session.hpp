@@ -55,8 +55,13 @@ struct Place {
 void send(Session& s, const json& message);
 void log_message(Session& s, int type, const std::string& text);  // 1 error .. 4 log
 
-// The project holding an open or on-disk file, loading the nearest prefs that includes it.
+// The project holding an open or on-disk file, loading the nearest prefs that includes it
+// (projects.cpp).
 std::optional<std::size_t> project_for(Session& s, const std::string& normal);
+// The project of a prefs file, loaded once; nullopt when it cannot be read.
+std::optional<std::size_t> try_prefs(Session& s, const std::string& prefs);
+// The editor's texts of the open documents, by normal path.
+std::map<std::string, std::string> open_texts(const Session& s);
 std::optional<Place> place_of(Session& s, const json& params);  // textDocument + position
 LineMap line_map(const Session& s, const LoadedProject& p, FileId file);
 json location_json(const Session& s, const LoadedProject& p, Span span);

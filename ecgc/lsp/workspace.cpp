@@ -1,8 +1,10 @@
 #include "workspace.hpp"
 
 #include <chrono>
+#include <filesystem>
 
 #include "ecgc/incremental.hpp"
+#include "ecgc/parse.hpp"
 #include "ecgc/suppress.hpp"
 #include "text.hpp"
 
@@ -49,6 +51,22 @@ std::unique_ptr<LoadedProject> load_file_project(const std::string& path) {
   auto t0 = Clock::now();
   Diagnostics diags;
   std::optional<Project> project = load_single_file(normal_path(path), diags);
+  return finish_loading(std::move(project), std::move(diags), "", ms_since(t0));
+}
+
+std::unique_ptr<LoadedProject> load_text_project(const std::string& path, const std::string& text) {
+  namespace fs = std::filesystem;
+  auto t0 = Clock::now();
+  Diagnostics diags;
+  std::string normal = normal_path(path);
+  Project project;
+  project.base_dir = fs::path(normal).parent_path().string();
+  FileId id = project.sources.add(normal, text);
+  ImportGroup group;
+  group.path = normal;
+  std::string package = "global";
+  group.files.push_back(parse_grammar(id, project.sources, diags, package));
+  project.groups.push_back(std::move(group));
   return finish_loading(std::move(project), std::move(diags), "", ms_since(t0));
 }
 

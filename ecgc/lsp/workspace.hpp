@@ -41,6 +41,8 @@ struct LoadedProject {
 std::unique_ptr<LoadedProject> load_prefs_project(const std::string& prefs_path);
 // One grammar file on its own (ecgc check-file); nullptr when it cannot be read.
 std::unique_ptr<LoadedProject> load_file_project(const std::string& path);
+// The same for a grammar file known only by its text (not saved yet).
+std::unique_ptr<LoadedProject> load_text_project(const std::string& path, const std::string& text);
 
 // Puts `text` in place of the file's contents and brings the project up to date. False when
 // the file is not part of the project. A prefs file reloads the project from disk (its
