@@ -47,6 +47,7 @@ TEST_CASE("lsp hostile: malformed JSON-RPC gets error responses and the session 
   CHECK((*error_of(t, early))["code"] == -32002);
   CHECK(has_null_id_error(t, -32700));
   CHECK(has_null_id_error(t, -32600));
+  CHECK(t.response(77) == nullptr);
   REQUIRE(error_of(t, unknown));
   CHECK((*error_of(t, unknown))["code"] == -32601);
   REQUIRE(error_of(t, bad_params));

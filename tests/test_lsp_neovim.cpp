@@ -3,7 +3,6 @@
 // diagnostic of a defect it typed (and its clearing) and a go-to-definition jump. Skipped,
 // with a message, only where Neovim is not installed (tools/setup test installs it).
 #include <catch2/catch.hpp>
-#include <cstdlib>
 #include <map>
 
 #include "test_lsp_support.hpp"
@@ -11,20 +10,6 @@
 using namespace lsp_test;
 
 namespace {
-
-std::string find_on_path(const std::string& name) {
-  const char* path = std::getenv("PATH");
-  std::string dirs = path ? path : "/usr/bin:/bin";
-  std::size_t start = 0;
-  while (start <= dirs.size()) {
-    std::size_t end = dirs.find(':', start);
-    if (end == std::string::npos) end = dirs.size();
-    fs::path candidate = fs::path(dirs.substr(start, end - start)) / name;
-    if (!candidate.empty() && access(candidate.c_str(), X_OK) == 0) return candidate.string();
-    start = end + 1;
-  }
-  return "";
-}
 
 std::map<std::string, std::string> read_findings(const fs::path& file) {
   std::map<std::string, std::string> out;
@@ -40,18 +25,17 @@ std::map<std::string, std::string> read_findings(const fs::path& file) {
 }  // namespace
 
 TEST_CASE("lsp neovim: diagnostics and a go-to-definition jump in a real client", "[lsp][nvim]") {
-  std::string nvim = find_on_path("nvim");
-  if (nvim.empty()) {
+  std::optional<fs::path> nvim = construe::process::find_program("nvim");
+  if (!nvim) {
     WARN("skipped: nvim is not installed (tools/setup test installs Debian's neovim)");
     return;
   }
   fs::path result = fs::temp_directory_path() / ("construe-nvim-" + std::to_string(getpid()));
   fs::path grm = kSource / "grammars/en-robot/general/nominal.grm";
-  setenv("ECGC", ecgc_binary().c_str(), 1);
-  setenv("GRM", grm.c_str(), 1);
-  setenv("RESULT", result.c_str(), 1);
   std::string script = (kSource / "tests/lsp_neovim.lua").string();
-  Run run = run_process({nvim, "--headless", "--clean", "-c", "luafile " + script}, "", 120);
+  Run run =
+      run_process({nvim->string(), "--headless", "--clean", "-c", "luafile " + script}, "", 120,
+                  {{"ECGC", ecgc_binary()}, {"GRM", grm.string()}, {"RESULT", result.string()}});
   std::map<std::string, std::string> found = read_findings(result);
   fs::remove(result);
   INFO("nvim stderr: " << run.err);

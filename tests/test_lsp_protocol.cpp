@@ -13,7 +13,7 @@ namespace {
 
 const fs::path kRobot = kSource / "grammars/en-robot";
 const fs::path kNominal = kRobot / "general/nominal.grm";
-const fs::path kMeaning = kRobot / "meaning/robot-meaning.grm";
+const fs::path kMeaning = kSource / "grammars/robot/robot-meaning.grm";
 
 bool has_label(const json& items, const std::string& label) {
   for (const json& i : items) {

@@ -1,12 +1,8 @@
 // Driving `ecgc lsp` as a process over stdio: a scripted session is framed into one input,
-// the server's output is split back into messages. The process runs under a time limit, so
-// a server that hangs fails the test instead of stalling the suite.
+// the server's output is split back into messages. The process runs under a time limit
+// (construe/process), so a server that hangs fails the test instead of stalling the suite.
 #pragma once
 
-#include <fcntl.h>
-#include <poll.h>
-#include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -18,6 +14,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "construe/process/process.hpp"
 
 namespace lsp_test {
 
@@ -38,74 +36,22 @@ struct Run {
   std::string out, err;
 };
 
-// Runs `argv` with `input` on its stdin, collecting stdout and stderr, killed after
-// `limit` seconds.
+// Runs `argv` with `input` on its stdin and `environment` set, collecting stdout and stderr,
+// killed after `limit` seconds.
 inline Run run_process(const std::vector<std::string>& argv, const std::string& input,
-                       int limit = 60) {
-  int in[2], out[2], err[2];
+                       int limit = 60,
+                       std::vector<std::pair<std::string, std::string>> environment = {}) {
+  construe::process::Options options;
+  options.input = input;
+  options.timeout = std::chrono::seconds(limit);
+  options.environment = std::move(environment);
+  auto finished = construe::process::run(argv, options);
   Run r;
-  if (pipe(in) != 0 || pipe(out) != 0 || pipe(err) != 0) return r;
-  pid_t pid = fork();
-  if (pid == 0) {
-    dup2(in[0], 0);
-    dup2(out[1], 1);
-    dup2(err[1], 2);
-    for (int fd : {in[0], in[1], out[0], out[1], err[0], err[1]})
-      close(fd);
-    std::vector<char*> args;
-    for (const std::string& a : argv)
-      args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    execv(args[0], args.data());
-    _exit(127);
-  }
-  close(in[0]);
-  close(out[1]);
-  close(err[1]);
-  signal(SIGPIPE, SIG_IGN);
-  fcntl(in[1], F_SETFL, O_NONBLOCK);
-  std::size_t written = 0;
-  if (input.empty()) close(in[1]), in[1] = -1;
-  auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(limit);
-  char buffer[65536];
-  int open_outputs = 2;
-  while (open_outputs > 0) {
-    auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-        deadline - std::chrono::steady_clock::now());
-    if (left.count() <= 0) {
-      r.timed_out = true;
-      kill(pid, SIGKILL);
-      break;
-    }
-    pollfd fds[3] = {{out[0], POLLIN, 0}, {err[0], POLLIN, 0}, {in[1], POLLOUT, 0}};
-    int n = poll(fds, in[1] >= 0 ? 3 : 2, static_cast<int>(left.count()));
-    if (n < 0) break;
-    for (int i = 0; i < 2; ++i) {
-      if (fds[i].fd < 0 || (fds[i].revents & (POLLIN | POLLHUP | POLLERR)) == 0) continue;
-      ssize_t got = read(fds[i].fd, buffer, sizeof buffer);
-      if (got <= 0) {
-        close(i == 0 ? out[0] : err[0]);
-        (i == 0 ? out[0] : err[0]) = -1;
-        --open_outputs;
-      } else {
-        (i == 0 ? r.out : r.err).append(buffer, static_cast<std::size_t>(got));
-      }
-    }
-    if (in[1] >= 0 && (fds[2].revents & (POLLOUT | POLLERR | POLLHUP)) != 0) {
-      ssize_t put = write(in[1], input.data() + written, input.size() - written);
-      if (put > 0) written += static_cast<std::size_t>(put);
-      if (put < 0 || written == input.size()) {
-        close(in[1]);
-        in[1] = -1;
-      }
-    }
-  }
-  for (int fd : {in[1], out[0], err[0]}) {
-    if (fd >= 0) close(fd);
-  }
-  int raw = 0;
-  waitpid(pid, &raw, 0);
-  if (!r.timed_out && WIFEXITED(raw)) r.status = WEXITSTATUS(raw);
+  if (!finished.has_value()) return r;
+  r.status = finished.value().exit_code;
+  r.timed_out = finished.value().timed_out;
+  r.out = std::move(finished.value().out);
+  r.err = std::move(finished.value().err);
   return r;
 }
 
@@ -143,10 +89,12 @@ inline std::string slurp(const fs::path& path) {
 }
 
 // 0-based line and character of the first `needle` after the first `anchor` in `text`, plus
-// `shift` characters (ASCII text).
+// `shift` characters (ASCII text); line -1 when either is missing.
 inline json position_of(const std::string& text, const std::string& anchor,
                         const std::string& needle, int shift = 0) {
-  std::size_t at = text.find(needle, text.find(anchor));
+  std::size_t from = text.find(anchor);
+  std::size_t at = from == std::string::npos ? from : text.find(needle, from);
+  if (at == std::string::npos) return {{"line", -1}, {"character", -1}};  // fails the checks
   std::size_t line_start = text.rfind('\n', at);
   line_start = line_start == std::string::npos ? 0 : line_start + 1;
   int line = static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));

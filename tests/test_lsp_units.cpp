@@ -60,6 +60,13 @@ TEST_CASE("lsp transport: framing, resynchronisation and limits", "[lsp][unit]")
   CHECK(d.problem.find("ended inside a message") != std::string::npos);
 }
 
+TEST_CASE("lsp transport: nesting depth is measured outside strings", "[lsp][unit]") {
+  CHECK_FALSE(lsp::nests_deeper_than("[[1]]", 2));
+  CHECK(lsp::nests_deeper_than("[[[1]]]", 2));
+  CHECK(lsp::nests_deeper_than(R"({"a":{"b":[1]}})", 2));
+  CHECK_FALSE(lsp::nests_deeper_than(R"(["[[[[", "\"[[[["])", 1));
+}
+
 TEST_CASE("suppression comments silence the named checks", "[lsp][unit]") {
   CHECK(ignored_checks("x // ecgc-ignore: a-b, c") == std::vector<std::string>{"a-b", "c"});
   CHECK(ignored_checks("# ecgc-ignore unused-construction") ==

@@ -277,6 +277,11 @@ std::optional<Failure> request(Session& s, const json& id, const std::string& me
 
 // Handles one message; true when it was `exit`.
 bool handle(Session& s, const std::string& body) {
+  if (nests_deeper_than(body, kMaxNesting)) {
+    respond_error(s, nullptr, kInvalidRequest,
+                  "the message nests deeper than " + std::to_string(kMaxNesting) + " levels");
+    return false;
+  }
   json message = json::parse(body, nullptr, false);
   if (message.is_discarded()) {
     respond_error(s, nullptr, kParseError, "the message is not JSON");

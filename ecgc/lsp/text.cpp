@@ -3,15 +3,18 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "construe/text/utf8.hpp"
+
 namespace ecgc::lsp {
 namespace {
 
-// The length of the UTF-8 sequence starting with `lead` (1 for a stray byte, counted alone).
-std::uint32_t sequence_length(unsigned char lead) {
-  if (lead >= 0xF0 && lead <= 0xF4) return 4;
-  if (lead >= 0xE0) return lead <= 0xEF ? 3 : 1;
-  if (lead >= 0xC2) return 2;
-  return 1;
+// The length of the code point at `i` (a byte that does not start well-formed UTF-8 counts
+// alone) and its UTF-16 units.
+std::uint32_t sequence_length(std::string_view text, std::uint32_t i, std::uint32_t& units) {
+  char32_t cp = 0;
+  std::size_t len = construe::text::decode_utf8(text, i, cp);
+  units = cp > 0xFFFF && len > 0 ? 2 : 1;
+  return len == 0 ? 1 : static_cast<std::uint32_t>(len);
 }
 
 int hex_value(char c) {
@@ -47,9 +50,9 @@ Position LineMap::position(std::uint32_t offset) const {
   if (encoding_ == Encoding::Utf8) return {line, offset - begin};
   std::uint32_t units = 0;
   for (std::uint32_t i = begin; i < offset;) {
-    std::uint32_t len = sequence_length(static_cast<unsigned char>(text_[i]));
-    units += len == 4 ? 2 : 1;
-    i += len;
+    std::uint32_t u = 0;
+    i += sequence_length(text_, i, u);
+    units += u;
   }
   return {line, units};
 }
@@ -61,9 +64,9 @@ std::uint32_t LineMap::offset(Position p) const {
   if (encoding_ == Encoding::Utf8) return std::min(i + p.character, end);
   std::uint32_t units = 0;
   while (i < end && units < p.character) {
-    std::uint32_t len = sequence_length(static_cast<unsigned char>(text_[i]));
-    units += len == 4 ? 2 : 1;
-    i = std::min(i + len, end);
+    std::uint32_t u = 0;
+    i = std::min(i + sequence_length(text_, i, u), end);
+    units += u;
   }
   return i;
 }

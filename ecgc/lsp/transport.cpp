@@ -98,6 +98,27 @@ Incoming read_message(std::istream& in, std::size_t max_bytes) {
   return r;
 }
 
+bool nests_deeper_than(std::string_view body, int limit) {
+  int depth = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < body.size(); ++i) {
+    char c = body[i];
+    if (in_string) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > limit) return true;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return false;
+}
+
 void write_message(std::ostream& out, const nlohmann::json& message) {
   // Invalid UTF-8 from a file must not make dump() throw: it is replaced.
   std::string body = message.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);

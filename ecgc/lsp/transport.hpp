@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
+#include <string_view>
 
 namespace ecgc::lsp {
 
@@ -26,6 +27,13 @@ struct Incoming {
 };
 
 Incoming read_message(std::istream& in, std::size_t max_bytes = kMaxMessageBytes);
+
+// Messages nest far less deeply; a deeper one is refused before it is parsed (building and
+// freeing a million nested arrays would overflow the stack).
+inline constexpr int kMaxNesting = 128;
+
+// Whether a JSON text nests arrays and objects deeper than `limit` (strings skipped).
+bool nests_deeper_than(std::string_view body, int limit);
 
 // Writes one framed message and flushes.
 void write_message(std::ostream& out, const nlohmann::json& message);
