@@ -8,8 +8,9 @@ target_link_libraries(ecgc_lib PUBLIC construe_format construe_text nlohmann_jso
                       PRIVATE construe_warnings)
 
 add_subdirectory(verify)
+add_subdirectory(lsp)
 
 file(GLOB ECGC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(ecgc ${ECGC_CLI_SOURCES})
-target_link_libraries(ecgc PRIVATE ecgc_lib ecgc_verify construe_options construe_warnings
+target_link_libraries(ecgc PRIVATE ecgc_lib ecgc_lsp ecgc_verify construe_options construe_warnings
                       Boost::program_options)
