@@ -24,6 +24,11 @@ std::string insanity(const AnalysisResult& r) {
   if (r.ok && r.partial) return "both complete and partial";
   if ((r.ok || r.partial) && r.analyses.empty()) return "complete or partial without an analysis";
   if (!r.error.empty() && r.ok) return "an error and a complete analysis";
+  if (r.analyses.empty() && r.error.empty()) return "no analysis and no error";
+  if (!r.error.empty() && r.error.find("limit") != std::string::npos && r.stopped_by.empty() &&
+      r.error.find("--max-words") == std::string::npos) {
+    return "stopped at a limit without saying which in stopped_by";
+  }
   for (std::uint32_t p : r.unknown_words) {
     if (p >= n) return "an unknown word beyond the input";
   }
@@ -99,6 +104,40 @@ TEST_CASE("200 words are refused by default and bounded when allowed", "[analyze
   CHECK(insanity(r.result).empty());
   CHECK(r.ms < ceiling_ms(wide));
   CHECK((r.result.partial || !r.result.error.empty()));
+  // The limit it ran into is in the record: a cover found in time is not the best cover.
+  CHECK_FALSE(r.result.stopped_by.empty());
+}
+
+TEST_CASE("analyzer options out of range are refused by name", "[analyzer][limits]") {
+  AnalyzerOptions o;
+  CHECK(construe::check_options(o).empty());
+  o.max_words = -1;  // once meant "no limit"
+  CHECK(construe::check_options(o) == "--max-words must be between 1 and 1000, got -1");
+  o = {};
+  o.max_words = 60000;
+  CHECK(construe::check_options(o) == "--max-words must be between 1 and 1000, got 60000");
+  o = {};
+  o.timeout_ms = -5;
+  CHECK(construe::check_options(o) == "--timeout must be between 0 and 600000, got -5");
+  o = {};
+  o.num_analyses = -2;
+  CHECK(construe::check_options(o) == "-n must be between 0 and 1000, got -2");
+}
+
+TEST_CASE("1000 words with the word limit at its ceiling stay bounded", "[analyzer][limits]") {
+  SKIP_WITHOUT_COMP_ROBOTS();
+  AnalyzerOptions wide;
+  wide.max_words = construe::kMaxWordsCeiling;
+  wide.timeout_ms = 300;
+  Analyzer a(*analyzer_test::comp_robots(), wide);
+  // The chart for 1000 words is counted before it is made (kMaxChartBytes); the deadline is
+  // checked in the chart, in drawing analyses and in the partial cover.
+  Timed r = timed(a, repeat("the box ", 500));
+  INFO(r.result.error);
+  CHECK(r.result.tokens.size() == 1000);
+  CHECK(insanity(r.result).empty());
+  CHECK_FALSE(r.result.stopped_by.empty());
+  CHECK(r.ms < ceiling_ms(wide));
 }
 
 TEST_CASE("10,000 characters: one word, many words, glued punctuation", "[analyzer][limits]") {
@@ -214,20 +253,24 @@ TEST_CASE("a very ambiguous long sentence is analysed within its limits", "[anal
   // Each limit, set low, stops the search with an error that names it.
   struct Limit {
     AnalyzerOptions options;
-    std::string names;
+    std::string names, stopped_by;
   };
   std::vector<Limit> limits(3);
   limits[0].options.timeout_ms = 0;
   limits[0].names = "--timeout";
+  limits[0].stopped_by = "timeout";
   limits[1].options.max_items = 200;
   limits[1].names = "--max-items";
+  limits[1].stopped_by = "max-items";
   limits[2].options.max_unifications = 20;
   limits[2].names = "unifications";
+  limits[2].stopped_by = "max-unifications";
   for (const Limit& l : limits) {
     Analyzer limited(t, l.options);
     Timed x = timed(limited, s);
     INFO(l.names << ": " << x.result.error);
     CHECK(x.result.error.find(l.names) != std::string::npos);
+    CHECK(x.result.stopped_by == l.stopped_by);
     CHECK_FALSE(x.result.ok);
     CHECK(insanity(x.result).empty());
     CHECK(x.ms < ceiling_ms(l.options));

@@ -85,14 +85,9 @@ TEST_CASE("corruption: every byte changed, checksum as stored", "[table][corrupt
   Tally t = flip_every_byte(good, false, std::byte{0xff});
   report("flips", t);
   CHECK(t.accepted + t.rejected == good.size());
-  // The checksum covers every byte after the header, and the header's own fields are
-  // checked, so only the two it does not judge may change: the source hash and `reserved`.
-  std::vector<std::size_t> free_bytes;
-  for (std::size_t i = 0; i < 8; ++i)
-    free_bytes.push_back(offsetof(fmt::Header, source_hash) + i);
-  for (std::size_t i = 0; i < 4; ++i)
-    free_bytes.push_back(offsetof(fmt::Header, reserved) + i);
-  CHECK(t.accepted_at == free_bytes);
+  // The checksum covers every byte but its own, and its own bytes are compared with the
+  // rest: no byte may change, the source hash and `reserved` included.
+  CHECK(t.accepted_at.empty());
   CHECK(std::any_of(t.messages.begin(), t.messages.end(),
                     [](const std::string& m) { return m.rfind("checksum mismatch", 0) == 0; }));
 }

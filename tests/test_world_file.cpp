@@ -1,6 +1,10 @@
 // World files: the default world, a corpus of defective files with their expected errors,
 // and the line numbers behind those errors.
 #include <catch2/catch.hpp>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -26,6 +30,13 @@ const ObjectSpec& find(const WorldSpec& w, const std::string& name) {
   }
   FAIL("no object " << name);
   throw std::logic_error("unreachable");
+}
+
+std::string repeat_text(const std::string& piece, int times) {
+  std::string out;
+  for (int i = 0; i < times; ++i)
+    out += piece;
+  return out;
 }
 
 }  // namespace
@@ -157,4 +168,53 @@ TEST_CASE("check_spec rejects what a file could not say either", "[world][file]"
   auto nan = check_spec(w);
   REQUIRE(nan.has_value());
   CHECK(nan->pointer == "/objects/1/size");
+}
+
+TEST_CASE("deeply nested JSON is refused at the depth bound, at once", "[world][file][hostile]") {
+  // 200 KB of brackets: before the bound, pointer bookkeeping made this quadratic (past
+  // 120 s and 15.8 GB).
+  const std::string nested = std::string(100000, '[') + std::string(100000, ']');
+  auto spec = parse_world(nested, "nested.json");
+  REQUIRE_FALSE(spec.has_value());
+  CHECK(spec.error().text() == "nested.json:1:65: error: not valid JSON: nested deeper than " +
+                                   std::to_string(kMaxJsonDepth) + " levels");
+  const std::string objects = repeat_text("{\"a\":", 50000) + "1" + std::string(50000, '}');
+  auto o = parse_located_json(objects);
+  REQUIRE_FALSE(o.has_value());
+  CHECK(o.error().message == "nested deeper than 64 levels");
+}
+
+TEST_CASE("world files over the size bound are refused before they are parsed",
+          "[world][file][hostile]") {
+  const std::string big = "{\"description\": \"" + std::string(kMaxJsonBytes, 'x') + "\"}";
+  auto spec = parse_world(big, "big.json");
+  REQUIRE_FALSE(spec.has_value());
+  CHECK(spec.error().text() == "big.json:1:1: error: not valid JSON: the text is " +
+                                   std::to_string(big.size()) + " bytes; at most " +
+                                   std::to_string(kMaxJsonBytes) + " are read");
+}
+
+TEST_CASE("a world of 10,000 objects is refused by its count before any is read",
+          "[world][file][hostile]") {
+  std::string text = R"({"room": {"min_x": -6, "max_x": 6, "min_y": -6, "max_y": 6}, "objects": [)";
+  for (int i = 0; i < 10000; ++i) {
+    text += std::string(i ? "," : "") + R"({"name": "b)" + std::to_string(i) +
+            R"(", "type": "box", "size": 0.1, "mass": 1, "x": 0, "y": 0})";
+  }
+  text += "]}";
+  auto spec = parse_world(text, "crowd.json");
+  REQUIRE_FALSE(spec.has_value());
+  CHECK(spec.error().pointer == "/objects");
+  CHECK(spec.error().message == "a world holds at most 64 objects, got 10000");
+}
+
+TEST_CASE("a FIFO given as the world file is refused, not waited on", "[world][file][hostile]") {
+  const fs::path fifo =
+      fs::temp_directory_path() / ("construe_world_fifo_" + std::to_string(::getpid()) + ".json");
+  fs::remove(fifo);
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  auto spec = load_world(fifo);
+  fs::remove(fifo);
+  REQUIRE_FALSE(spec.has_value());
+  CHECK(spec.error().message == "it is not a regular file");
 }

@@ -2,6 +2,7 @@
 #include <boost/program_options.hpp>
 #include <chrono>
 #include <ctime>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -41,6 +42,29 @@ int finish(Diagnostics& diags, const SourceManager& sources, const OutputOptions
   return diags.has_errors() ? 1 : 0;
 }
 
+// Every file the grammar pulled in, in the order read; those outside the prefs file's folder
+// (reached through ../, an absolute path or a link) are marked, so that a user can see what
+// a grammar reads besides its own files.
+void print_files_read(std::ostream& os, const std::string& prefs, const SourceManager& sources) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path home = fs::weakly_canonical(fs::absolute(prefs).parent_path(), ec);
+  std::ostringstream text;
+  std::size_t outside = 0;
+  for (std::uint32_t i = 0; i < sources.size(); ++i) {
+    const std::string path(sources.path(FileId{i}));
+    const fs::path real = fs::weakly_canonical(fs::absolute(path), ec);
+    const std::string rel = real.lexically_relative(home).string();
+    const bool out_of_folder = rel.empty() || rel == ".." || rel.starts_with("../");
+    outside += out_of_folder ? 1 : 0;
+    text << "  " << path;
+    if (out_of_folder) text << "  (outside " << home.string() << ": " << real.string() << ")";
+    text << '\n';
+  }
+  os << sources.size() << " file(s) read, " << outside << " outside the grammar's folder:\n"
+     << text.str() << std::flush;
+}
+
 }  // namespace
 
 int run_lint(Args args) {
@@ -56,7 +80,9 @@ int run_lint(Args args) {
     return 2;
   }
   Grammar grammar = resolve(*project, diags);
-  return finish(diags, project->sources, out);
+  const int rc = finish(diags, project->sources, out);
+  if (out.summary && !out.json) print_files_read(std::cerr, prefs, project->sources);
+  return rc;
 }
 
 int run_check_file(Args args) {

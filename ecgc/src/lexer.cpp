@@ -357,11 +357,31 @@ class Lexer {
       }
       if (c == '\\' && continuation_at(pos_)) continue;
       if (c == '\n' || c == '\r') break;
+      if (static_cast<unsigned char>(c) >= 0x80) {
+        string_character();
+        continue;
+      }
       ++pos_;
     }
     error("unterminated-string", b, pos_, "string literal is not closed on its line");
     // Still a string (up to the line end), so that the parser does not report its absence.
     return finish(t, Tok::String, b);
+  }
+
+  // A non-ASCII character inside a string literal: the table stores the literal's bytes and
+  // the runtime prints them as JSON, so bytes that are not UTF-8 are an error here.
+  void string_character() {
+    const std::size_t b = pos_;
+    char32_t cp = 0;
+    if (const std::size_t n = decode_utf8(text_, pos_, cp); n > 0) {
+      pos_ += n;
+      return;
+    }
+    while (pos_ < text_.size() && static_cast<unsigned char>(text_[pos_]) >= 0x80 &&
+           decode_utf8(text_, pos_, cp) == 0) {
+      ++pos_;
+    }
+    error("invalid-utf8", b, pos_, "bytes that are not valid UTF-8 in a string literal");
   }
 
   // `\`, then blanks or line breaks, then `\`: consumed, and stays part of the string.

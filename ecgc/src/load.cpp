@@ -270,9 +270,9 @@ class ProjectLoader {
   }
 
   std::optional<FileId> add_file(const FoundFile& f) {
-    std::string text;
-    if (!read_file(f.path.string(), text)) {
-      diags_.report("missing-file", f.named_by, "cannot read " + f.path.string());
+    std::string text, why;
+    if (!read_file(f.path.string(), text, why)) {
+      diags_.report("missing-file", f.named_by, "cannot read " + f.path.string() + ": " + why);
       return std::nullopt;
     }
     return p_.sources.add(f.path.string(), std::move(text));
@@ -323,6 +323,14 @@ class ProjectLoader {
   }
 
   void report_missing(const fs::path& path, std::string_view written, Span where) {
+    std::error_code ec, link_ec;
+    (void)fs::status(path, ec);
+    if (ec && fs::exists(fs::symlink_status(path, link_ec))) {
+      // A link that loops or leads nowhere: say so rather than "does not exist".
+      diags_.report("missing-file", where,
+                    path.string() + " is a symbolic link that cannot be followed: " + ec.message());
+      return;
+    }
     std::string message = path.string() + " does not exist";
     if (written.starts_with("//")) message += " (prefs files have no comments)";
     diags_.report("missing-file", where, std::move(message));

@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 
+#include "construe/table_format.hpp"
 #include "resolve_internal.hpp"
 
 namespace ecgc::detail {
@@ -299,6 +300,14 @@ void check_grammar(ResolveContext& ctx) {
   for (std::uint32_t i = 0; i < g.constructions.size(); ++i) {
     const ConstructionInfo& c = g.constructions[i];
     if (c.def->damaged) continue;
+    if (c.constituents.size() > construe::format::kMaxConstituents) {
+      // The table orders constituents in 64-bit sets; lint says so as build does.
+      ctx.report("too-many-constituents", c.def->name.span,
+                 "construction '" + c.name + "' has " + std::to_string(c.constituents.size()) +
+                     " constituents; the table orders at most " +
+                     std::to_string(construe::format::kMaxConstituents));
+      continue;
+    }
     check_lexical(ctx, i, c);
     check_extraposed(ctx, c);
     check_order(ctx, i, c);

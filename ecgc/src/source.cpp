@@ -1,6 +1,8 @@
 #include "ecgc/source.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -77,21 +79,46 @@ std::string_view SourceManager::line_text(FileId id, std::uint32_t line) const {
 }
 
 bool read_file(const std::string& path, std::string& out) {
+  std::string why;
+  return read_file(path, out, why);
+}
+
+bool read_file(const std::string& path, std::string& out, std::string& why) {
   out.clear();
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) return false;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if (ec) {
+    why = ec.message();  // "No such file or directory", "Too many levels of symbolic links"
+    return false;
+  }
+  if (!std::filesystem::is_regular_file(st)) {
+    why = std::filesystem::is_directory(st) ? "it is a folder" : "it is not a regular file";
+    return false;
+  }
   std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
+  if (!in) {
+    why = std::strerror(errno);
+    return false;
+  }
   // Size the string once and read straight into it: the 4 MB word-form dictionary of the
   // ICSI grammars is read on every lint, and a string stream copies it twice.
   in.seekg(0, std::ios::end);
   std::streamoff size = in.tellg();
-  if (size < 0) return false;
+  if (size < 0) {
+    why = "its size cannot be read";
+    return false;
+  }
+  if (static_cast<std::uint64_t>(size) > kMaxSourceFileBytes) {
+    why = "it is " + std::to_string(size) + " bytes; a grammar file is at most " +
+          std::to_string(kMaxSourceFileBytes) + " bytes";
+    return false;
+  }
   in.seekg(0, std::ios::beg);
   out.resize(static_cast<std::size_t>(size));
   in.read(out.data(), size);
   if (in.gcount() != size) {
     out.clear();
+    why = "it changed while it was read";
     return false;
   }
   return true;

@@ -1,6 +1,9 @@
 #include "table_writer.hpp"
 
 #include <xxhash.h>
+
+#include <cstddef>
+#include <cstring>
 #include <stdexcept>
 
 namespace ecgc {
@@ -71,8 +74,13 @@ std::vector<std::byte> TableWriter::finish(std::uint64_t source_hash) {
   h.file_size = out.size();
   h.source_hash = source_hash;
   h.section_count = fmt::kSectionCount;
-  h.checksum = XXH3_64bits(out.data() + sizeof(fmt::Header), out.size() - sizeof(fmt::Header));
+  h.checksum = 0;
   std::memcpy(out.data(), &h, sizeof h);
+  // table_format.hpp: every byte but the checksum's own, the header's first bytes as seed.
+  const XXH64_hash_t seed = XXH3_64bits(out.data(), fmt::kChecksumSeedBytes);
+  h.checksum = XXH3_64bits_withSeed(out.data() + fmt::kChecksumBodyStart,
+                                    out.size() - fmt::kChecksumBodyStart, seed);
+  std::memcpy(out.data() + offsetof(fmt::Header, checksum), &h.checksum, sizeof h.checksum);
   return out;
 }
 

@@ -79,6 +79,10 @@ AnalysisResult Analyzer::analyze(const std::vector<Token>& tokens) {
     result.error = "the input has no words";
     return result;
   }
+  if (std::string bad = check_options(options_); !bad.empty()) {
+    result.error = bad;
+    return result;
+  }
   if (tokens.size() > static_cast<std::size_t>(options_.max_words)) {
     result.error = "the input has " + std::to_string(tokens.size()) + " tokens; the limit is " +
                    std::to_string(options_.max_words) + " (--max-words)";
@@ -91,6 +95,7 @@ AnalysisResult Analyzer::analyze(const std::vector<Token>& tokens) {
   w.chart.clear();
   analysis::SearchContext ctx{t, options_, t0 + std::chrono::milliseconds(options_.timeout_ms)};
   result.error = analysis::build_chart(ctx, lex, false, w.chart);
+  if (w.chart.stopped_by) result.stopped_by = w.chart.stopped_by;
   const auto n = static_cast<std::uint32_t>(tokens.size());
   if (result.error.empty()) {
     analysis::Deriver deriver(ctx, w.chart, w.atoms, w.memory);
@@ -105,6 +110,7 @@ AnalysisResult Analyzer::analyze(const std::vector<Token>& tokens) {
     result.candidates = w.chart.candidates;
     result.stats.unifications += deriver.unifications();
     result.stats.failed_unifications += deriver.failures();
+    if (deriver.stopped_by()) result.stopped_by = deriver.stopped_by();
     if (!result.ok && deriver.budget_exhausted()) {
       result.error = "the analysis stopped at its limit of " +
                      std::to_string(options_.max_unifications) + " unifications or " +
@@ -117,6 +123,7 @@ AnalysisResult Analyzer::analyze(const std::vector<Token>& tokens) {
     // No analysis spans the input: the best cover by several roots, left to right.
     w.robust_chart.clear();
     std::string error = analysis::build_chart(ctx, lex, true, w.robust_chart);
+    if (w.robust_chart.stopped_by) result.stopped_by = w.robust_chart.stopped_by;
     result.stats.items += w.robust_chart.items.size();
     result.stats.edges += w.robust_chart.edges.size();
     if (!error.empty()) {
@@ -131,6 +138,10 @@ AnalysisResult Analyzer::analyze(const std::vector<Token>& tokens) {
       best[0].score = 0;
       for (std::uint32_t j = 1; j <= n; ++j) {
         best[j] = Best{best[j - 1].score + analysis::kSkippedWordCost, j - 1, kNone};
+        if (ctx.timed_out()) {
+          result.stopped_by = "timeout";  // the rest of the words are left out
+          continue;
+        }
         for (std::uint32_t i = 0; i < j; ++i) {
           if (best[i].score <= analysis::kImpossible) continue;
           std::uint32_t root = analysis::find_root(w.robust_chart, t, i, j);
@@ -175,12 +186,33 @@ AnalysisResult Analyzer::analyze(const std::vector<Token>& tokens) {
         result.partial = true;
         result.candidates = w.robust_chart.candidates;
       }
+      if (deriver.stopped_by()) result.stopped_by = deriver.stopped_by();
       result.stats.unifications += deriver.unifications();
       result.stats.failed_unifications += deriver.failures();
     }
   }
+  if (result.analyses.empty() && result.error.empty()) {
+    // Every answer without an analysis says why.
+    result.error = !result.stopped_by.empty()
+                       ? "the analysis stopped at its " + result.stopped_by + " limit"
+                       : "no construction of the grammar covers any part of the input";
+  }
   result.stats.microseconds = elapsed_us(t0);
   return result;
+}
+
+std::string check_options(const AnalyzerOptions& o) {
+  auto range = [](const char* option, long long value, long long lo, long long hi) {
+    if (value >= lo && value <= hi) return std::string();
+    return std::string(option) + " must be between " + std::to_string(lo) + " and " +
+           std::to_string(hi) + ", got " + std::to_string(value);
+  };
+  for (std::string e : {range("--max-words", o.max_words, 1, kMaxWordsCeiling),
+                        range("--timeout", o.timeout_ms, 0, kMaxTimeoutMs),
+                        range("-n", o.num_analyses, 0, kMaxNumAnalyses)}) {
+    if (!e.empty()) return e;
+  }
+  return "";
 }
 
 std::vector<std::string> unknown_word_messages(const AnalysisResult& r) {

@@ -23,6 +23,13 @@
 
 namespace construe {
 
+// Bounds on the options (check_options) and on memory: a search never allocates a chart over
+// kMaxChartBytes (its (n + 1)^2 cells are counted before they are made).
+inline constexpr int kMaxWordsCeiling = 1000;  // the largest max_words accepted
+inline constexpr int kMaxTimeoutMs = 600000;   // ten minutes
+inline constexpr int kMaxNumAnalyses = 1000;
+inline constexpr std::size_t kMaxChartBytes = std::size_t{256} << 20;
+
 // Every tunable of the search, in one place. Zero means "the table's value" where noted.
 struct AnalyzerOptions {
   int num_analyses = 0;            // analyses to return; 0: the prefs file's NUM_ANALYSES_RETURNED
@@ -69,8 +76,15 @@ struct AnalysisResult {
   std::vector<std::uint32_t> unknown_words;  // token positions
   std::vector<std::uint32_t> left_out;       // positions no multi-word root covers
   std::string error;  // why there is no analysis at all (limits, bad input), or ""
+  // The limit that cut the search short ("timeout", "max-items", "max-unifications",
+  // "chart-memory"), or "" when it ran to its end. Analyses may still be there (the best
+  // found in time, so not surely the best there is): the record says so.
+  std::string stopped_by;
   AnalysisStats stats;
 };
+
+// Why the options cannot be used ("--max-words must be between 1 and 1000, got -1"), or "".
+std::string check_options(const AnalyzerOptions& options);
 
 class Analyzer {
  public:

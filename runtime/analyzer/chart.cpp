@@ -27,6 +27,14 @@ ItemKey key_of(const Item& x) {
   return ItemKey{x.cxn, x.begin, x.end, x.filled, x.closed, x.active, x.last};
 }
 
+// What the per-position and per-cell lists of a chart over n words take before any item:
+// a list per cell, a prediction bitset (`words` u64) and a list per position.
+std::size_t chart_memory_bytes(std::size_t n, std::size_t words) {
+  const std::size_t cells = (n + 1) * (n + 1);
+  return cells * sizeof(std::vector<std::uint32_t>) +
+         (n + 1) * (words * sizeof(std::uint64_t) + 2 * sizeof(std::vector<std::uint32_t>));
+}
+
 }  // namespace
 
 std::uint32_t ItemIndex::find(const ItemKey& k, const std::vector<Item>& items) const {
@@ -104,6 +112,15 @@ class ChartBuilder {
     for (const format::ConstituentRecord& k : t_.constituents(t_.construction(root))) {
       merge(root_predict, t_.predictions(k));
     }
+    // The chart's per-cell lists are (n + 1)^2: refused before they are allocated when they
+    // would not fit the memory bound.
+    const std::size_t need = chart_memory_bytes(n, words);
+    if (need > kMaxChartBytes) {
+      chart_.stopped_by = "chart-memory";
+      return "the chart for " + std::to_string(n) + " words would need " +
+             std::to_string(need >> 20) + " MiB; the limit is " +
+             std::to_string(kMaxChartBytes >> 20) + " MiB";
+    }
     // The per-position and per-cell lists keep their capacity from earlier analyses.
     predict_.resize(std::max<std::size_t>(predict_.size(), n + 1));
     for (std::uint32_t i = 0; i <= n; ++i) {
@@ -122,10 +139,12 @@ class ChartBuilder {
       for (std::uint32_t i = j; i-- > 0;) {
         process_cell(i, j);
         if (chart_.items.size() > ctx_.options.max_items) {
+          chart_.stopped_by = "max-items";
           return "the analysis needs more than " + std::to_string(ctx_.options.max_items) +
                  " chart items (--max-items)";
         }
         if (ctx_.timed_out()) {
+          chart_.stopped_by = "timeout";
           return "the analysis took longer than " + std::to_string(ctx_.options.timeout_ms) +
                  " ms (--timeout)";
         }

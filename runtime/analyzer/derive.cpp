@@ -137,8 +137,12 @@ const Deriver::Derivation* Deriver::get(std::uint32_t item, std::uint32_t k) {
   while (slots_[item].list.size() <= k) {
     Slot& slot = slots_[item];
     if (slot.heap.empty()) return nullptr;
-    if (unifications() >= ctx_.options.max_unifications || ctx_.timed_out()) {
-      budget_exhausted_ = true;
+    if (unifications() >= ctx_.options.max_unifications) {
+      stopped_by_ = "max-unifications";
+      return nullptr;
+    }
+    if (ctx_.timed_out()) {
+      stopped_by_ = "timeout";
       return nullptr;
     }
     std::pop_heap(slot.heap.begin(), slot.heap.end());

@@ -97,8 +97,11 @@ struct Chart {
   ItemIndex index;
   std::vector<LexicalCandidate> candidates;
   std::uint32_t words = 0;
+  // The limit that stopped build_chart ("timeout", "max-items", "chart-memory"), or nullptr.
+  const char* stopped_by = nullptr;
   ChartScratch scratch;
   void clear() {
+    stopped_by = nullptr;
     items.clear();
     edges.clear();
     index.clear();
@@ -167,7 +170,9 @@ class Deriver {
   const Derivation* get(std::uint32_t item, std::uint32_t k);
   const Arena& arena() const { return arena_; }
   Graph graph(const Derivation& d) const { return arena_.view(d.fs); }
-  bool budget_exhausted() const { return budget_exhausted_; }
+  bool budget_exhausted() const { return stopped_by_ != nullptr; }
+  // "timeout" or "max-unifications" once get() has stopped at a limit, else nullptr.
+  const char* stopped_by() const { return stopped_by_; }
   std::size_t unifications() const { return unifier_.unifications() - unifications0_; }
   std::size_t failures() const { return unifier_.failures() - failures0_; }
   // The derivation's full feature structure: rebuilt without the restriction that drops
@@ -200,7 +205,7 @@ class Deriver {
   std::vector<Slot>& slots_;
   std::vector<StringId> drop_;
   std::uint64_t unifications0_ = 0, failures0_ = 0;
-  bool budget_exhausted_ = false;
+  const char* stopped_by_ = nullptr;
 };
 
 }  // namespace construe::analysis

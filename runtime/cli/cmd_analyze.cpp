@@ -24,6 +24,10 @@ int run_analyze(Args args) {
   std::vector<std::string> positional;
   if (int rc = parse_args(args, opts, positional, "ecg analyze [options] [SENTENCE ...]"); rc >= 0)
     return rc;
+  if (std::string bad = check_options(a); !bad.empty()) {
+    std::cerr << "ecg analyze: " << bad << '\n';
+    return 2;
+  }
   auto table = open_table(table_opts, "analyze");
   if (!table) return 2;
   Analyzer analyzer(*table, a);
@@ -35,7 +39,7 @@ int run_analyze(Args args) {
       if (!r.analyses.empty()) std::cout << r.analyses.front().semspec.to_dot(s);
       continue;
     }
-    std::cout << analysis_json(*table, s, r).dump(pretty ? 2 : -1) << '\n';
+    std::cout << json_text(analysis_json(*table, s, r), pretty ? 2 : -1) << '\n';
   }
   return failures > 0 ? 1 : 0;
 }

@@ -35,9 +35,11 @@ void print_event(const dialog::ChatEvent& ev, bool echo, bool json) {
   } else if (ev.kind == Kind::comment) {
     if (echo) std::cout << ev.text << '\n';
   } else {
-    if (echo) std::cout << "you: " << ev.line << '\n';
-    if (ev.kind == Kind::turn) std::cout << ev.speaker << ": ";
-    std::cout << ev.text;
+    // The line and the reply (which may quote the user's words) reach a terminal: control
+    // characters are shown as escapes, never sent as they are.
+    if (echo) std::cout << "you: " << terminal_text(ev.line) << '\n';
+    if (ev.kind == Kind::turn) std::cout << terminal_text(ev.speaker) << ": ";
+    std::cout << terminal_text(ev.text);
     if (ev.text.empty() || ev.text.back() != '\n') std::cout << '\n';
     // At the terminal, say where the picture went; a transcript stays the dialog alone.
     if (!echo && !ev.picture.empty()) std::cout << "  (picture: " << ev.picture << ")\n";
@@ -118,6 +120,10 @@ int run_chat(Args args) {
     reader = dialog::stream_reader(file);
   }
   const int rc = talk(chat.value(), *reader, interactive, a.json);
+  if (!chat.value().write_error().empty()) {
+    std::cerr << "ecg chat: " << chat.value().write_error() << '\n';
+    return 1;
+  }
   if (!a.svg.empty()) {
     std::cerr << "ecg chat: " << chat.value().pictures().size() << " pictures in " << a.svg << '\n';
   }

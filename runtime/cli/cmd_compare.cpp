@@ -50,7 +50,7 @@ int run_compare(Args args) {
       rc >= 0) {
     return rc;
   }
-  auto st = store::open_store(db_path);
+  auto st = store::read_store(db_path);
   if (!st) return std::cerr << "ecg compare: " << st.error().message << '\n', 2;
   if (list_runs) return list(st.value());
   if (runs.size() != 2) {

@@ -182,6 +182,13 @@ int parse(Args args, Plan& p) {
     std::cerr << "ecg eval: --update needs a fresh run, not --resume\n";
     return 2;
   }
+  for (const std::string& c : p.sel.corpora) {
+    // The store and the reports keep paths as JSON text, which is UTF-8.
+    if (std::string bad = not_utf8(c); !bad.empty()) {
+      std::cerr << "ecg eval: the corpus path " << bad << "; rename the file\n";
+      return 2;
+    }
+  }
   for (std::string& c : p.sel.corpora)
     c = fs::absolute(c).lexically_normal().string();
   if (p.resume.empty()) {

@@ -51,7 +51,7 @@ int run_ntuple(Args args) {
     nlohmann::json n =
         understand(*table, analyzer, specializer.value(), discourse, s, nullptr, nullptr);
     if (n.value("predicate_type", "") == "not_understood") ++failures;
-    std::cout << n.dump(pretty ? 2 : -1) << '\n';
+    std::cout << json_text(n, pretty ? 2 : -1) << '\n';
   }
   return failures > 0 ? 1 : 0;
 }

@@ -17,6 +17,7 @@
 #include "cli/common.hpp"
 #include "dialog/session.hpp"
 #include "solver/run_loop.hpp"
+#include "world/located_json.hpp"
 #include "world/sim_world.hpp"
 #include "world/world_file.hpp"
 
@@ -26,17 +27,20 @@ namespace {
 
 namespace po = boost::program_options;
 
-bool read_text(const std::string& path, std::string& text) {
-  std::ostringstream out;
-  if (path == "-") {
-    out << std::cin.rdbuf();
-  } else {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return false;
-    out << in.rdbuf();
+// The n-tuple file's text, or why it cannot be read (bounded like every JSON input).
+std::string read_text(const std::string& path, std::string& text) {
+  if (path != "-") {
+    auto read = world::read_json_file(path);
+    if (!read) return read.error().message;
+    text = std::move(read).value();
+    return "";
   }
-  text = out.str();
-  return true;
+  text.assign(world::kMaxJsonBytes + 1, '\0');
+  std::cin.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(std::cin.gcount()));
+  if (text.size() > world::kMaxJsonBytes)
+    return "more than " + std::to_string(world::kMaxJsonBytes) + " bytes on standard input";
+  return "";
 }
 
 // The world to run in: -w FILE, or the default world.
@@ -85,7 +89,7 @@ int run_sentences(const std::vector<std::string>& sentences, const TableOptions&
   for (const std::string& s : sentences) {
     nlohmann::json record = session.value().say(s).record();
     any_error = any_error || record.at("status") == "error";
-    std::cout << record.dump(indent) << '\n' << std::flush;
+    std::cout << json_text(record, indent) << '\n' << std::flush;
   }
   return any_error ? 1 : 0;
 }
@@ -136,8 +140,8 @@ int run_run(Args args) {
   }
   const std::string file = vm["ntuple"].as<std::string>();
   std::string text;
-  if (!read_text(file, text)) {
-    std::cerr << file << ": error: cannot open the file\n";
+  if (std::string why = read_text(file, text); !why.empty()) {
+    std::cerr << file << ": error: " << why << '\n';
     return 2;
   }
   auto ntuples = solver::parse_ntuple_text(text);
@@ -150,7 +154,7 @@ int run_run(Args args) {
   bool any_error = false;
   solver::run_ntuples(ntuples.value(), *sim, session, [&](const nlohmann::json& record) {
     any_error = any_error || record.at("status") == "error";
-    std::cout << record.dump(indent) << '\n' << std::flush;
+    std::cout << json_text(record, indent) << '\n' << std::flush;
   });
   return any_error ? 1 : 0;
 }

@@ -1,6 +1,7 @@
 #include "cli/common.hpp"
 
 #include <unistd.h>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
@@ -105,6 +106,62 @@ nlohmann::json tree_json(const Table& t, const AnalysisResult& r, const Analysis
   return j;
 }
 
+std::string not_utf8(std::string_view text) {
+  for (std::size_t pos = 0; pos < text.size();) {
+    char32_t cp = 0;
+    const std::size_t n = utf8_decode(text, pos, cp);
+    if (n > 0) {
+      pos += n;
+      continue;
+    }
+    std::string shown;
+    for (const char c : text) {
+      const auto b = static_cast<unsigned char>(c);
+      if (b >= 0x20 && b < 0x7f) {
+        shown += c;
+      } else {
+        char hex[8];
+        std::snprintf(hex, sizeof hex, "\\x%02x", b);
+        shown += hex;
+      }
+    }
+    char at[80];
+    std::snprintf(at, sizeof at, " is not valid UTF-8 (byte %zu is 0x%02x)", pos,
+                  static_cast<unsigned>(static_cast<unsigned char>(text[pos])));
+    return "'" + shown + "'" + at;
+  }
+  return "";
+}
+
+std::string terminal_text(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t pos = 0; pos < text.size();) {
+    char32_t cp = 0;
+    const std::size_t n = utf8_decode(text, pos, cp);
+    if (n == 0) {
+      out += "\xEF\xBF\xBD";  // U+FFFD
+      ++pos;
+      continue;
+    }
+    if ((cp < 0x20 && cp != '\n' && cp != '\t') || (cp >= 0x7f && cp < 0xa0)) {
+      char hex[12];
+      std::snprintf(hex, sizeof hex, "\\x%02x", static_cast<unsigned>(cp));
+      out += hex;
+    } else {
+      out.append(text.substr(pos, n));
+    }
+    pos += n;
+  }
+  return out;
+}
+
+std::string json_text(const nlohmann::json& j, int indent) {
+  // Input text is kept as given, so a sentence that is not UTF-8 reaches the JSON: its bad
+  // bytes are printed as U+FFFD (the record's error names the byte) instead of throwing.
+  return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 nlohmann::json analysis_json(const Table& t, std::string_view input, const AnalysisResult& r) {
   nlohmann::json j{{"input", std::string(input)}};
   nlohmann::json tokens = nlohmann::json::array();
@@ -115,6 +172,7 @@ nlohmann::json analysis_json(const Table& t, std::string_view input, const Analy
   j["partial"] = r.partial;
   j["analyses"] = r.analyses.size();
   if (!r.error.empty()) j["error"] = r.error;
+  if (!r.stopped_by.empty()) j["stopped_by"] = r.stopped_by;
   if (!r.unknown_words.empty()) {
     nlohmann::json u = nlohmann::json::array();
     for (std::uint32_t p : r.unknown_words)

@@ -38,6 +38,19 @@ int parse_args(Args args, boost::program_options::options_description& opts,
 std::vector<std::string> read_sentences(const std::vector<std::string>& positional,
                                         std::istream& in);
 
+// "" for valid UTF-8; else a description naming the first bad byte, printable as it is
+// ("'caf\xe9.txt' is not valid UTF-8 (byte 4 is 0xe9)").
+std::string not_utf8(std::string_view text);
+
+// Text for a terminal: line breaks and tabs kept, other control characters (C0, DEL, C1)
+// written as \xHH escapes and bytes that are not UTF-8 as U+FFFD, so that input cannot
+// drive the terminal.
+std::string terminal_text(std::string_view text);
+
+// A JSON record as one line (indent -1) or indented; never throws on bytes that are not
+// UTF-8 (they print as U+FFFD).
+std::string json_text(const nlohmann::json& j, int indent);
+
 // The construction tree of an analysis as nested JSON.
 nlohmann::json tree_json(const Table& t, const AnalysisResult& r, const Analysis& a,
                          std::uint32_t node);

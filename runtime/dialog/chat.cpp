@@ -38,17 +38,24 @@ std::string pos_text(double x, double y) {
 }
 
 // Writes a file whole, through a temporary name so that a reader never sees half of it.
-bool write_file(const std::filesystem::path& path, const std::string& text) {
+// Returns "" or why it could not; a failed write leaves no temporary file behind.
+std::string write_file(const std::filesystem::path& path, const std::string& text) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return path.string() + " is a folder";
   const std::filesystem::path tmp = path.string() + ".tmp";
+  bool written = false;
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return false;
-    out << text;
-    if (!out.flush()) return false;
+    if (out) {
+      out << text;
+      written = static_cast<bool>(out.flush());
+    }
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  return !ec;
+  if (written) std::filesystem::rename(tmp, path, ec);
+  if (written && !ec) return "";
+  const std::string why = written ? ec.message() : "cannot write " + tmp.string();
+  std::filesystem::remove(tmp, ec);
+  return "cannot write " + path.string() + ": " + why;
 }
 
 }  // namespace
@@ -66,6 +73,7 @@ struct Chat::State {
   std::vector<std::string> script;
   std::vector<std::filesystem::path> pictures;
   std::optional<HtmlTranscript> html;
+  std::string write_error;  // the first picture or page that could not be written
   int turns = 0;
   bool quit = false;
 };
@@ -139,9 +147,11 @@ std::string picture(State& s, const std::string& name, const SceneText& text, Ch
   std::string svg = scene_svg(w.room(), w.objects(), s.recorder->tracks(), text);
   if (!s.config.svg_dir.empty()) {
     const std::filesystem::path file = s.config.svg_dir / (name + ".svg");
-    if (write_file(file, svg)) {
+    if (std::string e = write_file(file, svg); e.empty()) {
       s.pictures.push_back(file);
       if (ev) ev->picture = file.string();
+    } else if (s.write_error.empty()) {
+      s.write_error = e;
     }
   }
   return svg;
@@ -154,7 +164,11 @@ std::string turn_name(int turn, const char* suffix = "") {
 }
 
 void save_html(State& s) {
-  if (s.html && !s.config.html_file.empty()) write_file(s.config.html_file, s.html->page());
+  if (!s.html || s.config.html_file.empty()) return;
+  if (std::string e = write_file(s.config.html_file, s.html->page());
+      !e.empty() && s.write_error.empty()) {
+    s.write_error = e;
+  }
 }
 
 ChatEvent say(State& s, const std::string& line) {
@@ -235,10 +249,10 @@ ChatEvent command(State& s, const std::string& line) {
   } else if (name == ":save") {
     if (arg.empty()) {
       ev.text = "Which file? :save FILE";
-    } else if (write_file(arg, script_of(s))) {
+    } else if (std::string e = write_file(arg, script_of(s)); e.empty()) {
       ev.text = "Saved the dialog to " + arg + " (replay: ecg chat --script " + arg + ").";
     } else {
-      ev.text = "Sorry, I can't write " + arg + ".";
+      ev.text = "Sorry, I " + e.replace(0, 6, "can't") + ".";
     }
   } else if (name == ":help" || name == ":?") {
     ev.text = chat_help();
@@ -294,6 +308,9 @@ Result<Chat, Error> Chat::create(ChatConfig config) {
   std::string svg = picture(*s, "scene-000", start, nullptr);
   if (s->html && !svg.empty()) s->html->add_scene("The world at the start.", svg);
   save_html(*s);
+  // The first picture and page are written before the dialog starts: a folder or file that
+  // cannot be written is an error now, not an empty result at the end.
+  if (!s->write_error.empty()) return Error{s->write_error};
   return Chat(std::move(s));
 }
 
@@ -354,6 +371,9 @@ std::string Chat::banner() const {
 
 const std::vector<std::filesystem::path>& Chat::pictures() const {
   return state_->pictures;
+}
+const std::string& Chat::write_error() const {
+  return state_->write_error;
 }
 Session& Chat::session() {
   return *state_->session;

@@ -53,6 +53,8 @@ class Chat {
   std::string banner() const;
   // The pictures written so far.
   const std::vector<std::filesystem::path>& pictures() const;
+  // The first picture or HTML page that could not be written, or "".
+  const std::string& write_error() const;
   Session& session();
 
   struct State;  // opaque: defined in chat.cpp

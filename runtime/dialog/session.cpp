@@ -46,6 +46,9 @@ std::string quoted_words(const AnalysisResult& r, const std::vector<std::uint32_
 std::string not_understood_reply(const AnalysisResult& r, std::string_view input) {
   if (input.find_first_not_of(" \t\r\n") == std::string_view::npos) return "Please say something.";
   if (!r.error.empty() && r.tokens.empty()) return "Sorry, I cannot read that: " + r.error + ".";
+  if (r.stopped_by == "timeout") return "Sorry, I ran out of time on that sentence.";
+  if (!r.stopped_by.empty() && !r.ok)
+    return "Sorry, that sentence is too much for me: my " + r.stopped_by + " limit stopped me.";
   if (!r.unknown_words.empty()) {
     return "Sorry, I don't know the word" + std::string(r.unknown_words.size() > 1 ? "s " : " ") +
            quoted_words(r, r.unknown_words) + ".";
@@ -160,6 +163,7 @@ json Turn::record() const {
   if (!analysis.analyses.empty()) a["cost"] = analysis.analyses.front().cost;
   if (!analysis.unknown_words.empty()) a["unknown_words"] = unknown_word_messages(analysis);
   if (!analysis.error.empty()) a["error"] = analysis.error;
+  if (!analysis.stopped_by.empty()) a["stopped_by"] = analysis.stopped_by;
   j["analysis"] = std::move(a);
   return j;
 }

@@ -29,8 +29,29 @@ struct Table::Storage {
   }
 };
 
+namespace {
+
+// The header's identity and size, read with pread before anything is mapped: a file that is
+// not a table, or is larger than any table, is refused without mapping (and so without
+// reading) a byte more. The full checks are validate()'s.
+std::string check_header_first(int fd, std::uint64_t size) {
+  if (size > format::kMaxFileSize) {
+    return "is " + std::to_string(size) + " bytes; a table is at most " +
+           std::to_string(format::kMaxFileSize) + " bytes";
+  }
+  format::Header h{};
+  if (size < sizeof h) return "";  // validate() names the short file
+  if (::pread(fd, &h, sizeof h, 0) != static_cast<ssize_t>(sizeof h))
+    return std::string("cannot read the header: ") + std::strerror(errno);
+  if (h.magic != format::kMagic) return "not a construction table (wrong magic bytes)";
+  return "";
+}
+
+}  // namespace
+
 Result<Table, Error> Table::open(const std::string& path) {
-  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  // O_NONBLOCK: opening a FIFO must not wait for a writer; it is refused below.
+  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) return Error{"cannot open table " + path + ": " + std::strerror(errno)};
   struct stat st {};
   if (::fstat(fd, &st) != 0) {
@@ -42,8 +63,12 @@ Result<Table, Error> Table::open(const std::string& path) {
     ::close(fd);
     return Error{"table " + path + " is not a regular file"};
   }
-  auto storage = std::make_shared<Storage>();
   auto size = static_cast<std::size_t>(st.st_size);
+  if (std::string e = check_header_first(fd, size); !e.empty()) {
+    ::close(fd);
+    return Error{path + ": " + e};
+  }
+  auto storage = std::make_shared<Storage>();
   if (size > 0) {
     // MAP_POPULATE: the checksum reads every page anyway; mapping them all in one call is
     // cheaper than a page fault per 64 KiB.

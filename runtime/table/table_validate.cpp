@@ -60,12 +60,13 @@ constexpr u64 kDirectoryEnd =
 // as fast as the SSE2 baseline the library is compiled for); the hash is the same.
 std::uint64_t table_checksum(std::span<const std::byte> bytes) {
   if (bytes.size() < sizeof(format::Header)) return 0;
-  const std::byte* p = bytes.data() + sizeof(format::Header);
-  const std::size_t n = bytes.size() - sizeof(format::Header);
+  const std::byte* p = bytes.data() + format::kChecksumBodyStart;
+  const std::size_t n = bytes.size() - format::kChecksumBodyStart;
+  const XXH64_hash_t seed = XXH3_64bits(bytes.data(), format::kChecksumSeedBytes);
 #ifdef CONSTRUE_XXH3_DISPATCH
-  return XXH3_64bits_dispatch(p, n);
+  return XXH3_64bits_withSeed_dispatch(p, n, seed);
 #else
-  return XXH3_64bits(p, n);
+  return XXH3_64bits_withSeed(p, n, seed);
 #endif
 }
 

@@ -1,7 +1,10 @@
 #include "world/located_json.hpp"
 
 #include <cctype>
+#include <fstream>
 #include <iterator>
+#include <set>
+#include <sstream>
 #include <vector>
 
 namespace construe::world {
@@ -55,6 +58,11 @@ std::string escape_token(const std::string& key) {
   return out;
 }
 
+// Thrown from the parser's callback to stop reading at once; carries the reason.
+struct Refused {
+  std::string message;
+};
+
 // Follows the parser's events to know the JSON pointer of the value being read.
 class PointerTracker {
  public:
@@ -67,9 +75,12 @@ class PointerTracker {
     switch (event) {
       case Event::object_start:
       case Event::array_start: {
+        if (frames_.size() >= static_cast<std::size_t>(kMaxJsonDepth)) {
+          throw Refused{"nested deeper than " + std::to_string(kMaxJsonDepth) + " levels"};
+        }
         const std::string at = next_child();
         record(at);
-        frames_.push_back({at, event == Event::array_start, -1, {}});
+        frames_.push_back({at, event == Event::array_start, -1, {}, {}});
         break;
       }
       case Event::object_end:
@@ -78,8 +89,11 @@ class PointerTracker {
         break;
       case Event::key:
         if (!frames_.empty()) {
-          frames_.back().key = parsed.get<std::string>();
-          record(frames_.back().path + "/" + escape_token(frames_.back().key));
+          Frame& f = frames_.back();
+          f.key = parsed.get<std::string>();
+          if (!f.keys.insert(f.key).second)
+            throw Refused{"the key \"" + f.key + "\" is given twice"};
+          record(f.path + "/" + escape_token(f.key));
         }
         break;
       case Event::value:
@@ -95,6 +109,7 @@ class PointerTracker {
     bool is_array = false;
     long index = -1;
     std::string key;
+    std::set<std::string> keys;  // an object's keys so far
   };
 
   // The pointer of the value that starts now (advancing the array index).
@@ -113,13 +128,28 @@ class PointerTracker {
                        text_[pos] == ',' || text_[pos] == ']' || text_[pos] == '}')) {
       --pos;
     }
-    if (!lines_->contains(pointer)) (*lines_)[pointer] = line_and_column(text_, pos).first;
+    if (!lines_->contains(pointer)) (*lines_)[pointer] = line_at(pos);
+  }
+
+  // The line of `pos`, counted on from the previous call: the positions recorded only grow,
+  // so the whole text is scanned once (not once per value, which is quadratic).
+  int line_at(std::size_t pos) {
+    if (pos < line_pos_) {
+      line_pos_ = 0;
+      line_ = 1;
+    }
+    for (; line_pos_ < pos && line_pos_ < text_.size(); ++line_pos_) {
+      if (text_[line_pos_] == '\n') ++line_;
+    }
+    return line_;
   }
 
   std::string_view text_;
   const std::size_t* consumed_;
   std::map<std::string, int>* lines_;
   std::vector<Frame> frames_;
+  std::size_t line_pos_ = 0;  // line_at's position and the line there
+  int line_ = 1;
 };
 
 // nlohmann's messages read "[json.exception.parse_error.101] parse error at line 2,
@@ -153,6 +183,24 @@ std::pair<int, int> line_and_column(std::string_view text, std::size_t offset) {
   return {line, column};
 }
 
+Result<std::string, Error> read_json_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(st)) return failure(Error{"cannot open the file"});
+  if (!std::filesystem::is_regular_file(st))
+    return failure(Error{"it is not a regular file"});
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxJsonBytes) {
+    return failure(Error{"the file is " + std::to_string(size) + " bytes; at most " +
+                         std::to_string(kMaxJsonBytes) + " are read"});
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return failure(Error{"cannot open the file"});
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 int LocatedJson::line_of(std::string pointer) const {
   while (true) {
     if (auto it = lines.find(pointer); it != lines.end()) return it->second;
@@ -164,6 +212,12 @@ int LocatedJson::line_of(std::string pointer) const {
 
 Result<LocatedJson, JsonSyntaxError> parse_located_json(std::string_view text) {
   LocatedJson out;
+  if (text.size() > kMaxJsonBytes) {
+    return failure(JsonSyntaxError{1, 1,
+                                   "the text is " + std::to_string(text.size()) +
+                                       " bytes; at most " + std::to_string(kMaxJsonBytes) +
+                                       " are read"});
+  }
   std::size_t consumed = 0;
   PointerTracker tracker(text, &consumed, &out.lines);
   const char* begin = text.data();
@@ -175,6 +229,9 @@ Result<LocatedJson, JsonSyntaxError> parse_located_json(std::string_view text) {
           tracker.on_event(event, parsed);
           return true;
         });
+  } catch (const Refused& e) {
+    const auto [line, column] = line_and_column(text, consumed == 0 ? 0 : consumed - 1);
+    return failure(JsonSyntaxError{line, column, e.message});
   } catch (const nlohmann::json::parse_error& e) {
     // e.byte is 1-based: the position of the character that broke the syntax.
     const std::size_t at = e.byte == 0 ? 0 : e.byte - 1;

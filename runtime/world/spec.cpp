@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -110,12 +111,21 @@ std::optional<SpecProblem> check_spec(const WorldSpec& spec) {
   if (spec.objects.size() > kMaxObjects)
     return SpecProblem{"/objects",
                        "a world holds at most " + std::to_string(kMaxObjects) + " objects"};
-  std::set<std::string> names;
+  std::map<std::string, std::size_t> names;  // folded name -> first object
   for (std::size_t i = 0; i < spec.objects.size(); ++i) {
     const ObjectSpec& o = spec.objects[i];
     if (auto p = check_object(o, i, spec.room)) return p;
-    if (!names.insert(o.name).second)
-      return SpecProblem{object_pointer(i) + "/name", "the name '" + o.name + "' is used twice"};
+    // Names are compared without case: "BOX1" and "box1" would be one word to a user.
+    std::string folded = o.name;
+    for (char& c : folded)
+      c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (auto [at, fresh] = names.try_emplace(folded, i); !fresh) {
+      const std::string& first = spec.objects[at->second].name;
+      return SpecProblem{
+          object_pointer(i) + "/name",
+          first == o.name ? "the name '" + o.name + "' is used twice"
+                          : "the name '" + o.name + "' differs from '" + first + "' only in case"};
+    }
     for (std::size_t j = 0; j < i; ++j) {
       if (overlaps(o.footprint(), spec.objects[j].footprint(), kOverlapTolerance)) {
         return SpecProblem{object_pointer(i), o.name + " overlaps " + spec.objects[j].name + " (" +

@@ -198,6 +198,11 @@ Parsed<WorldSpec> parse_spec(const json& root) {
   if (!root.contains("objects")) return failure(FieldError{"/objects", "missing field 'objects'"});
   const json& objects = root.at("objects");
   if (!objects.is_array()) return failure(wrong_kind("/objects", "an array", objects));
+  // Counted before any object is read: check_spec compares every pair of objects.
+  if (objects.size() > kMaxObjects) {
+    return failure(FieldError{"/objects", "a world holds at most " + std::to_string(kMaxObjects) +
+                                              " objects, got " + std::to_string(objects.size())});
+  }
   for (std::size_t i = 0; i < objects.size(); ++i) {
     auto o = parse_object(objects.at(i), "/objects/" + std::to_string(i), spec.physics);
     if (!o) return failure(o.error());
@@ -241,11 +246,9 @@ WorldFileResult parse_world(std::string_view text, std::string_view source) {
 }
 
 WorldFileResult load_world(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return failure(WorldFileError{path.string(), 0, 0, "", "cannot open the file"});
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_world(text.str(), path.string());
+  auto text = read_json_file(path);
+  if (!text) return failure(WorldFileError{path.string(), 0, 0, "", text.error().message});
+  return parse_world(text.value(), path.string());
 }
 
 std::filesystem::path default_world_path(const std::filesystem::path& exe_dir) {

@@ -45,3 +45,9 @@ foreach(g en-robot es-robot)
 endforeach()
 
 # The libFuzzer targets (fuzz_table, fuzz_analyzer) live in tools/fuzz (docs/fuzzing.md).
+
+# Hostile sentences, options and n-tuples through build/bin/ecg.
+construe_add_test(test_analyzer_hostile
+  SOURCES test_analyzer_hostile.cpp
+  LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_analyzer_hostile ecg grammar_en-robot)

@@ -15,3 +15,10 @@ add_dependencies(test_dialog_cli ecg grammar_en-robot grammar_es-robot)
 add_test(NAME dialog_tmux_chat
          COMMAND ${CMAKE_SOURCE_DIR}/tools/tmux_chat_check.sh ${CMAKE_BINARY_DIR}/bin/ecg)
 set_tests_properties(dialog_tmux_chat PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
+
+# Hostile use of the dialog: the timeout answered in words, unwritable --html/--svg targets,
+# control characters in a script (in process and through build/bin/ecg).
+construe_add_test(test_dialog_hostile
+  SOURCES test_dialog_hostile.cpp
+  LIBS construe_dialog construe_world)
+add_dependencies(test_dialog_hostile ecg grammar_en-robot)

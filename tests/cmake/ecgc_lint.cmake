@@ -6,3 +6,9 @@ construe_add_test(test_ecgc_lint
           test_ecgc_cli.cpp
   LIBS ecgc_lib nlohmann_json::nlohmann_json)
 add_dependencies(test_ecgc_lint ecgc)
+
+# Hostile grammars and builds through the ecgc binary (invalid UTF-8 in a literal, too many
+# constituents, files outside the grammar's folder, link loops and FIFOs, a killed build).
+construe_add_test(test_ecgc_hostile
+  SOURCES test_ecgc_hostile.cpp)
+add_dependencies(test_ecgc_hostile ecgc)

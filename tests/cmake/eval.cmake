@@ -6,3 +6,9 @@ construe_add_test(test_eval
   SOURCES test_eval.cpp test_coverage.cpp
   LIBS SQLite::SQLite3 nlohmann_json::nlohmann_json)
 add_dependencies(test_eval ecg ecgc grammar_en-robot grammar_es-robot)
+
+# Hostile use of the corpus tools: a missing or read-only store, a corpus path not in UTF-8.
+construe_add_test(test_eval_hostile
+  SOURCES test_eval_hostile.cpp
+  LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_eval_hostile ecg grammar_en-robot)

@@ -16,3 +16,13 @@ construe_add_test(test_table_corruption
   LIBS ecgc_verify construe_table)
 target_include_directories(test_table_corruption PRIVATE ${CMAKE_SOURCE_DIR}/tools/fuzz)
 target_compile_definitions(test_table_corruption PRIVATE ${TABLE_TEST_DEFINES} _GLIBCXX_ASSERTIONS)
+
+# Hostile table files through the loader and the tools: the compRobots table with any byte
+# changed (when ../shared is there), a FIFO, a sparse file over the size limit.
+construe_add_test(test_table_hostile
+  SOURCES test_table_hostile.cpp
+  LIBS construe_table)
+add_dependencies(test_table_hostile ecg ecgc)
+if(TARGET analyzer_test_tables)
+  add_dependencies(test_table_hostile analyzer_test_tables)
+endif()

@@ -6,6 +6,8 @@
 #include <regex>
 #include <sstream>
 
+#include "world/located_json.hpp"
+
 namespace construe::eval {
 namespace {
 
@@ -73,8 +75,13 @@ std::optional<std::string> check_ntuple(const json& ntuple, std::string_view tex
   }
   if (rest.size() < 2 || rest.front() != '=')
     return "ntuple: needs 'POINTER = JSON' or 'POINTER absent'";
-  json want = json::parse(rest.substr(1), nullptr, false);
-  if (want.is_discarded()) return "ntuple: the value is not JSON: " + trim(rest.substr(1));
+  // Bounded like every JSON input (nesting, size, duplicate keys): world/located_json.hpp.
+  auto parsed = world::parse_located_json(rest.substr(1));
+  if (!parsed) {
+    return "ntuple: the value is not JSON (" + parsed.error().message +
+           "): " + trim(rest.substr(1));
+  }
+  const json& want = parsed.value().value;
   if (!present) return "it is absent";
   if (json_close(ntuple.at(pointer), want)) return std::nullopt;
   return "it is " + ntuple.at(pointer).dump();
@@ -83,10 +90,14 @@ std::optional<std::string> check_ntuple(const json& ntuple, std::string_view tex
 std::optional<std::string> check_ntuple_file(const json& ntuple, std::string_view text,
                                              const std::string& base_dir) {
   std::filesystem::path path = std::filesystem::path(base_dir) / trim(text);
-  std::ifstream in(path);
-  if (!in) return "cannot read " + path.string();
-  json want = json::parse(in, nullptr, false);
-  if (want.is_discarded()) return path.string() + " is not JSON";
+  auto file = world::read_json_file(path);
+  if (!file) return "cannot read " + path.string() + ": " + file.error().message;
+  auto parsed = world::parse_located_json(file.value());
+  if (!parsed) {
+    return path.string() + ":" + std::to_string(parsed.error().line) +
+           " is not JSON: " + parsed.error().message;
+  }
+  const json& want = parsed.value().value;
   if (json_close(ntuple, want)) return std::nullopt;
   // The first differing field, so that the message is short.
   json diff = json::diff(want, ntuple);

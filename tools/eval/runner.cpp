@@ -182,6 +182,10 @@ void judge(const Config& config, const corpus::Item& item, ItemRun& run) {
       if (!why) continue;
       ++r.failed;
       std::string line = describe_failure(item, turn, e, *why);
+      // A search cut short may have missed the analysis the corpus expects: say so, since
+      // the same item may pass on a less loaded machine or with a longer timeout.
+      if (!o.analysis.stopped_by.empty())
+        line += " (the analysis was cut short by its " + o.analysis.stopped_by + " limit)";
       r.why += (r.why.empty() ? "" : "\n") + line;
       failures.push_back(std::move(line));
       run.failed_lines.back().push_back(e.line);

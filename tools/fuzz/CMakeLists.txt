@@ -1,6 +1,9 @@
 # libFuzzer targets (docs/fuzzing.md), built only with -DCONSTRUE_FUZZ=ON and clang:
 #   fuzz_table     bytes -> Table::from_bytes (checksum and size fixed up) -> every accessor
 #   fuzz_analyzer  bytes as an utterance -> Analyzer on a table built at start-up
+#   fuzz_grammar   bytes as a small project ("== KIND" lines between files) -> readers,
+#                  resolve, lower, and the table loader on what was written
+#   fuzz_world     bytes as a world file -> parse_world and check_spec
 # The code under test gets coverage instrumentation and ASan/UBSan; a fuzz build folder is
 # for these targets only (other executables there would lack the fuzzer runtime).
 if(NOT CONSTRUE_FUZZ)
@@ -13,7 +16,8 @@ endif()
 
 set(CONSTRUE_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined
                              -fno-omit-frame-pointer)
-foreach(lib construe_table construe_lexicon construe_semspec construe_analyzer)
+foreach(lib construe_table construe_lexicon construe_semspec construe_analyzer construe_world
+            ecgc_lib)
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${CONSTRUE_FUZZ_SANITIZERS})
 endforeach()
 
@@ -32,3 +36,9 @@ construe_fuzzer(fuzz_analyzer fuzz_analyzer.cpp)
 target_link_libraries(fuzz_analyzer PRIVATE construe_analyzer ecgc_lib)
 target_compile_definitions(fuzz_analyzer PRIVATE
   CONSTRUE_FUZZ_SEED_PREFS="${CMAKE_SOURCE_DIR}/tests/data/table/tiny/tiny.prefs")
+
+construe_fuzzer(fuzz_grammar fuzz_grammar.cpp)
+target_link_libraries(fuzz_grammar PRIVATE ecgc_lib construe_table)
+
+construe_fuzzer(fuzz_world fuzz_world.cpp)
+target_link_libraries(fuzz_world PRIVATE construe_world)

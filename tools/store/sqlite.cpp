@@ -2,6 +2,8 @@
 
 #include <sqlite3.h>
 
+#include <cstdio>
+
 namespace construe::sql {
 
 void Statement::Finalize::operator()(sqlite3_stmt* s) const {
@@ -88,6 +90,31 @@ Result<Db, Error> Db::open(const std::string& path) {
   db.db_.reset(raw);  // closed even when opening failed
   if (rc != SQLITE_OK) return Error{"cannot open the database " + path + ": " + db.error()};
   // Another process (a second `ecg eval`, `ecg compare`) may hold the lock briefly.
+  sqlite3_busy_timeout(raw, 10000);
+  return db;
+}
+
+Result<Db, Error> Db::open_read_only(const std::string& path, bool immutable) {
+  // A URI, so that the immutable parameter can be given; the path's own characters are
+  // percent-escaped where the URI syntax would read them.
+  std::string uri = "file:";
+  for (const char c : path) {
+    if (c == '%' || c == '?' || c == '#') {
+      char hex[4];
+      std::snprintf(hex, sizeof hex, "%%%02X",
+                    static_cast<unsigned>(static_cast<unsigned char>(c)));
+      uri += hex;
+    } else {
+      uri += c;
+    }
+  }
+  uri += "?mode=ro";
+  if (immutable) uri += "&immutable=1";
+  sqlite3* raw = nullptr;
+  int rc = sqlite3_open_v2(uri.c_str(), &raw, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr);
+  Db db;
+  db.db_.reset(raw);
+  if (rc != SQLITE_OK) return Error{"cannot open the database " + path + ": " + db.error()};
   sqlite3_busy_timeout(raw, 10000);
   return db;
 }

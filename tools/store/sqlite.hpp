@@ -54,6 +54,10 @@ class Db {
  public:
   // Opens (creating when missing) a database file; ":memory:" for a private one.
   static Result<Db, Error> open(const std::string& path);
+  // Opens an existing database for reading only: nothing is created or changed, so a store
+  // on a read-only file or folder can be read. `immutable`: the file is not locked either
+  // (a store whose folder cannot hold SQLite's lock files; it must not be written meanwhile).
+  static Result<Db, Error> open_read_only(const std::string& path, bool immutable);
   Result<void, Error> exec(const std::string& sql);
   Result<Statement, Error> prepare(std::string_view sql);
   std::int64_t last_insert_id() const;

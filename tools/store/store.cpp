@@ -1,6 +1,7 @@
 #include "store/store.hpp"
 
 #include <ctime>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 namespace construe::store {
@@ -173,6 +174,37 @@ Result<Store, Error> open_store(const std::string& path) {
   if (auto r = s.db.exec(kSchema); !r) return Error{path + ": " + r.error().message};
   if (auto r = check_version(s); !r) return Error{path + ": " + r.error().message};
   return s;
+}
+
+Result<Store, Error> read_store(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    return Error{"no result store at " + path + " (ecg eval --db " + path + " makes one)"};
+  // Read-only first; where SQLite cannot make its lock files beside a WAL database (a
+  // read-only folder), the file is read as immutable.
+  Error last{""};
+  for (const bool immutable : {false, true}) {
+    auto db = sql::Db::open_read_only(path, immutable);
+    if (!db) return db.error();
+    Store s{std::move(db).value()};
+    auto q = s.db.prepare("SELECT version FROM schema_info");
+    if (!q) {
+      last = Error{path + ": " + q.error().message};
+      continue;
+    }
+    auto row = q.value().step();
+    if (!row) {
+      last = Error{path + ": " + row.error().message};
+      continue;
+    }
+    if (row.value() && q.value().integer(0) > kSchemaVersion) {
+      return Error{path + ": the database has schema version " +
+                   std::to_string(q.value().integer(0)) + "; this ecg reads up to " +
+                   std::to_string(kSchemaVersion)};
+    }
+    return s;
+  }
+  return last;
 }
 
 Result<std::int64_t, Error> begin_run(Store& s, const RunInfo& run) {

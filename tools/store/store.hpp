@@ -63,6 +63,9 @@ struct Store {
 
 // Opens or creates the database and its schema; refuses a newer schema version.
 Result<Store, Error> open_store(const std::string& path);
+// Opens an existing store for reading (ecg compare): a missing file is an error, not a new
+// store, and a store that cannot be written (its file or its folder) is read all the same.
+Result<Store, Error> read_store(const std::string& path);
 // A new, incomplete run; returns its id.
 Result<std::int64_t, Error> begin_run(Store& s, const RunInfo& run);
 // One item's record and results, in one transaction (replacing an earlier record of the

@@ -54,7 +54,14 @@ class SourceManager {
   std::deque<File> files_;
 };
 
-// Reads a whole file; returns false (and leaves `out` empty) when it cannot be read.
+// Grammar files larger than this are refused (the largest ICSI file is about 4 MB): every
+// later stage holds the whole text and its tokens in memory.
+inline constexpr std::uint64_t kMaxSourceFileBytes = std::uint64_t{64} << 20;
+
+// Reads a whole file; returns false (and leaves `out` empty) when it cannot be read: it is
+// missing, a folder, a FIFO or device, a symbolic link loop, unreadable, or over
+// kMaxSourceFileBytes. The second form says which in `why`.
 bool read_file(const std::string& path, std::string& out);
+bool read_file(const std::string& path, std::string& out, std::string& why);
 
 }  // namespace ecgc

@@ -4,34 +4,46 @@
 //
 // Layout: a Header, then `section_count` SectionEntry records, then the sections, each at an
 // offset aligned to 8 bytes. Every field is little-endian and fixed-width; references are
-// indices or offsets, never pointers. `checksum` is XXH3-64 of every byte after the header.
-// A record type may only grow at its end and only with a new format version.
+// indices or offsets, never pointers. `checksum` covers every byte of the file but its own
+// eight (kChecksumSeedBytes, kChecksumBodyStart below), so that no byte of the header is
+// unchecked. A record type may only grow at its end and only with a new format version.
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <type_traits>
 
 namespace construe::format {
 
 inline constexpr std::array<char, 8> kMagic{'E', 'C', 'G', 'T', 'A', 'B', 'L', 'E'};
-inline constexpr std::uint32_t kFormatVersion = 1;
+// 2: the checksum covers the header too (format 1 left source_hash and reserved unchecked).
+inline constexpr std::uint32_t kFormatVersion = 2;
 inline constexpr std::uint32_t kNone = 0xffffffffu;
 inline constexpr std::uint32_t kAlignment = 8;
 // Limits the writer enforces and the reader relies on.
 inline constexpr std::uint32_t kMaxConstituents = 64;  // per construction: masks are u64
-inline constexpr std::uint64_t kMaxFileSize = std::uint64_t{1} << 31;
+// 256 MiB: fifty times the largest grammar's table, and a bound on what opening one maps.
+inline constexpr std::uint64_t kMaxFileSize = std::uint64_t{1} << 28;
 
 struct Header {
   std::array<char, 8> magic;
   std::uint32_t format_version;
   std::uint32_t header_size;  // sizeof(Header)
   std::uint64_t file_size;
-  std::uint64_t checksum;     // XXH3-64 of bytes [header_size, file_size)
+  std::uint64_t checksum;     // every other byte of the file (kChecksumSeedBytes)
   std::uint64_t source_hash;  // XXH3-64 of the grammar sources the table was built from
   std::uint32_t section_count;
   std::uint32_t reserved;
 };
+
+// checksum = XXH3-64, seeded with the XXH3-64 of the header bytes before `checksum`
+// [0, kChecksumSeedBytes), of the bytes after it [kChecksumBodyStart, file_size). Two one-shot
+// hashes rather than a streamed one, so that the long part can use the fastest vector unit.
+inline constexpr std::size_t kChecksumSeedBytes = 24;
+inline constexpr std::size_t kChecksumBodyStart = 32;
+static_assert(offsetof(Header, checksum) == kChecksumSeedBytes);
+static_assert(offsetof(Header, checksum) + sizeof(Header::checksum) == kChecksumBodyStart);
 
 struct SectionEntry {
   std::uint32_t id;           // SectionId
