@@ -48,7 +48,7 @@ TEST_CASE("ecg analyze refuses --max-words and --timeout out of range", "[analyz
       {{"--max-words", "60000"},
        "ecg analyze: --max-words must be between 1 and 1000, got 60000\n"},
       {{"--timeout", "-5"}, "ecg analyze: --timeout must be between 0 and 600000, got -5\n"},
-      {{"-n", "-3"}, "ecg analyze: -n must be between 0 and 1000, got -3\n"},
+      {{"--n", "-3"}, "ecg analyze: --n must be between 0 and 1000, got -3\n"},
   };
   for (const Case& c : cases) {
     std::vector<std::string> args{"analyze"};

@@ -121,7 +121,7 @@ TEST_CASE("analyzer options out of range are refused by name", "[analyzer][limit
   CHECK(construe::check_options(o) == "--timeout must be between 0 and 600000, got -5");
   o = {};
   o.num_analyses = -2;
-  CHECK(construe::check_options(o) == "-n must be between 0 and 1000, got -2");
+  CHECK(construe::check_options(o) == "--n must be between 0 and 1000, got -2");
 }
 
 TEST_CASE("1000 words with the word limit at its ceiling stay bounded", "[analyzer][limits]") {

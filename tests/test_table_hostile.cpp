@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cstddef>
+#include <cstring>
 #include <fstream>
 
 #include "construe/table_format.hpp"

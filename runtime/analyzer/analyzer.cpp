@@ -209,7 +209,7 @@ std::string check_options(const AnalyzerOptions& o) {
   };
   for (std::string e : {range("--max-words", o.max_words, 1, kMaxWordsCeiling),
                         range("--timeout", o.timeout_ms, 0, kMaxTimeoutMs),
-                        range("-n", o.num_analyses, 0, kMaxNumAnalyses)}) {
+                        range("--n", o.num_analyses, 0, kMaxNumAnalyses)}) {
     if (!e.empty()) return e;
   }
   return "";
