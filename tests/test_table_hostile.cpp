@@ -12,6 +12,9 @@
 #include <fstream>
 
 #include "construe/table_format.hpp"
+#include "ecgc/grammar.hpp"
+#include "ecgc/load.hpp"
+#include "ecgc/lower.hpp"
 #include "table/table.hpp"
 #include "test_hostile_support.hpp"
 
@@ -136,4 +139,21 @@ TEST_CASE("a table file over the size limit is refused before it is mapped", "[t
   REQUIRE_FALSE(z);
   CHECK(z.error().message == zeros.string() + ": not a construction table (wrong magic bytes)");
   hostile::fs::remove_all(dir);
+}
+
+TEST_CASE("a table with empty sections, as the writer makes it, loads", "[table][hostile]") {
+  // Found by fuzz_grammar: an empty project resolves without an error, and the writer gave
+  // the sections nothing was written to (schemas, constructions, nodes) a record size of 1,
+  // which the loader refuses.
+  ecgc::Project project;
+  ecgc::Diagnostics diags;
+  const ecgc::Grammar grammar = ecgc::resolve(project, diags);
+  REQUIRE_FALSE(diags.has_errors());
+  ecgc::TableSummary summary;
+  std::vector<std::byte> bytes = ecgc::build_table(grammar, project, diags, summary);
+  REQUIRE_FALSE(diags.has_errors());
+  auto table = Table::from_bytes(std::move(bytes));
+  INFO((table ? std::string() : table.error().message));
+  REQUIRE(table);
+  CHECK(table.value().constructions().empty());
 }

@@ -506,6 +506,15 @@ std::string constraint_text(const Grammar& g, const ConstraintInfo& k, bool with
 std::vector<std::byte> build_table(const Grammar& grammar, const Project& project,
                                    Diagnostics& diags, TableSummary& summary) {
   lower::Lowering L{grammar, project, diags, TableWriter{}, {}, {}, {}, {}, {}, 0, {}, 0};
+  // Sections that may stay empty (a grammar without schemas, without constructions) still
+  // need their record size: the loader checks it even for an empty section.
+  L.w.declare(lower::fmt::SectionId::StringRefs, sizeof(lower::fmt::StringRef));
+  L.w.declare(lower::fmt::SectionId::Types, sizeof(lower::fmt::TypeRecord));
+  L.w.declare(lower::fmt::SectionId::Ancestors, sizeof(std::uint64_t));
+  L.w.declare(lower::fmt::SectionId::Schemas, sizeof(lower::fmt::SchemaRecord));
+  L.w.declare(lower::fmt::SectionId::Constructions, sizeof(lower::fmt::ConstructionRecord));
+  L.w.declare(lower::fmt::SectionId::Nodes, sizeof(lower::fmt::NodeRecord));
+  L.w.declare(lower::fmt::SectionId::Arcs, sizeof(lower::fmt::ArcRecord));
   lower::lower_types(L);
   lower::lower_schemas(L);
   lower::find_reached_constituents(L);

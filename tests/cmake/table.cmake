@@ -21,7 +21,7 @@ target_compile_definitions(test_table_corruption PRIVATE ${TABLE_TEST_DEFINES} _
 # changed (when ../shared is there), a FIFO, a sparse file over the size limit.
 construe_add_test(test_table_hostile
   SOURCES test_table_hostile.cpp
-  LIBS construe_table)
+  LIBS ecgc_lib construe_table)
 add_dependencies(test_table_hostile ecg ecgc)
 if(TARGET analyzer_test_tables)
   add_dependencies(test_table_hostile analyzer_test_tables)
