@@ -14,7 +14,7 @@ using nlohmann::json;
 namespace {
 
 hostile::Ran ecg(std::vector<std::string> args, const std::string& input = "") {
-  args.insert(args.begin(), hostile::bin("ecg").string());
+  args.insert(args.begin(), hostile::binary("ecg").string());
   return hostile::run(args, input);
 }
 
@@ -29,7 +29,7 @@ TEST_CASE("a sentence that is not UTF-8 gets a record with the error", "[analyze
     for (const bool from_stdin : {true, false}) {
       const hostile::Ran r = from_stdin ? ecg({command}, kLatin1 + "\n") : ecg({command, kLatin1});
       INFO(r.err);
-      CHECK(r.signal == 0);  // SIGABRT before
+      CHECK(r.status != -1);  // SIGABRT before
       CHECK(r.status == 1);
       const json record = json::parse(r.out);  // valid JSON, the bad byte as U+FFFD
       CHECK(record.dump().find("\xef\xbf\xbd") != std::string::npos);

@@ -1,13 +1,17 @@
 // Hostile use of the dialog: a sentence the analyzer cannot finish in time is answered with
 // "I ran out of time" (the limit is in the record); `ecg chat --html FILE` / `--svg DIR`
 // aimed at a folder or an unwritable place fail at once with the reason and leave no .tmp
-// file; control characters in a script are never echoed raw to the terminal.
+// file; control characters in a script are never echoed raw to the terminal; the Graphviz
+// call behind --html runs no shell, so a hostile TMPDIR runs nothing.
 #include <catch2/catch.hpp>
 
-#include "dialog/session.hpp"
+#include <fstream>
+
+#include "construe/dialog/session.hpp"
+#include "construe/process/process.hpp"
+#include "construe/world/sim_world.hpp"
+#include "construe/world/world_file.hpp"
 #include "test_hostile_support.hpp"
-#include "world/sim_world.hpp"
-#include "world/world_file.hpp"
 
 using namespace construe;
 using hostile::fs::path;
@@ -17,7 +21,7 @@ namespace {
 const path kWorld = path(CONSTRUE_SOURCE_DIR) / "tests/data/dialog/small-world.json";
 
 hostile::Ran chat(std::vector<std::string> args, const std::string& script) {
-  args.insert(args.begin(), {hostile::bin("ecg").string(), "chat", "-w", kWorld.string()});
+  args.insert(args.begin(), {hostile::binary("ecg").string(), "chat", "-w", kWorld.string()});
   return hostile::run(args, script);
 }
 
@@ -84,4 +88,35 @@ TEST_CASE("ecg chat shows control characters of a script as escapes", "[dialog][
   CHECK(r.out.find('\x07') == std::string::npos);
   CHECK(r.out.find("you: where is the \\x1b[2Jgreen\\x07 box\\x1b]0;pwned\\x07?") !=
         std::string::npos);
+}
+
+TEST_CASE("the Graphviz call of ecg chat --html runs no shell, whatever TMPDIR holds",
+          "[dialog][hostile]") {
+  // A stand-in `dot` first in PATH (Graphviz need not be installed), and a TMPDIR whose name
+  // is a shell command: the page was drawn by `popen("dot -Tsvg '$TMPDIR/...'")` before.
+  const path dir = hostile::scratch("dot_injection");
+  const path fake_bin = dir / "bin";
+  const path tmp = dir / "tmp'$(touch injected)'";
+  hostile::fs::create_directories(fake_bin);
+  hostile::fs::create_directories(tmp);
+  {
+    std::ofstream dot(fake_bin / "dot");
+    dot << "#!/bin/sh\ncat > /dev/null\n"
+           "echo '<svg xmlns=\"http://www.w3.org/2000/svg\"><title>stand-in</title></svg>'\n";
+  }
+  hostile::fs::permissions(fake_bin / "dot", hostile::fs::perms::owner_all);
+  const path page = dir / "page.html";
+  construe::process::Options options;
+  options.input = "where is the green box?\n";
+  options.working_dir = dir;
+  options.environment = {{"PATH", fake_bin.string() + ":/usr/bin:/bin"}, {"TMPDIR", tmp.string()}};
+  auto ran = construe::process::run(
+      {hostile::binary("ecg").string(), "chat", "-w", kWorld.string(), "--html", page.string()},
+      options);
+  REQUIRE(ran);
+  INFO(ran.value().err);
+  CHECK(ran.value().exit_code == 0);
+  CHECK_FALSE(hostile::fs::exists(dir / "injected"));
+  CHECK(hostile::slurp(page).find("<title>stand-in</title>") != std::string::npos);
+  hostile::fs::remove_all(dir);
 }

@@ -7,7 +7,6 @@
 
 #include <sys/stat.h>
 
-#include <csignal>
 #include <fstream>
 
 #include "test_hostile_support.hpp"
@@ -38,7 +37,7 @@ void replace_in(const path& file, const std::string& from, const std::string& to
 }
 
 hostile::Ran ecgc(const std::vector<std::string>& args) {
-  std::vector<std::string> argv{hostile::bin("ecgc").string()};
+  std::vector<std::string> argv{hostile::binary("ecgc").string()};
   argv.insert(argv.end(), args.begin(), args.end());
   return hostile::run(argv);
 }
@@ -125,9 +124,9 @@ TEST_CASE("a build killed while writing its table leaves no temporary file", "[e
   const path prefs = path(CONSTRUE_SOURCE_DIR) / "grammars/en-robot/en-robot.prefs";
   // A file size limit below the table's size: the kernel kills ecgc (SIGXFSZ) in the middle
   // of writing it, the way an interrupted build stops.
-  const hostile::Ran r = hostile::run({"prlimit", "--fsize=20000", hostile::bin("ecgc").string(),
+  const hostile::Ran r = hostile::run({"prlimit", "--fsize=20000", hostile::binary("ecgc").string(),
                                        "build", prefs.string(), "-o", (dir / "en.ecgt").string()});
-  CHECK(r.signal == SIGXFSZ);
+  CHECK(r.status == -1);  // ended by the signal
   CHECK(hostile::fs::is_empty(dir));
   hostile::fs::remove_all(dir);
 }

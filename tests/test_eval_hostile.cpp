@@ -19,7 +19,7 @@ const path kCorpora = path(CONSTRUE_SOURCE_DIR) / "corpora";
 // `ecg ARGS`, as an unprivileged user when the test runs as root (whom file modes do not
 // stop), so that a read-only store is read-only for the process.
 hostile::Ran ecg_unprivileged(std::vector<std::string> args) {
-  args.insert(args.begin(), hostile::bin("ecg").string());
+  args.insert(args.begin(), hostile::binary("ecg").string());
   if (::geteuid() == 0) {
     args.insert(args.begin(), {"setpriv", "--reuid=nobody", "--regid=nogroup", "--clear-groups"});
   }
@@ -32,7 +32,7 @@ TEST_CASE("ecg compare --list on a missing store creates nothing", "[eval][hosti
   const path dir = hostile::scratch("missing_store");
   const path db = dir / "none.sqlite";
   const hostile::Ran r =
-      hostile::run({hostile::bin("ecg").string(), "compare", "--list", "--db", db.string()});
+      hostile::run({hostile::binary("ecg").string(), "compare", "--list", "--db", db.string()});
   CHECK(r.status == 2);
   CHECK(r.err == "ecg compare: no result store at " + db.string() + " (ecg eval --db " +
                      db.string() + " makes one)\n");
@@ -46,8 +46,8 @@ TEST_CASE("ecg compare reads a store in a read-only folder", "[eval][hostile]") 
   const path db = dir / "eval.sqlite";
   const path corpus = kCorpora / "en-robot/questions.corpus";
   for (int i = 0; i < 2; ++i) {
-    const hostile::Ran e =
-        hostile::run({hostile::bin("ecg").string(), "eval", corpus.string(), "--db", db.string()});
+    const hostile::Ran e = hostile::run(
+        {hostile::binary("ecg").string(), "eval", corpus.string(), "--db", db.string()});
     INFO(e.err);
     REQUIRE(e.status == 0);
   }
@@ -74,9 +74,9 @@ TEST_CASE("ecg eval refuses a corpus path that is not UTF-8 by name", "[eval][ho
   const path dir = hostile::scratch("latin1_path");
   const path corpus = dir / "caf\xe9.corpus";  // Latin-1 e-acute
   hostile::fs::copy_file(kCorpora / "en-robot/questions.corpus", corpus);
-  const hostile::Ran r = hostile::run({hostile::bin("ecg").string(), "eval", corpus.string(),
+  const hostile::Ran r = hostile::run({hostile::binary("ecg").string(), "eval", corpus.string(),
                                        "--db", (dir / "eval.sqlite").string()});
-  CHECK(r.signal == 0);  // it aborted (SIGABRT) on the store's JSON before
+  CHECK(r.status != -1);  // it aborted (SIGABRT) on the store's JSON before
   CHECK(r.status == 2);
   CHECK(r.err.find("ecg eval: the corpus path '") == 0);
   CHECK(r.err.find("caf\\xe9.corpus' is not valid UTF-8 (byte ") != std::string::npos);

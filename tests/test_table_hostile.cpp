@@ -11,11 +11,11 @@
 #include <cstring>
 #include <fstream>
 
+#include "construe/table/table.hpp"
 #include "construe/table_format.hpp"
 #include "ecgc/grammar.hpp"
 #include "ecgc/load.hpp"
 #include "ecgc/lower.hpp"
-#include "table/table.hpp"
 #include "test_hostile_support.hpp"
 
 namespace fmt = construe::format;
@@ -92,13 +92,14 @@ TEST_CASE("ecgc dump and ecg analyze refuse a table with any header field change
     std::vector<std::byte> bytes = good;
     bytes[at] ^= std::byte{0x01};
     write_bytes(bad, bytes);
-    const hostile::Ran dump = hostile::run({hostile::bin("ecgc").string(), "dump", bad.string()});
-    CHECK(dump.signal == 0);
+    const hostile::Ran dump =
+        hostile::run({hostile::binary("ecgc").string(), "dump", bad.string()});
+    CHECK(dump.status != -1);
     CHECK(dump.status != 0);
     CHECK(dump.err.find(bad.string()) != std::string::npos);
     const hostile::Ran analyze = hostile::run(
-        {hostile::bin("ecg").string(), "analyze", "-t", bad.string(), "Robot1, move north!"});
-    CHECK(analyze.signal == 0);
+        {hostile::binary("ecg").string(), "analyze", "-t", bad.string(), "Robot1, move north!"});
+    CHECK(analyze.status != -1);
     CHECK(analyze.status == 2);
     CHECK(analyze.out.empty());
   }
@@ -114,7 +115,7 @@ TEST_CASE("a FIFO given as the table is refused at once", "[table][hostile]") {
   REQUIRE_FALSE(t);
   CHECK(t.error().message == "table " + fifo.string() + " is not a regular file");
   const hostile::Ran r =
-      hostile::run({hostile::bin("ecg").string(), "analyze", "-t", fifo.string(), "hello"});
+      hostile::run({hostile::binary("ecg").string(), "analyze", "-t", fifo.string(), "hello"});
   CHECK(r.status == 2);
   CHECK(r.err.find("is not a regular file") != std::string::npos);
   hostile::fs::remove_all(dir);

@@ -1,9 +1,12 @@
-#include "cli/common.hpp"
+#include "common.hpp"
 
 #include <unistd.h>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+
+#include "construe/options/options.hpp"
+#include "construe/text/utf8.hpp"
 
 namespace construe::cli {
 namespace po = boost::program_options;
@@ -46,24 +49,10 @@ std::optional<Table> open_table(const TableOptions& t, std::string_view command)
 
 int parse_args(Args args, po::options_description& opts, std::vector<std::string>& positional,
                std::string_view usage) {
-  po::options_description all;
-  all.add(opts);
-  all.add_options()("positional", po::value<std::vector<std::string>>(&positional));
-  po::positional_options_description pos;
-  pos.add("positional", -1);
   po::variables_map vm;
-  try {
-    std::vector<std::string> words(args.begin(), args.end());
-    po::store(po::command_line_parser(words).options(all).positional(pos).run(), vm);
-    po::notify(vm);
-  } catch (const po::error& e) {
-    std::cerr << "ecg: " << e.what() << "\nusage: " << usage << '\n' << opts;
-    return 2;
-  }
-  if (vm.count("help")) {
-    std::cout << "usage: " << usage << '\n' << opts;
-    return 0;
-  }
+  const options::Command command{"ecg", usage, "positional", -1};
+  if (auto status = options::parse(command, args, opts, vm)) return *status;
+  if (vm.count("positional") != 0) positional = vm["positional"].as<std::vector<std::string>>();
   return -1;
 }
 
@@ -107,30 +96,23 @@ nlohmann::json tree_json(const Table& t, const AnalysisResult& r, const Analysis
 }
 
 std::string not_utf8(std::string_view text) {
-  for (std::size_t pos = 0; pos < text.size();) {
-    char32_t cp = 0;
-    const std::size_t n = utf8_decode(text, pos, cp);
-    if (n > 0) {
-      pos += n;
-      continue;
+  const std::size_t pos = construe::text::first_invalid_utf8(text);
+  if (pos == std::string_view::npos) return "";
+  std::string shown;
+  for (const char c : text) {
+    const auto b = static_cast<unsigned char>(c);
+    if (b >= 0x20 && b < 0x7f) {
+      shown += c;
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", b);
+      shown += hex;
     }
-    std::string shown;
-    for (const char c : text) {
-      const auto b = static_cast<unsigned char>(c);
-      if (b >= 0x20 && b < 0x7f) {
-        shown += c;
-      } else {
-        char hex[8];
-        std::snprintf(hex, sizeof hex, "\\x%02x", b);
-        shown += hex;
-      }
-    }
-    char at[80];
-    std::snprintf(at, sizeof at, " is not valid UTF-8 (byte %zu is 0x%02x)", pos,
-                  static_cast<unsigned>(static_cast<unsigned char>(text[pos])));
-    return "'" + shown + "'" + at;
   }
-  return "";
+  char at[80];
+  std::snprintf(at, sizeof at, " is not valid UTF-8 (byte %zu is 0x%02x)", pos,
+                static_cast<unsigned>(static_cast<unsigned char>(text[pos])));
+  return "'" + shown + "'" + at;
 }
 
 std::string terminal_text(std::string_view text) {
@@ -138,7 +120,7 @@ std::string terminal_text(std::string_view text) {
   out.reserve(text.size());
   for (std::size_t pos = 0; pos < text.size();) {
     char32_t cp = 0;
-    const std::size_t n = utf8_decode(text, pos, cp);
+    const std::size_t n = construe::text::decode_utf8(text, pos, cp);
     if (n == 0) {
       out += "\xEF\xBF\xBD";  // U+FFFD
       ++pos;

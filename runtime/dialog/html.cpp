@@ -1,17 +1,16 @@
-#include "dialog/html.hpp"
+#include "html.hpp"
 
-#include <unistd.h>
-
-#include <cstdio>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
+#include <chrono>
 #include <sstream>
 
-#include "dialog/explain.hpp"
-#include "dialog/scene_svg.hpp"
+#include "construe/dialog/explain.hpp"
+#include "construe/process/process.hpp"
+#include "construe/text/markup.hpp"
+#include "scene_svg.hpp"
 
 namespace construe::dialog {
+
+using text::escape_markup;
 
 namespace {
 
@@ -32,7 +31,7 @@ summary { cursor: pointer; color: #555; }
 )";
 
 std::string h(std::string_view s) {
-  return xml_escape(s);
+  return escape_markup(s);
 }
 
 // Cuts what comes before the <svg element (the XML prolog and doctype of dot's output).
@@ -51,30 +50,18 @@ std::string speaker_line(std::string_view speaker, std::string_view text, std::s
 }  // namespace
 
 bool have_dot() {
-  static const bool found = std::system("command -v dot >/dev/null 2>&1") == 0;
-  return found;
+  return construe::process::find_program("dot").has_value();
 }
 
+// Graphviz reads the graph on its standard input: no temporary file, and no shell sees a
+// path (TMPDIR once went into a shell command line) or the user's words in the graph.
 std::optional<std::string> dot_to_svg(std::string_view dot) {
-  if (!have_dot()) return std::nullopt;
-  std::string path = (std::filesystem::temp_directory_path() / "construe-dot-XXXXXX").string();
-  const int fd = mkstemp(path.data());
-  if (fd < 0) return std::nullopt;
-  const bool written = write(fd, dot.data(), dot.size()) == static_cast<ssize_t>(dot.size());
-  close(fd);
-  std::string out;
-  if (written) {
-    // The path is ours (mkstemp: letters and digits), so quoting it is enough.
-    if (FILE* p = popen(("dot -Tsvg '" + path + "' 2>/dev/null").c_str(), "r")) {
-      char buf[4096];
-      std::size_t n;
-      while ((n = std::fread(buf, 1, sizeof buf, p)) > 0)
-        out.append(buf, n);
-      if (pclose(p) != 0) out.clear();
-    }
-  }
-  std::filesystem::remove(path);
-  std::string svg = svg_element(out);
+  construe::process::Options options;
+  options.input = std::string(dot);
+  options.timeout = std::chrono::seconds(20);  // a pathological graph must not stop the dialog
+  auto ran = construe::process::run({"dot", "-Tsvg"}, options);
+  if (!ran || !ran.value().ok()) return std::nullopt;
+  std::string svg = svg_element(ran.value().out);
   if (svg.empty()) return std::nullopt;
   return svg;
 }

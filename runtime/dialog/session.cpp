@@ -1,11 +1,11 @@
-#include "dialog/session.hpp"
+#include "construe/dialog/session.hpp"
 
 #include <chrono>
 #include <unordered_map>
 
-#include "solver/reference_query.hpp"
-#include "specializer/discourse.hpp"
-#include "specializer/specializer.hpp"
+#include "construe/solver/reference_query.hpp"
+#include "construe/specializer/discourse.hpp"
+#include "construe/specializer/specializer.hpp"
 
 namespace construe::dialog {
 
@@ -46,8 +46,9 @@ std::string quoted_words(const AnalysisResult& r, const std::vector<std::uint32_
 std::string not_understood_reply(const AnalysisResult& r, std::string_view input) {
   if (input.find_first_not_of(" \t\r\n") == std::string_view::npos) return "Please say something.";
   if (!r.error.empty() && r.tokens.empty()) return "Sorry, I cannot read that: " + r.error + ".";
-  if (r.stopped_by == "timeout") return "Sorry, I ran out of time on that sentence.";
-  if (!r.stopped_by.empty() && !r.ok)
+  // A search cut short by a limit: the sentence may well be fine, so say what happened.
+  if (!r.ok && r.stopped_by == "timeout") return "Sorry, I ran out of time on that sentence.";
+  if (!r.ok && !r.stopped_by.empty())
     return "Sorry, that sentence is too much for me: my " + r.stopped_by + " limit stopped me.";
   if (!r.unknown_words.empty()) {
     return "Sorry, I don't know the word" + std::string(r.unknown_words.size() > 1 ? "s " : " ") +

@@ -1,4 +1,4 @@
-#include "world/located_json.hpp"
+#include "construe/world/located_json.hpp"
 
 #include <cctype>
 #include <fstream>
@@ -43,19 +43,9 @@ class CountingIterator {
   std::size_t* consumed_;
 };
 
-// JSON pointer escaping of one reference token (RFC 6901).
-std::string escape_token(const std::string& key) {
-  std::string out;
-  for (const char c : key) {
-    if (c == '~') {
-      out += "~0";
-    } else if (c == '/') {
-      out += "~1";
-    } else {
-      out += c;
-    }
-  }
-  return out;
+// The pointer to member `key` of the object at `parent` (nlohmann escapes ~ and /).
+std::string child_pointer(const std::string& parent, const std::string& key) {
+  return (nlohmann::json::json_pointer(parent) / key).to_string();
 }
 
 // Thrown from the parser's callback to stop reading at once; carries the reason.
@@ -93,7 +83,7 @@ class PointerTracker {
           f.key = parsed.get<std::string>();
           if (!f.keys.insert(f.key).second)
             throw Refused{"the key \"" + f.key + "\" is given twice"};
-          record(f.path + "/" + escape_token(f.key));
+          record(child_pointer(f.path, f.key));
         }
         break;
       case Event::value:
@@ -117,7 +107,7 @@ class PointerTracker {
     if (frames_.empty()) return "";
     Frame& f = frames_.back();
     if (f.is_array) return f.path + "/" + std::to_string(++f.index);
-    return f.path + "/" + escape_token(f.key);
+    return child_pointer(f.path, f.key);
   }
 
   void record(const std::string& pointer) {
@@ -187,8 +177,7 @@ Result<std::string, Error> read_json_file(const std::filesystem::path& path) {
   std::error_code ec;
   const auto st = std::filesystem::status(path, ec);
   if (ec || !std::filesystem::exists(st)) return failure(Error{"cannot open the file"});
-  if (!std::filesystem::is_regular_file(st))
-    return failure(Error{"it is not a regular file"});
+  if (!std::filesystem::is_regular_file(st)) return failure(Error{"it is not a regular file"});
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (!ec && size > kMaxJsonBytes) {
     return failure(Error{"the file is " + std::to_string(size) + " bytes; at most " +

@@ -12,12 +12,12 @@
 #include <string_view>
 #include <vector>
 
+#include "construe/table/table.hpp"
 #include "ecgc/diagnostic.hpp"
 #include "ecgc/grammar.hpp"
 #include "ecgc/load.hpp"
 #include "ecgc/lower.hpp"
 #include "ecgc/parse.hpp"
-#include "table/table.hpp"
 
 namespace {
 
@@ -57,8 +57,7 @@ void read_part(const Part& part, std::size_t index, ecgc::Project& project,
     const ecgc::FileId id = project.sources.add(path, part.text);
     if (project.groups.empty()) project.groups.push_back({"fuzz", {}, {}});
     std::string package = "global";
-    project.groups.back().files.push_back(
-        ecgc::parse_grammar(id, project.sources, diags, package));
+    project.groups.back().files.push_back(ecgc::parse_grammar(id, project.sources, diags, package));
   } else if (part.kind == "ont") {
     const ecgc::FileId id = project.sources.add(path, part.text);
     project.ontologies.push_back(ecgc::parse_ontology(id, project.sources, diags));
