@@ -9,6 +9,7 @@
 #include "ecgc/checks.hpp"
 #include "ecgc/load.hpp"
 #include "ecgc/parse.hpp"
+#include "ecgc/replies.hpp"
 #include "test_ecgc_files_support.hpp"
 
 namespace fs = std::filesystem;
@@ -24,9 +25,31 @@ struct Kind {
 };
 
 constexpr Kind kKinds[] = {
-    {"ontology", ".ont"}, {"tokens", ".tokens"},     {"ecgmorph", ".ecgmorph"},
-    {"table", ".morph"},  {"mappings", ".mappings"}, {"prefs", ".prefs"},
+    {"ontology", ".ont"},    {"tokens", ".tokens"},     {"ecgmorph", ".ecgmorph"},
+    {"table", ".morph"},     {"mappings", ".mappings"}, {"prefs", ".prefs"},
+    {"replies", ".replies"},
 };
+
+// A reply case is its own lines on top of a grammar's whole reply file, so that it can
+// have one defect: "# base: en-robot" appends grammars/en-robot/en-robot.replies, and
+// "minus: PREFIX" leaves out the base's lines that start with PREFIX.
+std::string with_base(std::string text) {
+  const std::string tag = "# base: ";
+  if (text.rfind(tag, 0) != 0) return text;
+  std::string first = text.substr(tag.size(), text.find('\n') - tag.size());
+  std::string minus;
+  if (const std::size_t at = first.find(" minus: "); at != std::string::npos) {
+    minus = first.substr(at + 8);
+    first = first.substr(0, at);
+  }
+  std::ifstream in(fs::path(CONSTRUE_SOURCE_DIR) / "grammars" / first / (first + ".replies"));
+  REQUIRE(in);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (minus.empty() || line.rfind(minus, 0) != 0) text += line + "\n";
+  }
+  return text;
+}
 
 // Parses one corpus file the way its kind is read and returns the diagnostics summary.
 Strings diagnose(const Kind& kind, const fs::path& path) {
@@ -40,6 +63,13 @@ Strings diagnose(const Kind& kind, const fs::path& path) {
   files_test::Parsed p;
   std::string text;
   REQUIRE(ecgc::read_file(path.string(), text));
+  if (std::string_view(kind.folder) == "replies") {
+    ecgc::Project project;
+    ecgc::Diagnostics diags;
+    project.replies = project.sources.add(path.string(), with_base(std::move(text)));
+    ecgc::compile_replies(project, ecgc::Grammar{}, diags);
+    return files_test::summary(diags, project.sources, *project.replies);
+  }
   files_test::add(p, std::move(text), path.string());
   std::string_view k = kind.folder;
   if (k == "ontology") {
@@ -120,6 +150,12 @@ TEST_CASE("golden: every corpus file gives exactly its expected diagnostics", "[
                          "prefs-bad-value",
                          "prefs-repeated-setting",
                          "prefs-syntax",
+                         "reply-duplicate",
+                         "reply-missing-wording",
+                         "reply-syntax",
+                         "reply-unknown-feature",
+                         "reply-unknown-name",
+                         "reply-unknown-slot",
                          "token-bad-format",
                          "unknown-character",
                          "unterminated-comment",

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "solver/solver.hpp"
+#include "test_reply_support.hpp"
 #include "world/sim_world.hpp"
 #include "world/world_file.hpp"
 
@@ -40,7 +41,7 @@ Ran run(const std::string& name, std::uint64_t seed = 1) {
   solver::Session session(seed);
   Ran r;
   r.before = w.objects();
-  r.outcome = solver::solve(ntuple(name), w, session);
+  r.outcome = testing::worded(solver::solve(ntuple(name), w, session));
   r.after = w.objects();
   CHECK(r.outcome.world.size() == r.after.size());
   return r;
@@ -318,20 +319,21 @@ TEST_CASE("a conditional step of a sequence acts only when its condition holds",
   };
   world::SimWorld red_world = default_world();
   solver::Session s1;
-  const solver::Outcome red = solver::solve(with_box("box3"), red_world, s1);
+  const solver::Outcome red = testing::worded(solver::solve(with_box("box3"), red_world, s1));
   CHECK(red.status == solver::Status::done);
   CHECK(red.reply == "OK, I moved to box3, then pushed box3 1.0 m north, since box3 is red.");
   CHECK(red_world.object("box3")->pose.y == Approx(-2.0).margin(0.1));
   world::SimWorld blue_world = default_world();
   solver::Session s2;
-  const solver::Outcome blue = solver::solve(with_box("box1"), blue_world, s2);
+  const solver::Outcome blue = testing::worded(solver::solve(with_box("box1"), blue_world, s2));
   CHECK(blue.status == solver::Status::done);
   CHECK(blue.reply ==
         "OK, I moved to box1, then did nothing more, because box1 is not red (it is blue).");
   CHECK(blue_world.object("box1")->pose.y == Approx(2.0).margin(0.01));
   json no_condition = with_box("box1");
   no_condition["process"]["processes"][1].erase("condition");
-  CHECK(solver::solve(no_condition, blue_world, s2).status == solver::Status::error);
+  CHECK(testing::worded(solver::solve(no_condition, blue_world, s2)).status ==
+        solver::Status::error);
 }
 
 TEST_CASE("the outcome names the objects singular descriptors were found to be",
@@ -357,9 +359,9 @@ TEST_CASE("a group of objects is pushed member by member", "[solver][commands]")
   world::SimWorld w = default_world();
   solver::Session s;
   const std::vector<ObjectInfo> before = w.objects();
-  const solver::Outcome o = solver::solve(bad, w, s);
+  const solver::Outcome o = testing::worded(solver::solve(bad, w, s));
   CHECK(o.status == solver::Status::refused);
   CHECK(get(w.objects(), "box1").pose.y == get(before, "box1").pose.y);
   bad["process"]["acted_upon"] = json::array();
-  CHECK(solver::solve(bad, w, s).status == solver::Status::error);
+  CHECK(testing::worded(solver::solve(bad, w, s)).status == solver::Status::error);
 }

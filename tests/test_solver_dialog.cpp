@@ -6,6 +6,7 @@
 
 #include "solver/run_loop.hpp"
 #include "solver/solver.hpp"
+#include "test_reply_support.hpp"
 #include "world/sim_world.hpp"
 #include "world/world_file.hpp"
 
@@ -37,7 +38,7 @@ struct Dialog {
   world::SimWorld world = default_world();
   solver::Session session;
   solver::Outcome say(const std::string& name) {
-    return solver::solve(ntuple(name), world, session);
+    return testing::worded(solver::solve(ntuple(name), world, session));
   }
 };
 
@@ -123,8 +124,9 @@ TEST_CASE("the run loop carries the clarification from one n-tuple to the next",
   world::SimWorld w = default_world();
   solver::Session session;
   std::vector<json> records;
-  solver::run_ntuples({ntuple("push_red_box_south"), ntuple("fragment_the_small_one")}, w, session,
-                      [&](const json& r) { records.push_back(r); });
+  solver::run_ntuples(
+      {ntuple("push_red_box_south"), ntuple("fragment_the_small_one")}, w, session,
+      [&](solver::Outcome o) { records.push_back(solver::to_json(testing::worded(o))); });
   REQUIRE(records.size() == 2);
   CHECK(records[0]["status"] == "clarify");
   CHECK(records[0]["pending"]["pointer"] == "/process/acted_upon");

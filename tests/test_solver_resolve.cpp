@@ -8,7 +8,7 @@
 #include "solver/reference_query.hpp"
 #include "solver/resolve.hpp"
 #include "solver/spatial.hpp"
-#include "solver/words.hpp"
+#include "test_reply_support.hpp"
 #include "world/sim_world.hpp"
 #include "world/world_file.hpp"
 
@@ -122,7 +122,7 @@ TEST_CASE("a definite description that fits several asks which", "[solver][resol
   const Ambiguous& a = std::get<Ambiguous>(f);
   CHECK(a.pointer == "/d");
   CHECK(a.candidates == Names{"box3", "box4"});
-  CHECK(a.words == "red box");
+  CHECK(reply::describe(testing::english(), a.described) == "red box");
   // The biggest box is a three-way tie.
   Found big = resolve(desc({{"type", "box"}, {"size", "big"}, {"degree", "superlative"}}), s, rng);
   REQUIRE(std::holds_alternative<Ambiguous>(big));
@@ -152,13 +152,13 @@ TEST_CASE("a description nothing fits is unknown, in its own words", "[solver][r
       desc({{"type", "box"}, {"givenness", "definite"}, {"color", "green"}, {"size", "small"}}), s,
       rng);
   REQUIRE(std::holds_alternative<Unknown>(f));
-  CHECK(std::get<Unknown>(f).words == "small green box");
+  CHECK(reply::describe(testing::english(), std::get<Unknown>(f).described) == "small green box");
   // A landmark that is unknown is the answer.
   Found g = resolve(desc(json::parse(R"({"type": "box", "location": {"relation": "near",
                       "object": {"type": "box", "givenness": "definite", "color": "purple"}}})")),
                     s, rng);
   REQUIRE(std::holds_alternative<Unknown>(g));
-  CHECK(std::get<Unknown>(g).words == "purple box");
+  CHECK(reply::describe(testing::english(), std::get<Unknown>(g).described) == "purple box");
 }
 
 TEST_CASE("location relations come from the geometry", "[solver][resolve]") {
@@ -220,22 +220,6 @@ TEST_CASE("an injected type oracle supplies subtypes", "[solver][resolve]") {
   CHECK(default_isa("box", "box"));
   CHECK(default_isa("box", "object"));
   CHECK_FALSE(default_isa("box", "robot"));
-}
-
-TEST_CASE("descriptors go back into words", "[solver][words]") {
-  CHECK(describe(desc({{"type", "box"}, {"color", "green"}, {"size", "small"}})) ==
-        "small green box");
-  CHECK(describe(desc(json::parse(R"({"type": "box", "location": {"relation": "near",
-        "object": {"type": "box", "givenness": "definite", "color": "green"}}})"))) ==
-        "box near the green box");
-  CHECK(describe(desc({{"type", "box"}, {"size", "big"}, {"degree", "superlative"}})) ==
-        "biggest box");
-  CHECK(format_point({-3.0, 3.0}) == "(-3.0, 3.0)");
-  CHECK(format_point({-0.01, 0.04}) == "(0.0, 0.0)");
-  CHECK(join_words({"a", "b", "c"}) == "a, b and c");
-  CHECK(plural_noun("box") == "boxes");
-  CHECK(plural_noun("entity") == "entities");
-  CHECK(plural_noun("robot") == "robots");
 }
 
 TEST_CASE("the reference query returns names only", "[solver][resolve]") {

@@ -240,6 +240,10 @@ class ProjectLoader {
     if (auto f = scalar_file("TEMPLATE_PATH")) {
       if (auto id = add_file(*f)) p_.templates = *id;
     }
+    // And the words of the robot's replies (docs/replies.md).
+    if (auto f = scalar_file("REPLY_PATH")) {
+      if (auto id = add_file(*f)) p_.replies = *id;
+    }
     for (const ast::PrefsItem* item : items("PACKAGE_NAME")) {
       p_.package_names.push_back(item->text);
       p_.package_name_spans.push_back(item->span);

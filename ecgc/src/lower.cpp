@@ -405,6 +405,12 @@ void lower_misc(Lowering& L) {
   for (char c : g.templates_json)
     L.w.add(fmt::SectionId::Templates, c);
   L.w.declare(fmt::SectionId::Templates, 1);
+  for (const ReplyEntry& r : g.replies) {
+    const std::uint32_t key = r.entry_class == 0 ? r.kind : L.w.intern(r.key);
+    L.w.add(fmt::SectionId::Replies,
+            fmt::ReplyRecord{r.entry_class, key, L.w.intern(r.features), L.w.intern(r.text)});
+  }
+  L.w.declare(fmt::SectionId::Replies, sizeof(fmt::ReplyRecord));
 }
 
 std::uint64_t hash_sources(const Project& project) {

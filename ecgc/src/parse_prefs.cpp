@@ -26,9 +26,11 @@ constexpr std::array<std::string_view, 8> kListKeys{
 };
 
 // Every scalar key the ICSI preferences class declares (section 8.2), used or not, and
-// Construe's own TEMPLATE_PATH (docs/templates.md), which the ICSI tools ignore.
-constexpr std::array<std::string_view, 30> kScalarKeys{
+// Construe's own TEMPLATE_PATH (docs/templates.md) and REPLY_PATH (docs/replies.md), which
+// the ICSI tools ignore.
+constexpr std::array<std::string_view, 31> kScalarKeys{
     "TEMPLATE_PATH",
+    "REPLY_PATH",
     "GRAMMAR_EXTENSIONS",
     "ONTOLOGY_EXTENSIONS",
     "ONTOLOGY_TYPE",

@@ -1,6 +1,7 @@
 #include <algorithm>
 
 #include "ecgc/grammar.hpp"
+#include "ecgc/replies.hpp"
 #include "ecgc/templates.hpp"
 #include "resolve_internal.hpp"
 
@@ -140,6 +141,7 @@ Grammar resolve(const Project& project, Diagnostics& diags) {
   detail::check_grammar(ctx);
   detail::finish_missing_reports(ctx);
   g.templates_json = compile_templates(project, g, diags);
+  g.replies = compile_replies(project, g, diags);
   return g;
 }
 

@@ -3,29 +3,12 @@
 #include <iostream>
 
 #include "cli/common.hpp"
+#include "dialog/understand.hpp"
 #include "specializer/discourse.hpp"
 #include "specializer/specializer.hpp"
 
 namespace construe::cli {
 namespace po = boost::program_options;
-
-nlohmann::json understand(const Table& table, Analyzer& analyzer, const Specializer& specializer,
-                          Discourse& discourse, const std::string& sentence,
-                          const ReferenceQuery* world, AnalysisResult* analysis_out) {
-  AnalysisResult r = analyzer.analyze(sentence);
-  nlohmann::json ntuple;
-  if (r.analyses.empty() || !r.ok) {
-    std::vector<std::string> missing = unknown_word_messages(r);
-    if (!r.error.empty()) missing.push_back(r.error);
-    if (missing.empty()) missing.emplace_back("a complete analysis of the sentence");
-    ntuple = Specializer::not_understood(sentence, std::move(missing));
-  } else {
-    ntuple = discourse.resolve(specializer.specialize(r.analyses.front().semspec, sentence), world);
-  }
-  (void)table;
-  if (analysis_out) *analysis_out = std::move(r);
-  return ntuple;
-}
 
 int run_ntuple(Args args) {
   TableOptions table_opts;
@@ -48,8 +31,8 @@ int run_ntuple(Args args) {
   Discourse discourse(*table);
   int failures = 0;
   for (const std::string& s : read_sentences(positional, std::cin)) {
-    nlohmann::json n =
-        understand(*table, analyzer, specializer.value(), discourse, s, nullptr, nullptr);
+    const nlohmann::json n =
+        dialog::understand(analyzer, specializer.value(), discourse, s).ntuple;
     if (n.value("predicate_type", "") == "not_understood") ++failures;
     std::cout << n.dump(pretty ? 2 : -1) << '\n';
   }

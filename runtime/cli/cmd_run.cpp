@@ -16,6 +16,7 @@
 
 #include "cli/common.hpp"
 #include "dialog/session.hpp"
+#include "reply/reply.hpp"
 #include "solver/run_loop.hpp"
 #include "world/sim_world.hpp"
 #include "world/world_file.hpp"
@@ -146,11 +147,16 @@ int run_run(Args args) {
               << '\n';
     return 2;
   }
+  // The replies are worded in the table's language.
+  auto table = open_table(table_opts, "run");
+  if (!table) return 2;
+  const reply::Replies replies = reply::load_replies(*table);
   solver::Session session(seed);
   bool any_error = false;
-  solver::run_ntuples(ntuples.value(), *sim, session, [&](const nlohmann::json& record) {
-    any_error = any_error || record.at("status") == "error";
-    std::cout << record.dump(indent) << '\n' << std::flush;
+  solver::run_ntuples(ntuples.value(), *sim, session, [&](solver::Outcome o) {
+    any_error = any_error || o.status == solver::Status::error;
+    o.reply = reply::render(replies, o.said);
+    std::cout << solver::to_json(o).dump(indent) << '\n' << std::flush;
   });
   return any_error ? 1 : 0;
 }

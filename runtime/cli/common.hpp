@@ -44,13 +44,6 @@ nlohmann::json tree_json(const Table& t, const AnalysisResult& r, const Analysis
 // One JSON record for an analysed sentence (the shape `ecg analyze` prints, docs/analyzer.md).
 nlohmann::json analysis_json(const Table& t, std::string_view input, const AnalysisResult& r);
 
-// Analysis, specialization and discourse resolution of one sentence; a sentence with no
-// complete analysis gives a not_understood n-tuple naming the unknown words. The analysis is
-// handed back through `analysis_out` when given.
-nlohmann::json understand(const Table& table, Analyzer& analyzer, const Specializer& specializer,
-                          Discourse& discourse, const std::string& sentence,
-                          const ReferenceQuery* world, AnalysisResult* analysis_out);
-
 // The executable's folder (for the default table and world).
 std::string executable_dir();
 

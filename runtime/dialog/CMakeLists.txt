@@ -2,8 +2,8 @@
 # the chat loop, the recording world, pictures, the HTML transcript and line reading.
 pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
 
-add_library(construe_dialog STATIC session.cpp chat.cpp explain.cpp html.cpp line_reader.cpp
+add_library(construe_dialog STATIC session.cpp understand.cpp chat.cpp explain.cpp html.cpp line_reader.cpp
                                    recorder.cpp scene_svg.cpp)
 target_include_directories(construe_dialog PUBLIC ${CMAKE_SOURCE_DIR}/runtime)
-target_link_libraries(construe_dialog PUBLIC construe_analyzer construe_specializer construe_solver
+target_link_libraries(construe_dialog PUBLIC construe_analyzer construe_specializer construe_solver construe_reply
                       construe_world PRIVATE construe_warnings PkgConfig::LIBEDIT)

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <unordered_map>
 
+#include "dialog/understand.hpp"
+#include "reply/reply.hpp"
 #include "solver/reference_query.hpp"
 #include "specializer/discourse.hpp"
 #include "specializer/specializer.hpp"
@@ -32,30 +34,38 @@ solver::TypeOracle make_oracle(const Table& t) {
   };
 }
 
-// 'a', 'b' and 'c': the words at the given token positions.
-std::string quoted_words(const AnalysisResult& r, const std::vector<std::uint32_t>& positions) {
-  std::string words;
-  for (std::size_t i = 0; i < positions.size(); ++i) {
-    if (i > 0) words += i + 1 == positions.size() ? " and " : ", ";
-    words += "'" + r.tokens[positions[i]].text + "'";
-  }
+std::vector<std::string> words_at(const AnalysisResult& r,
+                                  const std::vector<std::uint32_t>& positions) {
+  std::vector<std::string> words;
+  for (std::uint32_t i : positions)
+    words.push_back(r.tokens[i].text);
   return words;
 }
 
-// The reply for an utterance the language side could not turn into a request.
-std::string not_understood_reply(const AnalysisResult& r, std::string_view input) {
-  if (input.find_first_not_of(" \t\r\n") == std::string_view::npos) return "Please say something.";
-  if (!r.error.empty() && r.tokens.empty()) return "Sorry, I cannot read that: " + r.error + ".";
+solver::Phrase with_detail(outcome::Kind k, std::string detail) {
+  solver::Phrase p = solver::phrase(k);
+  p.detail = std::move(detail);
+  return p;
+}
+
+// What to say of an utterance the language side could not turn into a request.
+solver::Phrase not_understood(const AnalysisResult& r, std::string_view input) {
+  using K = outcome::Kind;
+  if (input.find_first_not_of(" \t\r\n") == std::string_view::npos)
+    return solver::phrase(K::say_something);
+  if (!r.error.empty() && r.tokens.empty()) return with_detail(K::unreadable, r.error);
   if (!r.unknown_words.empty()) {
-    return "Sorry, I don't know the word" + std::string(r.unknown_words.size() > 1 ? "s " : " ") +
-           quoted_words(r, r.unknown_words) + ".";
+    solver::Phrase p = solver::phrase(r.unknown_words.size() > 1 ? K::unknown_words : K::unknown_word);
+    p.names = words_at(r, r.unknown_words);
+    return p;
   }
-  if (!r.error.empty()) return "Sorry, I could not understand that: " + r.error + ".";
+  if (!r.error.empty()) return with_detail(K::analysis_failed, r.error);
   if (r.partial && !r.left_out.empty()) {
-    return "Sorry, I understood only parts of that: I could not fit " +
-           quoted_words(r, r.left_out) + " in with the rest.";
+    solver::Phrase p = solver::phrase(K::understood_part);
+    p.names = words_at(r, r.left_out);
+    return p;
   }
-  return "Sorry, I did not understand that.";
+  return solver::phrase(K::not_understood);
 }
 
 }  // namespace
@@ -68,6 +78,7 @@ struct Session::State {
         analyzer(t, o.analyzer),
         discourse(t),
         oracle(make_oracle(t)),
+        replies(reply::load_replies(t)),
         solver_session(o.seed) {}
   const Table& table;
   std::unique_ptr<world::RobotApi> world;
@@ -76,6 +87,7 @@ struct Session::State {
   std::optional<Specializer> specializer;
   Discourse discourse;
   solver::TypeOracle oracle;
+  reply::Replies replies;
   solver::Session solver_session;
   std::vector<world::Snapshot> undo;
 };
@@ -109,26 +121,18 @@ Turn Session::say(std::string_view utterance) {
   State& s = *state_;
   Turn turn;
   turn.input = std::string(utterance);
-  auto t0 = std::chrono::steady_clock::now();
-  turn.analysis = s.analyzer.analyze(utterance);
-  turn.analysis_us = micros_since(t0);
-  auto t1 = std::chrono::steady_clock::now();
-  if (turn.analysis.ok && !turn.analysis.analyses.empty()) {
-    ReferenceQuery refs = solver::make_reference_query(*s.world, s.oracle);
-    turn.ntuple = s.discourse.resolve(
-        s.specializer->specialize(turn.analysis.analyses.front().semspec, utterance), &refs);
-  } else {
-    std::vector<std::string> missing = unknown_word_messages(turn.analysis);
-    if (missing.empty()) missing.emplace_back("a complete analysis of the utterance");
-    turn.ntuple = Specializer::not_understood(utterance, std::move(missing));
-  }
-  turn.specialization_us = micros_since(t1);
+  const ReferenceQuery refs = solver::make_reference_query(*s.world, s.oracle);
+  Understood u = understand(s.analyzer, *s.specializer, s.discourse, utterance, &refs);
+  turn.analysis = std::move(u.analysis);
+  turn.ntuple = std::move(u.ntuple);
+  turn.analysis_us = u.analysis_us;
+  turn.specialization_us = u.specialization_us;
   auto t2 = std::chrono::steady_clock::now();
   world::Snapshot before = s.world->snapshot();
   turn.outcome = solver::solve(turn.ntuple, *s.world, s.solver_session, s.oracle);
-  if (turn.ntuple.value("predicate_type", "") == "not_understood") {
-    turn.outcome.reply = not_understood_reply(turn.analysis, utterance);
-  }
+  if (turn.ntuple.value("predicate_type", "") == "not_understood")
+    turn.outcome.said = {not_understood(turn.analysis, utterance)};
+  turn.outcome.reply = reply::render(s.replies, turn.outcome.said);
   if (turn.outcome.status == solver::Status::done) {
     s.undo.push_back(std::move(before));
     if (s.undo.size() > s.options.undo_depth) s.undo.erase(s.undo.begin());

@@ -5,6 +5,7 @@ add_library(construe_solver STATIC
   motion.cpp
   ntuple.cpp
   outcome.cpp
+  phrase.cpp
   planner.cpp
   planner_push.cpp
   push.cpp
@@ -13,8 +14,7 @@ add_library(construe_solver STATIC
   resolve.cpp
   run_loop.cpp
   solver.cpp
-  spatial.cpp
-  words.cpp)
+  spatial.cpp)
 target_include_directories(construe_solver PUBLIC ${CMAKE_SOURCE_DIR}/runtime)
 target_link_libraries(construe_solver
   PUBLIC construe_world nlohmann_json::nlohmann_json Boost::headers

@@ -3,7 +3,6 @@
 
 #include "solver/internal.hpp"
 #include "solver/thresholds.hpp"
-#include "solver/words.hpp"
 
 namespace construe::solver::detail {
 
@@ -11,6 +10,12 @@ namespace {
 
 namespace th = thresholds;
 using world::ObjectInfo;
+
+Phrase said_of(outcome::Kind k, Mention subject) {
+  Phrase p = phrase(k);
+  p.subject = std::move(subject);
+  return p;
+}
 
 // The robot a process names as its protagonist, when it names exactly one.
 std::optional<Verdict> take_protagonist(const Process& p, Context& ctx) {
@@ -20,28 +25,22 @@ std::optional<Verdict> take_protagonist(const Process& p, Context& ctx) {
   const auto& robots = std::get<std::vector<ObjectInfo>>(meant);
   if (robots.size() != 1) return std::nullopt;  // several: the addressees act in turn
   if (robots[0].body != world::BodyKind::robot)
-    return refused(robots[0].name + " cannot move by itself.");
+    return refused(said_of(outcome::Kind::cannot_move_itself, named(robots[0])));
   ctx.robot = robots[0].name;
   return std::nullopt;
 }
 
 Verdict run_motion(const Process& p, Context& ctx) {
   if (p.goal) return move_to_goal(*p.goal, p.speed, ctx);
-  if (p.heading) {
-    return move_by(unit_vector(*p.heading), std::string(to_string(*p.heading)),
-                   p.distance.value_or(th::kDefaultMoveDistance), p.speed, ctx);
-  }
-  return failed("The n-tuple asks to move but says neither where nor which way (" + p.pointer +
-                ").");
+  if (p.heading)
+    return move_by(*p.heading, p.distance.value_or(th::kDefaultMoveDistance), p.speed, ctx);
+  return failed(with_detail(outcome::Kind::no_direction, p.pointer));
 }
 
 Verdict run_caused_motion(const Process& p, Context& ctx) {
-  if (p.acted_upon.empty())
-    return failed("The n-tuple asks to move something but not what (" + p.pointer + ").");
-  if (!p.goal && !p.heading) {
-    return failed("The n-tuple asks to push but says neither where nor which way (" + p.pointer +
-                  ").");
-  }
+  if (p.acted_upon.empty()) return failed(with_detail(outcome::Kind::no_theme, p.pointer));
+  if (!p.goal && !p.heading)
+    return failed(with_detail(outcome::Kind::no_push_direction, p.pointer));
   // Every member of a group is resolved before anything moves, so that a description
   // that fits nothing refuses the whole request.
   std::vector<std::pair<const ObjectDescriptor*, ObjectInfo>> boxes;
@@ -51,21 +50,26 @@ Verdict run_caused_motion(const Process& p, Context& ctx) {
     for (const ObjectInfo& o : std::get<std::vector<ObjectInfo>>(meant))
       boxes.emplace_back(&d, o);
   }
-  std::vector<std::string> clauses;
+  Phrase clauses = phrase(outcome::Kind::together);
   for (const auto& [described, found] : boxes) {
     // The box as it is now: an earlier push of the group may have bumped it.
     const ObjectInfo box = ctx.world.object(found.name).value_or(found);
     // "it" twice would not say which went where: several pushed are named.
-    const std::string mention_words =
-        boxes.size() > 1 && described->pronoun ? box.name : mention(*described, box);
-    if (box.body == world::BodyKind::robot) return refused("I can't push " + box.name + ".");
-    Verdict v = p.goal ? push_to_goal(box, mention_words, *p.goal, p.speed, ctx)
-                       : push_toward(box, mention_words, *p.heading,
+    const Mention said_as =
+        boxes.size() > 1 && described->pronoun ? named(box) : mention(*described, box);
+    if (box.body == world::BodyKind::robot) {
+      Phrase no = phrase(outcome::Kind::cannot_push_robot);
+      no.object = named(box);
+      return refused(std::move(no));
+    }
+    Verdict v = p.goal ? push_to_goal(box, said_as, *p.goal, p.speed, ctx)
+                       : push_toward(box, said_as, *p.heading,
                                      p.distance.value_or(th::kDefaultPushDistance), p.speed, ctx);
     if (v.status != Status::done) return v;
-    clauses.push_back(v.reply);
+    clauses.parts.push_back(std::move(v.said));
   }
-  return {Status::done, join_words(clauses), {}, {}};
+  if (clauses.parts.size() == 1) return done(std::move(clauses.parts.front()));
+  return done(std::move(clauses));
 }
 
 }  // namespace
@@ -75,10 +79,14 @@ Verdict run_caused_motion(const Process& p, Context& ctx) {
 Verdict run_conditional_step(const Process& p, Context& ctx) {
   auto truth = evaluate(*p.condition, ctx);
   if (auto* v = std::get_if<Verdict>(&truth)) return *v;
-  const Truth& t = std::get<Truth>(truth);
-  if (!t.value) return {Status::done, "did nothing more, because " + t.statement, {}, {}};
+  Truth& t = std::get<Truth>(truth);
+  if (!t.value) return done(because_of(outcome::Kind::step_skipped, std::move(t.statement)));
   Verdict v = run_process(*p.consequence, ctx);
-  if (v.status == Status::done) v.reply += ", since " + t.statement;
+  if (v.status == Status::done) {
+    Phrase since = because_of(outcome::Kind::step_since, std::move(t.statement));
+    since.parts.push_back(std::move(v.said));
+    v.said = std::move(since);
+  }
   return v;
 }
 
@@ -94,25 +102,22 @@ Verdict run_process(const Process& p, Context& ctx) {
       out = run_caused_motion(p, ctx);
       break;
     case ProcessKind::stop:
-      out = {Status::done, "stopped", {}, {}};
+      out = done(phrase(outcome::Kind::stopped));
       break;
     case ProcessKind::conditional:
       out = run_conditional_step(p, ctx);
       break;
     case ProcessKind::serial: {
-      std::vector<std::string> clauses;
+      Phrase steps = phrase(outcome::Kind::serial);  // "moved to box1, then pushed it south"
       for (const Process& step : p.steps) {
         Verdict v = run_process(step, ctx);
         if (v.status != Status::done) {
           ctx.robot = addressed;
           return v;
         }
-        clauses.push_back(v.reply);
+        steps.parts.push_back(std::move(v.said));
       }
-      std::string joined;  // "moved to box1, then pushed it 1.0 m south"
-      for (std::size_t i = 0; i < clauses.size(); ++i)
-        joined += (i ? ", then " : "") + clauses[i];
-      out = {Status::done, joined, {}, {}};
+      out = done(std::move(steps));
       break;
     }
   }

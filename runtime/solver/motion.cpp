@@ -6,7 +6,6 @@
 #include "solver/planner.hpp"
 #include "solver/spatial.hpp"
 #include "solver/thresholds.hpp"
-#include "solver/words.hpp"
 
 namespace construe::solver::detail {
 
@@ -22,19 +21,31 @@ struct GoalPose {
   std::optional<double> yaw;  // facing the landmark, or the way the robot came
 };
 
-// Why a robot cannot stand at p, in words ("box1 is there"); empty when it can.
-std::string why_not_here(const Scene& scene, const ObjectInfo& robot, Vec2 p) {
+Phrase about(outcome::Kind k, const ObjectInfo& other) {
+  Phrase p = phrase(k);
+  p.other = named(other);
+  return p;
+}
+
+// Why a robot cannot stand at p ("box1 is there"); nothing when it can.
+std::optional<Phrase> why_not_here(const Scene& scene, const ObjectInfo& robot, Vec2 p) {
   const world::Room& room = scene.room;
-  if (world::wall_clearance(room, p) < 0.0) return "that is outside the room";
+  if (world::wall_clearance(room, p) < 0.0) return phrase(outcome::Kind::why_outside);
   const double radius = robot_radius(robot);
-  if (world::wall_clearance(room, p) < radius) return "it is too close to the wall";
+  if (world::wall_clearance(room, p) < radius) return phrase(outcome::Kind::why_near_wall);
   for (const ObjectInfo& o : scene.objects) {
     if (o.name == robot.name) continue;
     const double d = world::distance(o.footprint(), p);
-    if (d == 0.0) return o.name + " is there";
-    if (d < radius) return "it is too close to " + o.name;
+    if (d == 0.0) return about(outcome::Kind::why_occupied, o);
+    if (d < radius) return about(outcome::Kind::why_too_close, o);
   }
-  return "";
+  return std::nullopt;
+}
+
+Phrase at_point(outcome::Kind k, Vec2 p) {
+  Phrase said = phrase(k);
+  said.position = p;
+  return said;
 }
 
 GoalPose facing(Vec2 p, const ObjectInfo& landmark) {
@@ -131,7 +142,7 @@ Verdict travel(Context& ctx, Vec2 goal, std::optional<double> yaw, double speed)
   const ObjectInfo robot = ctx.robot_info();
   const Vec2 start = robot.pose.position();
   const auto path = plan_robot_path(ctx.world.room(), obs, start, goal, robot_radius(robot));
-  if (!path) return refused("I can't find a way to " + format_point(goal) + ".");
+  if (!path) return refused(at_point(outcome::Kind::no_path, goal));
   const std::vector<Vec2>& wp = path->waypoints;
   for (std::size_t k = 1; k < wp.size(); ++k) {
     const bool last = k + 1 == wp.size();
@@ -140,7 +151,7 @@ Verdict travel(Context& ctx, Vec2 goal, std::optional<double> yaw, double speed)
     if (world::norm(wp[k] - wp[k - 1]) < 1e-6 && !last) continue;
     const world::MotionResult r = ctx.world.move_to(ctx.robot, {wp[k].x, wp[k].y, heading}, speed);
     if (r.status != world::MotionStatus::reached)
-      return refused("I got stuck on my way to " + format_point(goal) + ".");
+      return refused(at_point(outcome::Kind::got_stuck, goal));
   }
   if (wp.size() == 2 && world::norm(wp[1] - wp[0]) < 1e-6 && yaw) {
     ctx.world.turn_to(ctx.robot, *yaw);
@@ -162,32 +173,45 @@ Verdict move_to_goal(const LocationDescriptor& goal, double speed, Context& ctx)
   }
   const Scene scene = ctx.scene();
   const ObjectInfo robot = ctx.robot_info();
-  const std::string where = goal_phrase(goal);
-  std::string why = "there is no room";
+  Phrase why = phrase(outcome::Kind::why_no_room);
   for (const GoalPose& g : goal_poses(goal, marks, robot)) {
-    why = why_not_here(scene, robot, g.position);
-    if (!why.empty()) continue;
+    if (auto not_here = why_not_here(scene, robot, g.position)) {
+      why = std::move(*not_here);
+      continue;
+    }
     const world::Snapshot snap = ctx.world.snapshot();
-    const std::size_t done = ctx.actions.size();
-    if (travel(ctx, g.position, g.yaw, travel_speed(speed)).status == Status::done)
-      return {Status::done, "moved " + where, {}, {}};
+    const std::size_t done_before = ctx.actions.size();
+    if (travel(ctx, g.position, g.yaw, travel_speed(speed)).status == Status::done) {
+      Phrase moved = phrase(outcome::Kind::moved_to);
+      moved.place = goal;
+      return done(std::move(moved));
+    }
     ctx.world.restore(snap);
-    ctx.actions.resize(done);
-    why = "I can't find a way there";
+    ctx.actions.resize(done_before);
+    why = phrase(outcome::Kind::why_no_way_there);
   }
-  return refused("I can't move " + where + ": " + why + ".");
+  Phrase no = because_of(outcome::Kind::cannot_move_to, std::move(why));
+  no.place = goal;
+  return refused(std::move(no));
 }
 
-Verdict move_by(Vec2 direction, const std::string& words, double distance, double speed,
-                Context& ctx) {
+Verdict move_by(Heading heading, double distance, double speed, Context& ctx) {
   const ObjectInfo robot = ctx.robot_info();
+  const Vec2 direction = unit_vector(heading);
   const Vec2 goal = robot.pose.position() + distance * direction;
-  const std::string why = why_not_here(ctx.scene(), robot, goal);
-  const std::string what = format_metres(distance) + " " + words;
-  if (!why.empty()) return refused("I can't move " + what + ": " + why + ".");
+  const auto cannot = [&](Phrase why) {
+    Phrase no = because_of(outcome::Kind::cannot_move_by, std::move(why));
+    no.distance = distance;
+    no.heading = heading;
+    return refused(std::move(no));
+  };
+  if (auto why = why_not_here(ctx.scene(), robot, goal)) return cannot(std::move(*why));
   Verdict v = travel(ctx, goal, world::yaw_of(direction), travel_speed(speed));
-  if (v.status != Status::done) return refused("I can't move " + what + ": I can't find a way.");
-  return {Status::done, "moved " + what, {}, {}};
+  if (v.status != Status::done) return cannot(phrase(outcome::Kind::why_no_way));
+  Phrase moved = phrase(outcome::Kind::moved_by);
+  moved.distance = distance;
+  moved.heading = heading;
+  return done(std::move(moved));
 }
 
 }  // namespace construe::solver::detail

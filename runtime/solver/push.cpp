@@ -6,7 +6,6 @@
 #include "solver/planner.hpp"
 #include "solver/spatial.hpp"
 #include "solver/thresholds.hpp"
-#include "solver/words.hpp"
 
 namespace construe::solver::detail {
 
@@ -19,42 +18,49 @@ using world::Vec2;
 
 // How a series of legs ended.
 struct PushRun {
-  bool finished = true;       // every leg was pushed to its end
-  std::string wall;           // the wall the box stopped at ("west"), if it did
-  std::string stuck_against;  // the object the box got stuck against, if any
-  Verdict failure;            // status != done: the robot could not get into place
+  bool finished = true;                     // every leg was pushed to its end
+  std::optional<Heading> wall;              // the wall the box stopped at, if it did
+  std::optional<ObjectInfo> stuck_against;  // the object the box got stuck against, if any
+  std::optional<Verdict> failure;           // the robot could not get into place
 };
 
 // The wall a footprint touches, if any.
-std::string touching_wall(const world::Room& room, const Footprint& f) {
+std::optional<Heading> touching_wall(const world::Room& room, const Footprint& f) {
   double least = th::kWallContact;
-  std::string wall;
+  std::optional<Heading> wall;
   for (const Vec2 c : world::corners(f)) {
-    const std::pair<double, const char*> walls[] = {{c.x - room.min_x, "west"},
-                                                    {room.max_x - c.x, "east"},
-                                                    {c.y - room.min_y, "south"},
-                                                    {room.max_y - c.y, "north"}};
-    for (const auto& [d, name] : walls) {
+    const std::pair<double, Heading> walls[] = {{c.x - room.min_x, Heading::west},
+                                                {room.max_x - c.x, Heading::east},
+                                                {c.y - room.min_y, Heading::south},
+                                                {room.max_y - c.y, Heading::north}};
+    for (const auto& [d, side] : walls) {
       if (d < least) {
         least = d;
-        wall = name;
+        wall = side;
       }
     }
   }
   return wall;
 }
 
-std::string nearest_other(const Scene& scene, const ObjectInfo& box, const std::string& robot) {
-  std::string best;
+std::optional<ObjectInfo> nearest_other(const Scene& scene, const ObjectInfo& box,
+                                        const std::string& robot) {
+  std::optional<ObjectInfo> best;
   double least = th::kWallContact;
   for (const ObjectInfo& o : scene.objects) {
     if (o.name == box.name || o.name == robot) continue;
     if (const double g = gap(o, box); g < least) {
       least = g;
-      best = o.name;
+      best = o;
     }
   }
   return best;
+}
+
+Phrase push_phrase(outcome::Kind k, const Mention& object) {
+  Phrase p = phrase(k);
+  p.object = object;
+  return p;
 }
 
 PushRun push_legs(const std::string& box_name, const std::vector<PushLeg>& legs, double speed,
@@ -67,8 +73,9 @@ PushRun push_legs(const std::string& box_name, const std::vector<PushLeg>& legs,
     const Vec2 contact = contact_point(box.footprint(), leg.heading, robot.size / 2);
     Verdict v = travel(ctx, contact, yaw_of(leg.heading), travel_speed(speed));
     if (v.status != Status::done) {
-      run.failure = refused("I can't get behind " + box_name + " to push it " +
-                            std::string(to_string(leg.heading)) + ".");
+      Phrase no = push_phrase(outcome::Kind::push_cannot_reach, named(box));
+      no.heading = leg.heading;
+      run.failure = refused(std::move(no));
       run.finished = false;
       return run;
     }
@@ -87,8 +94,8 @@ PushRun push_legs(const std::string& box_name, const std::vector<PushLeg>& legs,
     if (r.status != world::MotionStatus::reached || short_of_goal) {
       run.finished = false;
       run.wall = touching_wall(ctx.world.room(), after.footprint());
-      if (run.wall.empty()) run.stuck_against = nearest_other(ctx.scene(), after, ctx.robot);
-      a.result = !run.wall.empty() ? "stopped_at_wall" : "blocked";
+      if (!run.wall) run.stuck_against = nearest_other(ctx.scene(), after, ctx.robot);
+      a.result = run.wall ? "stopped_at_wall" : "blocked";
       ctx.actions.push_back(a);
       return run;
     }
@@ -97,32 +104,29 @@ PushRun push_legs(const std::string& box_name, const std::vector<PushLeg>& legs,
   return run;
 }
 
-// The clause for a finished or stopped push: "pushed box4 1.0 m south".
-Verdict push_clause(const PushRun& run, const std::string& mention, const std::string& goal_words,
-                    Vec2 start, Heading first, const std::string& around, Context& ctx,
+// The clause for a finished or stopped push ("pushed box4 1.0 m south"): `finished` is
+// what it says when the box went all the way.
+Verdict push_clause(const PushRun& run, Phrase finished, Vec2 start, Heading first, Context& ctx,
                     const std::string& box_name) {
-  if (!run.failure.reply.empty()) return run.failure;
+  if (run.failure) return *run.failure;
   const ObjectInfo after = *ctx.world.object(box_name);
   const double moved = world::norm(after.pose.position() - start);
-  if (!run.wall.empty()) {
-    return {Status::done,
-            "pushed " + mention + " " + std::string(to_string(first)) +
-                " until it stopped at the " + run.wall + " wall, after " + format_metres(moved),
-            {},
-            {}};
+  if (run.wall) {
+    Phrase p = push_phrase(outcome::Kind::pushed_to_wall, *finished.object);
+    p.heading = first;
+    p.side = run.wall;
+    p.distance = moved;
+    return done(std::move(p));
   }
   if (!run.finished) {
-    return {Status::done,
-            "pushed " + mention + " " + format_metres(moved) + ", but it got stuck" +
-                (run.stuck_against.empty() ? "" : " against " + run.stuck_against),
-            {},
-            {}};
+    Phrase p = push_phrase(
+        run.stuck_against ? outcome::Kind::pushed_stuck_on : outcome::Kind::pushed_stuck,
+        *finished.object);
+    p.distance = moved;
+    if (run.stuck_against) p.other = named(*run.stuck_against);
+    return done(std::move(p));
   }
-  return {
-      Status::done,
-      "pushed " + mention + " " + goal_words + (around.empty() ? "" : ", going around " + around),
-      {},
-      {}};
+  return done(std::move(finished));
 }
 
 Heading opposite(Heading h) {
@@ -147,7 +151,7 @@ bool room_behind(const Scene& scene, const ObjectInfo& box, const ObjectInfo& ro
 
 }  // namespace
 
-Verdict push_toward(const ObjectInfo& box, const std::string& mention, Heading h, double distance,
+Verdict push_toward(const ObjectInfo& box, const Mention& mention, Heading h, double distance,
                     double speed, Context& ctx) {
   const Scene scene = ctx.scene();
   const ObjectInfo robot = ctx.robot_info();
@@ -155,45 +159,58 @@ Verdict push_toward(const ObjectInfo& box, const std::string& mention, Heading h
   const Vec2 target = start + distance * unit_vector(h);
   const Footprint at_target{target, box.size, box.pose.yaw};
   const std::vector<Footprint> obs = obstacles(scene, {box.name, robot.name});
-  const std::string heading(to_string(h));
+  const auto refusal = [&](outcome::Kind k) {
+    Phrase p = push_phrase(k, mention);
+    p.heading = h;
+    return p;
+  };
   std::vector<PushLeg> legs;
-  std::string around;
+  std::optional<ObjectInfo> around;
   std::size_t blocker = obs.size();
   if (world::wall_clearance(scene.room, at_target) < 0.0 ||
       sweep_clear(scene.room, obs, box.footprint(), target, &blocker)) {
     // Straight: free, or into a wall, where the world itself stops the box.
-    if (!room_behind(scene, box, robot, h))
-      return refused("I can't push " + mention + " " + heading +
-                     ": there is no room for me on its " + std::string(to_string(opposite(h))) +
-                     " side.");
+    if (!room_behind(scene, box, robot, h)) {
+      Phrase no = refusal(outcome::Kind::push_no_room_behind);
+      no.side = opposite(h);
+      return refused(std::move(no));
+    }
     legs.push_back({h, target});
   } else {
     if (!box_fits(scene.room, obs, at_target)) {
-      return refused("I can't push " + mention + " " + format_metres(distance) + " " + heading +
-                     ": there is no room for it at " + format_point(target) + ".");
+      Phrase no = refusal(outcome::Kind::push_no_room_at);
+      no.distance = distance;
+      no.position = target;
+      return refused(std::move(no));
     }
     // Name what the straight push would hit (obstacles are the scene's objects in order,
     // without the box and the robot).
-    std::vector<std::string> names;
+    std::vector<ObjectInfo> others;
     for (const ObjectInfo& o : scene.objects) {
-      if (o.name != box.name && o.name != robot.name) names.push_back(o.name);
+      if (o.name != box.name && o.name != robot.name) others.push_back(o);
     }
-    if (blocker < names.size()) around = names[blocker];
+    if (blocker < others.size()) around = others[blocker];
     const auto plan = plan_box_path(
         {scene.room, obs, box.footprint(), target, robot.size / 2, robot_radius(robot)});
     if (!plan) {
-      return refused("I can't push " + mention + " " + heading + ": I can't find a way around " +
-                     (around.empty() ? "what is in the way" : around) + ".");
+      if (!around) return refused(refusal(outcome::Kind::push_no_way));
+      Phrase no = refusal(outcome::Kind::push_no_way_around);
+      no.other = named(*around);
+      return refused(std::move(no));
     }
     legs = *plan;
   }
   const PushRun run = push_legs(box.name, legs, speed, ctx);
-  return push_clause(run, mention, format_metres(distance) + " " + heading, start, h, around, ctx,
-                     box.name);
+  Phrase finished =
+      push_phrase(around ? outcome::Kind::pushed_around : outcome::Kind::pushed_by, mention);
+  finished.distance = distance;
+  finished.heading = h;
+  if (around) finished.other = named(*around);
+  return push_clause(run, std::move(finished), start, h, ctx, box.name);
 }
 
-Verdict push_to_goal(const ObjectInfo& box, const std::string& mention,
-                     const LocationDescriptor& goal, double speed, Context& ctx) {
+Verdict push_to_goal(const ObjectInfo& box, const Mention& mention, const LocationDescriptor& goal,
+                     double speed, Context& ctx) {
   std::vector<ObjectInfo> marks;
   for (const ObjectDescriptor& d : goal.landmarks) {
     auto meant = objects_meant(d, ctx);
@@ -222,7 +239,11 @@ Verdict push_to_goal(const ObjectInfo& box, const std::string& mention,
     for (const Heading h : {Heading::north, Heading::east, Heading::south, Heading::west})
       targets.push_back(point_beside(marks[0].footprint(), unit_vector(h), gap + box.size / 2));
   }
-  const std::string where = goal_phrase(goal);
+  const auto to_goal = [&](outcome::Kind k) {
+    Phrase p = push_phrase(k, mention);
+    p.place = goal;
+    return p;
+  };
   for (const Vec2 target : targets) {
     // point_beside measured from the landmark's footprint to the box's centre; the box
     // reaches out by its own half side in the square's directions.
@@ -230,14 +251,14 @@ Verdict push_to_goal(const ObjectInfo& box, const std::string& mention,
     const auto plan = plan_box_path(
         {scene.room, obs, box.footprint(), target, robot.size / 2, robot_radius(robot)});
     if (!plan) continue;
-    if (plan->empty()) return {Status::done, "left " + mention + " where it was, " + where, {}, {}};
+    if (plan->empty()) return done(to_goal(outcome::Kind::left_in_place));
     const PushRun run = push_legs(box.name, *plan, speed, ctx);
-    return push_clause(run, mention, where, box.pose.position(), plan->front().heading, "", ctx,
-                       box.name);
+    return push_clause(run, to_goal(outcome::Kind::pushed_to), box.pose.position(),
+                       plan->front().heading, ctx, box.name);
   }
   if (goal.relation == Relation::location && world::wall_clearance(scene.room, *goal.point) < 0.0)
-    return refused("I can't push " + mention + " " + where + ": that is outside the room.");
-  return refused("I can't push " + mention + " " + where + ": there is no room or no way.");
+    return refused(to_goal(outcome::Kind::push_goal_outside));
+  return refused(to_goal(outcome::Kind::push_goal_no_room));
 }
 
 }  // namespace construe::solver::detail

@@ -6,7 +6,6 @@
 #include "solver/internal.hpp"
 #include "solver/spatial.hpp"
 #include "solver/thresholds.hpp"
-#include "solver/words.hpp"
 
 namespace construe::solver::detail {
 
@@ -15,85 +14,133 @@ namespace {
 namespace th = thresholds;
 using world::ObjectInfo;
 
-// Tells whether a predication holds of one object named `subject` in the reply.
-using Test = std::function<Truth(const ObjectInfo& o, const std::string& subject)>;
+// Tells whether a predication holds of one object, said as `subject` in the reply.
+using Test = std::function<Truth(const ObjectInfo& o, const Mention& subject)>;
 
-std::string with_article(const std::string& noun) {
-  const bool vowel = !noun.empty() && std::string("aeiou").find(noun[0]) != std::string::npos;
-  return (vowel ? "an " : "a ") + noun;
+Truth truth(bool value, outcome::Kind k, const Mention& subject) {
+  Phrase p = phrase(k);
+  p.subject = subject;
+  return Truth{value, std::move(p)};
+}
+
+// The words of a size class: the keys a reply file words ("big", "small", "middle").
+const char* size_word(SizeClass c) {
+  return c == SizeClass::big ? "big" : c == SizeClass::small ? "small" : "middle";
 }
 
 Test color_test(const Property& p) {
-  return [p](const ObjectInfo& o, const std::string& s) {
-    if (same_word(o.color, p.value)) return Truth{true, s + " is " + p.value};
-    const std::string actual = o.color.empty() ? "it has no colour" : "it is " + o.color;
-    return Truth{false, s + " is not " + p.value + " (" + actual + ")"};
+  return [p](const ObjectInfo& o, const Mention& s) {
+    if (same_word(o.color, p.value)) {
+      Truth t = truth(true, outcome::Kind::is_color, s);
+      t.statement.value = p.value;
+      return t;
+    }
+    Truth t = truth(
+        false, o.color.empty() ? outcome::Kind::is_not_colored : outcome::Kind::is_not_color, s);
+    t.statement.value = p.value;
+    t.statement.actual = o.color;
+    return t;
   };
 }
 
+// The descriptor of "the biggest box" (or of `among`'s words: "the smallest blue box").
+ObjectDescriptor extreme(const ObjectDescriptor& kind, bool big) {
+  ObjectDescriptor d;
+  d.type = kind.type;
+  d.color = kind.color;
+  d.location = kind.location;
+  d.size = big ? SizeWord::big : SizeWord::small;
+  d.degree = Degree::superlative;
+  d.givenness = Givenness::definite;
+  return d;
+}
+
 // `among`, when given, is the comparison class: the objects a which-question's protagonist
-// stands for ("which blue box is the smallest?": the blue boxes, `words` "blue box"); else
-// every object of the type.
-Test size_test(const Property& p, const std::string& type, const Scene& scene,
-               const std::vector<ObjectInfo>* among = nullptr, const std::string& words = "") {
-  const std::vector<ObjectInfo> of_type = objects_of_type(scene, type);
+// stands for ("which blue box is the smallest?": the blue boxes, `words` the protagonist);
+// else every object of the type.
+Test size_test(const Property& p, const ObjectDescriptor& protagonist, const Scene& scene,
+               const std::vector<ObjectInfo>* among = nullptr) {
+  const std::vector<ObjectInfo> of_type = objects_of_type(scene, protagonist.type);
   const bool big = p.value == "big";
   if (p.degree == Degree::superlative || p.degree == Degree::comparative) {
     const std::vector<ObjectInfo> kind = among && !among->empty() ? *among : of_type;
-    const std::string label = among && !words.empty() ? words : type;
-    return [kind, big, type = label](const ObjectInfo& o, const std::string& s) {
+    ObjectDescriptor label;
+    label.type = protagonist.type;
+    if (among) label = protagonist;
+    const ObjectDescriptor words = extreme(label, big);
+    return [kind, big, words](const ObjectInfo& o, const Mention& s) {
       const auto best = std::max_element(kind.begin(), kind.end(),
                                          [big](const ObjectInfo& a, const ObjectInfo& b) {
                                            return big ? a.size < b.size : a.size > b.size;
                                          });
-      const std::string word = big ? "biggest " : "smallest ";
       const bool yes = best == kind.end() || std::abs(best->size - o.size) <= th::kSizeTolerance;
-      if (yes) return Truth{true, s + " is the " + word + type};
-      return Truth{false, s + " is not the " + word + type + " (" + best->name + " is)"};
+      Truth t = truth(yes, yes ? outcome::Kind::is_extreme : outcome::Kind::is_not_extreme, s);
+      t.statement.description = words;
+      if (!yes) t.statement.other = named(*best);
+      return t;
     };
   }
   const std::vector<ObjectInfo> kind = among && sizes_vary(*among) ? *among : of_type;
-  return [kind, big](const ObjectInfo& o, const std::string& s) {
+  return [kind, big](const ObjectInfo& o, const Mention& s) {
     const SizeClass c = size_class(o, kind);
     const char* wanted = big ? "big" : "small";
-    if (c == (big ? SizeClass::big : SizeClass::small)) return Truth{true, s + " is " + wanted};
-    const char* actual = c == SizeClass::big     ? "big"
-                         : c == SizeClass::small ? "small"
-                                                 : "middle-sized";
-    return Truth{
-        false, s + " is not " + wanted + " (it is " + actual + ", " + format_metres(o.size) + ")"};
+    if (c == (big ? SizeClass::big : SizeClass::small)) {
+      Truth t = truth(true, outcome::Kind::is_size, s);
+      t.statement.value = wanted;
+      return t;
+    }
+    Truth t = truth(false, outcome::Kind::is_not_size, s);
+    t.statement.value = wanted;
+    t.statement.actual = size_word(c);
+    t.statement.size = o.size;
+    return t;
   };
 }
 
 Test relation_test(const LocationDescriptor& loc, const std::vector<ObjectInfo>& marks,
                    const Scene& scene) {
-  const std::string phrase = describe(loc);
-  return [loc, marks, phrase, viewer = scene.viewer](const ObjectInfo& o, const std::string& s) {
+  return [loc, marks, viewer = scene.viewer](const ObjectInfo& o, const Mention& s) {
     const bool yes = relation_holds(loc.relation, o, marks, loc.point, viewer);
-    std::string detail;
-    if (!marks.empty() && (loc.relation == Relation::near || loc.relation == Relation::next_to)) {
-      detail = " (" + format_metres(gap(o, marks.front())) + (yes ? " apart)" : " away)");
-    }
-    return Truth{yes, s + (yes ? " is " : " is not ") + phrase + detail};
+    const bool gap_said =
+        !marks.empty() && (loc.relation == Relation::near || loc.relation == Relation::next_to);
+    using K = outcome::Kind;
+    const K k = yes ? (gap_said ? K::in_relation_gap : K::in_relation)
+                    : (gap_said ? K::not_in_relation_gap : K::not_in_relation);
+    Truth t = truth(yes, k, s);
+    t.statement.place = loc;
+    if (gap_said) t.statement.size = gap(o, marks.front());
+    return t;
   };
 }
 
-Test comparison_test(const Comparison& c, const ObjectInfo& other, const std::string& other_words) {
-  return [c, other, other_words](const ObjectInfo& o, const std::string& s) {
+Test comparison_test(const Comparison& c, const ObjectInfo& other, const Mention& other_said) {
+  return [c, other, other_said](const ObjectInfo& o, const Mention& s) {
     const bool yes = c.more ? o.size > other.size + th::kSizeTolerance
                             : o.size < other.size - th::kSizeTolerance;
-    const std::string adjective = c.more ? "bigger" : "smaller";
-    return Truth{yes, s + " (" + format_metres(o.size) + ")" + (yes ? " is " : " is not ") +
-                          adjective + " than " + other_words + " (" + format_metres(other.size) +
-                          ")"};
+    Truth t = truth(yes, yes ? outcome::Kind::compared : outcome::Kind::not_compared, s);
+    t.statement.value = c.more ? "bigger" : "smaller";
+    t.statement.size = o.size;
+    t.statement.other = other_said;
+    t.statement.other_size = other.size;
+    return t;
   };
+}
+
+// "a box": the descriptor of a bare type, indefinite.
+ObjectDescriptor a_kind(const std::string& type) {
+  ObjectDescriptor d;
+  d.type = type;
+  d.givenness = Givenness::indefinite;
+  return d;
 }
 
 Test category_test(const ObjectDescriptor& cat, const TypeOracle& isa) {
-  return [cat, isa](const ObjectInfo& o, const std::string& s) {
-    if (isa(o.type, cat.type)) return Truth{true, s + " is " + with_article(cat.type)};
-    return Truth{false,
-                 s + " is not " + with_article(cat.type) + " (it is " + with_article(o.type) + ")"};
+  return [cat, isa](const ObjectInfo& o, const Mention& s) {
+    const bool yes = isa(o.type, cat.type);
+    Truth t = truth(yes, yes ? outcome::Kind::is_category : outcome::Kind::is_not_category, s);
+    t.statement.description = a_kind(cat.type);
+    if (!yes) t.statement.actual_kind = a_kind(o.type);
+    return t;
   };
 }
 
@@ -102,13 +149,13 @@ Test category_test(const ObjectDescriptor& cat, const TypeOracle& isa) {
 std::variant<Test, Verdict> make_test(const Predication& p, Context& ctx,
                                       const std::vector<ObjectInfo>* among = nullptr) {
   const Scene scene = ctx.scene();
-  if (p.property && p.property->value.empty())
-    return failed("Sorry, I can't tell what " + p.property->name + " to check for.");
-  if (p.property && p.property->name == "color") return color_test(*p.property);
-  if (p.property) {
-    return size_test(*p.property, p.protagonist.type, scene, among,
-                     among ? describe(p.protagonist) : "");
+  if (p.property && p.property->value.empty()) {
+    Phrase no = phrase(outcome::Kind::no_property_value);
+    no.value = p.property->name;
+    return failed(std::move(no));
   }
+  if (p.property && p.property->name == "color") return color_test(*p.property);
+  if (p.property) return size_test(*p.property, p.protagonist, scene, among);
   if (p.relation) {
     std::vector<ObjectInfo> marks;
     for (const ObjectDescriptor& d : p.relation->landmarks) {
@@ -126,11 +173,8 @@ std::variant<Test, Verdict> make_test(const Predication& p, Context& ctx,
   }
   if (p.category) return category_test(*p.category, ctx.isa);
   // No predicate: "is there a red box?" holds of whatever the protagonist found.
-  return Test([](const ObjectInfo&, const std::string& s) { return Truth{true, "there is " + s}; });
-}
-
-Verdict answered(std::string reply, nlohmann::json answer) {
-  return {Status::answered, std::move(reply), std::move(answer), {}};
+  return Test(
+      [](const ObjectInfo&, const Mention& s) { return truth(true, outcome::Kind::there_is, s); });
 }
 
 // The objects the wh-protagonist denotes that the predication holds of.
@@ -147,7 +191,7 @@ std::variant<std::vector<ObjectInfo>, Verdict> which(const Predication& p, Conte
   if (auto* v = std::get_if<Verdict>(&test)) return *v;
   std::vector<ObjectInfo> out;
   for (const ObjectInfo& o : candidates) {
-    if (std::get<Test>(test)(o, o.name).value) out.push_back(o);
+    if (std::get<Test>(test)(o, named(o)).value) out.push_back(o);
   }
   return out;
 }
@@ -155,13 +199,16 @@ std::variant<std::vector<ObjectInfo>, Verdict> which(const Predication& p, Conte
 Verdict where(const ObjectDescriptor& d, Context& ctx) {
   auto meant = objects_meant(d, ctx);
   if (auto* v = std::get_if<Verdict>(&meant)) return *v;
-  std::vector<std::string> clauses;
+  Phrase said = phrase(outcome::Kind::answer);
   nlohmann::json objects = nlohmann::json::array();
   for (const ObjectInfo& o : std::get<std::vector<ObjectInfo>>(meant)) {
-    clauses.push_back(capitalize(mention(d, o)) + " is at " + format_point(o.pose.position()));
+    Phrase at = phrase(outcome::Kind::located);
+    at.subject = mention(d, o);
+    at.position = o.pose.position();
+    said.parts.push_back(std::move(at));
     objects.push_back({{"name", o.name}, {"x", o.pose.x}, {"y", o.pose.y}});
   }
-  return answered(join_words(clauses) + ".", {{"objects", objects}});
+  return answered(std::move(said), {{"objects", objects}});
 }
 
 Verdict what(const Query& q, Context& ctx) {
@@ -171,23 +218,25 @@ Verdict what(const Query& q, Context& ctx) {
   auto meant = objects_meant(d, ctx);
   if (auto* v = std::get_if<Verdict>(&meant)) return *v;
   const std::vector<ObjectInfo> kind = objects_of_type(ctx.scene(), d.type);
-  std::vector<std::string> clauses;
+  Phrase said = phrase(outcome::Kind::answer);
   nlohmann::json objects = nlohmann::json::array();
   for (const ObjectInfo& o : std::get<std::vector<ObjectInfo>>(meant)) {
-    const std::string s = capitalize(mention(d, o));
+    Phrase part;
     if (asked == "color") {
-      clauses.push_back(o.color.empty() ? s + " has no colour" : s + " is " + o.color);
+      part = phrase(o.color.empty() ? outcome::Kind::no_color_of : outcome::Kind::color_of);
+      part.value = o.color;
       objects.push_back({{"name", o.name}, {"color", o.color}});
     } else {
       const SizeClass c = size_class(o, kind);
-      const char* word = c == SizeClass::big     ? "big"
-                         : c == SizeClass::small ? "small"
-                                                 : "middle-sized";
-      clauses.push_back(s + " is " + word + " (" + format_metres(o.size) + ")");
-      objects.push_back({{"name", o.name}, {"size", o.size}, {"size_class", word}});
+      part = phrase(outcome::Kind::size_of);
+      part.value = size_word(c);
+      part.size = o.size;
+      objects.push_back({{"name", o.name}, {"size", o.size}, {"size_class", part.value}});
     }
+    part.subject = mention(d, o);
+    said.parts.push_back(std::move(part));
   }
-  return answered(join_words(clauses) + ".", {{"objects", objects}});
+  return answered(std::move(said), {{"objects", objects}});
 }
 
 }  // namespace
@@ -206,10 +255,10 @@ std::variant<Truth, Verdict> evaluate(const Predication& p, Context& ctx) {
   for (const Truth& t : truths) {
     if (!t.value) return t;
   }
-  std::vector<std::string> statements;
-  for (const Truth& t : truths)
-    statements.push_back(t.statement);
-  return Truth{true, join_words(statements)};
+  Phrase all = phrase(outcome::Kind::all_of);
+  for (Truth& t : truths)
+    all.parts.push_back(std::move(t.statement));
+  return Truth{true, std::move(all)};
 }
 
 Verdict answer_query(const Query& q, Context& ctx) {
@@ -219,19 +268,25 @@ Verdict answer_query(const Query& q, Context& ctx) {
     Found found = find_matches(p.protagonist, ctx.scene(), ctx.rng);
     if (!std::holds_alternative<Matches>(found)) return unresolved(found);
     const std::size_t n = std::get<Matches>(found).objects.size();
-    const std::string words = describe(p.protagonist);
     const bool plural = p.protagonist.number == Number::plural;
-    const std::string yes = !plural  ? "Yes, there is " + with_article(words) + "."
-                            : n == 1 ? "Yes, there is just one."
-                                     : "Yes, there are " + std::to_string(n) + " " + words + ".";
-    return answered(n > 0 ? yes : "No, I see no " + words + ".", {{"value", n > 0}});
+    using K = outcome::Kind;
+    Phrase said = phrase(n == 0    ? K::exists_none
+                         : !plural ? K::exists_one
+                         : n == 1  ? K::exists_just_one
+                                   : K::exists_many);
+    said.description = p.protagonist;
+    said.description->givenness = plural ? Givenness::unspecified : Givenness::indefinite;
+    said.count = n;
+    return answered(std::move(said), {{"value", n > 0}});
   }
   if (!q.wh) {
     auto t = evaluate(q.predication, ctx);
     if (auto* v = std::get_if<Verdict>(&t)) return *v;
-    const Truth& truth = std::get<Truth>(t);
-    return answered((truth.value ? "Yes, " : "No, ") + truth.statement + ".",
-                    {{"value", truth.value}});
+    Truth& truth = std::get<Truth>(t);
+    const bool value = truth.value;
+    return answered(
+        because_of(value ? outcome::Kind::yes : outcome::Kind::no, std::move(truth.statement)),
+        {{"value", value}});
   }
   switch (*q.wh) {
     case Wh::where:
@@ -245,25 +300,30 @@ Verdict answer_query(const Query& q, Context& ctx) {
       std::vector<std::string> names;
       for (const ObjectInfo& o : std::get<std::vector<ObjectInfo>>(found))
         names.push_back(o.name);
+      using K = outcome::Kind;
       if (*q.wh == Wh::which) {
-        return answered(names.empty() ? "None." : join_words(names) + ".", {{"objects", names}});
+        Phrase said = phrase(names.empty() ? K::which_none : K::which);
+        said.names = names;
+        return answered(std::move(said), {{"objects", names}});
       }
-      const std::string reply = names.empty() ? "There are none."
-                                : names.size() == 1
-                                    ? "There is 1."
-                                    : "There are " + std::to_string(names.size()) + ".";
-      return answered(reply, {{"count", names.size()}, {"objects", names}});
+      Phrase said = phrase(names.empty()       ? K::count_none
+                           : names.size() == 1 ? K::count_one
+                                               : K::count_many);
+      said.count = names.size();
+      return answered(std::move(said), {{"count", names.size()}, {"objects", names}});
     }
   }
-  return failed("Unknown question.");
+  return failed(phrase(outcome::Kind::unknown_question));
 }
 
 Verdict answer_assertion(const Predication& p, Context& ctx) {
   auto t = evaluate(p, ctx);
   if (auto* v = std::get_if<Verdict>(&t)) return *v;
-  const Truth& truth = std::get<Truth>(t);
-  return answered((truth.value ? "Yes, that's right: " : "No, ") + truth.statement + ".",
-                  {{"value", truth.value}});
+  Truth& truth = std::get<Truth>(t);
+  const bool value = truth.value;
+  return answered(because_of(value ? outcome::Kind::assert_yes : outcome::Kind::assert_no,
+                             std::move(truth.statement)),
+                  {{"value", value}});
 }
 
 }  // namespace construe::solver::detail

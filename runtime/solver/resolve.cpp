@@ -5,7 +5,6 @@
 
 #include "solver/spatial.hpp"
 #include "solver/thresholds.hpp"
-#include "solver/words.hpp"
 
 namespace construe::solver {
 
@@ -110,7 +109,7 @@ Found resolve(const ObjectDescriptor& d, const Scene& scene, std::mt19937_64& rn
   Found found = find_matches(d, scene, rng);
   if (!std::holds_alternative<Matches>(found)) return found;
   std::vector<std::size_t> cands = std::get<Matches>(found).objects;
-  if (cands.empty()) return Unknown{describe(d)};
+  if (cands.empty()) return Unknown{d};
   if (d.number == Number::plural || d.givenness == Givenness::wh) return Matches{cands};
   if (d.givenness == Givenness::indefinite) {
     const std::size_t chosen = cands[rng() % cands.size()];
@@ -120,7 +119,7 @@ Found resolve(const ObjectDescriptor& d, const Scene& scene, std::mt19937_64& rn
     std::vector<std::string> names;
     for (std::size_t i : cands)
       names.push_back(scene.objects[i].name);
-    return Ambiguous{d.pointer, names, describe(d)};
+    return Ambiguous{d.pointer, names, d};
   }
   return Matches{cands};
 }

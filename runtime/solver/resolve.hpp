@@ -29,11 +29,11 @@ struct Matches {
 struct Ambiguous {
   std::string pointer;  // of the descriptor
   std::vector<std::string> candidates;
-  std::string words;  // "red box"
+  ObjectDescriptor described;  // "red box"
 };
 // Nothing fits.
 struct Unknown {
-  std::string words;  // "small green box"
+  ObjectDescriptor described;  // "small green box"
 };
 
 using Found = std::variant<Matches, Ambiguous, Unknown>;

@@ -8,15 +8,10 @@ namespace construe::solver {
 
 using nlohmann::json;
 
-json run_ntuple(const json& ntuple, world::RobotApi& world, Session& session,
-                const TypeOracle& isa) {
-  return to_json(solve(ntuple, world, session, isa));
-}
-
 void run_ntuples(const std::vector<json>& ntuples, world::RobotApi& world, Session& session,
-                 const std::function<void(const json&)>& emit, const TypeOracle& isa) {
+                 const std::function<void(Outcome)>& emit, const TypeOracle& isa) {
   for (const json& n : ntuples)
-    emit(run_ntuple(n, world, session, isa));
+    emit(solve(n, world, session, isa));
 }
 
 namespace {

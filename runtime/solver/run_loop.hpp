@@ -14,14 +14,10 @@
 
 namespace construe::solver {
 
-// The record of one n-tuple: {"reply", "status", "ntuple", "actions", "world", ...}
-// (to_json(Outcome)).
-nlohmann::json run_ntuple(const nlohmann::json& ntuple, world::RobotApi& world, Session& session,
-                          const TypeOracle& isa = default_isa);
-
-// Runs every n-tuple in order and hands each record to `emit` as soon as it is ready.
+// Runs every n-tuple in order and hands each outcome to `emit` as soon as it is ready (to
+// be worded and printed as to_json(Outcome): {"reply", "status", "ntuple", ...}).
 void run_ntuples(const std::vector<nlohmann::json>& ntuples, world::RobotApi& world,
-                 Session& session, const std::function<void(const nlohmann::json&)>& emit,
+                 Session& session, const std::function<void(Outcome)>& emit,
                  const TypeOracle& isa = default_isa);
 
 struct NtupleTextError {

@@ -4,7 +4,6 @@
 #include <algorithm>
 
 #include "solver/internal.hpp"
-#include "solver/words.hpp"
 
 namespace construe::solver {
 
@@ -23,25 +22,53 @@ world::ObjectInfo Context::robot_info() const {
   return *world.object(robot);
 }
 
-Verdict refused(std::string reply) {
-  return {Status::refused, std::move(reply), {}, {}};
+Verdict refused(Phrase said) {
+  return {Status::refused, std::move(said), {}, {}};
 }
-Verdict failed(std::string reply) {
-  return {Status::error, std::move(reply), {}, {}};
+Verdict failed(Phrase said) {
+  return {Status::error, std::move(said), {}, {}};
+}
+Verdict done(Phrase said) {
+  return {Status::done, std::move(said), {}, {}};
+}
+Verdict answered(Phrase said, nlohmann::json answer) {
+  return {Status::answered, std::move(said), std::move(answer), {}};
 }
 
-std::string which_question(const std::string& words, const std::vector<std::string>& candidates) {
-  return "Which " + words + " do you mean: " + join_words(candidates, "or") + "?";
+Phrase with_detail(outcome::Kind k, std::string detail) {
+  Phrase p = phrase(k);
+  p.detail = std::move(detail);
+  return p;
+}
+
+Phrase because_of(outcome::Kind k, Phrase reason) {
+  Phrase p = phrase(k);
+  p.because.push_back(std::move(reason));
+  return p;
+}
+
+Phrase which_question(const ObjectDescriptor& described,
+                      const std::vector<std::string>& candidates) {
+  Phrase p = phrase(outcome::Kind::clarify);
+  p.description = described;
+  p.candidates = candidates;
+  return p;
+}
+
+Phrase unknown_description(const ObjectDescriptor& described) {
+  Phrase p = phrase(outcome::Kind::unknown);
+  p.description = described;
+  return p;
 }
 
 Verdict unresolved(const Found& found) {
   if (const auto* a = std::get_if<Ambiguous>(&found)) {
-    return {Status::clarify, which_question(a->words, a->candidates), {}, *a};
+    return {Status::clarify, which_question(a->described, a->candidates), {}, *a};
   }
-  if (const auto* u = std::get_if<Unknown>(&found)) {
-    return refused("Sorry, I don't know what '" + u->words + "' is.");
-  }
-  return failed("internal: a resolved descriptor reported as unresolved");
+  if (const auto* u = std::get_if<Unknown>(&found))
+    return refused(unknown_description(u->described));
+  return failed(
+      with_detail(outcome::Kind::internal, "a resolved descriptor reported as unresolved"));
 }
 
 std::variant<std::vector<world::ObjectInfo>, Verdict> objects_meant(const ObjectDescriptor& d,
@@ -77,38 +104,49 @@ std::variant<std::vector<std::string>, Verdict> addressed_robots(const Request& 
   std::vector<std::string> robots;
   if (r.addressees.empty()) {
     if (auto first = first_robot(ctx.world)) return std::vector<std::string>{*first};
-    return detail::refused("There is no robot here to do that.");
+    return detail::refused(phrase(outcome::Kind::no_robot));
   }
   for (const ObjectDescriptor& d : r.addressees) {
     auto meant = detail::objects_meant(d, ctx);
     if (auto* v = std::get_if<Verdict>(&meant)) return *v;
     for (const world::ObjectInfo& o : std::get<std::vector<world::ObjectInfo>>(meant)) {
-      if (o.body != world::BodyKind::robot) return detail::refused(o.name + " is not a robot.");
+      if (o.body != world::BodyKind::robot) {
+        Phrase p = phrase(outcome::Kind::not_a_robot);
+        p.subject = named(o);
+        return detail::refused(std::move(p));
+      }
       if (std::find(robots.begin(), robots.end(), o.name) == robots.end()) robots.push_back(o.name);
     }
   }
   return robots;
 }
 
-// Runs the process for every robot spoken to; the reply is "I pushed ..." (one robot) or
-// "robot1 moved ... and robot2 moved ...", without the "OK, " and the full stop.
-Verdict run_for_robots(const Process& p, const std::vector<std::string>& robots, Context& ctx) {
-  std::vector<std::string> parts;
+// Runs the process for every robot spoken to: "I pushed ..." (one robot) or "robot1 moved
+// ... and robot2 moved ...", one `acted` or `robot_acted` phrase each.
+std::variant<std::vector<Phrase>, Verdict> run_for_robots(const Process& p,
+                                                          const std::vector<std::string>& robots,
+                                                          Context& ctx) {
+  std::vector<Phrase> parts;
   for (const std::string& r : robots) {
     ctx.robot = r;
     Verdict v = detail::run_process(p, ctx);
     if (v.status != Status::done) return v;
-    parts.push_back((robots.size() == 1 ? "I " : r + " ") + v.reply);
+    Phrase actor = phrase(robots.size() == 1 ? outcome::Kind::acted : outcome::Kind::robot_acted);
+    if (robots.size() > 1) actor.subject = named(ctx.robot_info());
+    actor.parts.push_back(std::move(v.said));
+    parts.push_back(std::move(actor));
   }
-  return {Status::done, join_words(parts), {}, {}};
+  return parts;
 }
 
 Verdict run_command(const Request& r, Context& ctx) {
   auto robots = addressed_robots(r, ctx);
   if (auto* v = std::get_if<Verdict>(&robots)) return *v;
-  Verdict v = run_for_robots(*r.process, std::get<std::vector<std::string>>(robots), ctx);
-  if (v.status == Status::done) v.reply = "OK, " + v.reply + ".";
-  return v;
+  auto parts = run_for_robots(*r.process, std::get<std::vector<std::string>>(robots), ctx);
+  if (auto* v = std::get_if<Verdict>(&parts)) return *v;
+  Phrase ok = phrase(outcome::Kind::done);
+  ok.parts = std::move(std::get<std::vector<Phrase>>(parts));
+  return detail::done(std::move(ok));
 }
 
 Verdict run_conditional(const Request& r, Context& ctx) {
@@ -118,23 +156,25 @@ Verdict run_conditional(const Request& r, Context& ctx) {
   ctx.robot = names.front();  // the condition is seen from the first robot
   auto truth = detail::evaluate(*r.condition, ctx);
   if (auto* v = std::get_if<Verdict>(&truth)) return *v;
-  const detail::Truth& t = std::get<detail::Truth>(truth);
+  detail::Truth& t = std::get<detail::Truth>(truth);
   if (!t.value) {
-    return {
-        Status::answered, "I did nothing, because " + t.statement + ".", {{"value", false}}, {}};
+    return detail::answered(detail::because_of(outcome::Kind::conditional_not, t.statement),
+                            {{"value", false}});
   }
-  Verdict v = run_for_robots(*r.process, names, ctx);
-  if (v.status == Status::done) {
-    v.reply = capitalize(t.statement) + ", so " + v.reply + ".";
-    v.answer = {{"value", true}};
-  }
+  auto parts = run_for_robots(*r.process, names, ctx);
+  if (auto* v = std::get_if<Verdict>(&parts)) return *v;
+  Phrase so = detail::because_of(outcome::Kind::conditional_done, std::move(t.statement));
+  so.parts = std::move(std::get<std::vector<Phrase>>(parts));
+  Verdict v = detail::done(std::move(so));
+  v.answer = {{"value", true}};
   return v;
 }
 
 Verdict run_not_understood(const Request& r) {
-  if (r.missing.empty()) return detail::failed("Sorry, I did not understand that.");
-  return detail::failed("Sorry, I did not understand that: I could not find " +
-                        join_words(r.missing) + ".");
+  if (r.missing.empty()) return detail::failed(phrase(outcome::Kind::not_understood));
+  Phrase p = phrase(outcome::Kind::not_found);
+  p.names = r.missing;
+  return detail::failed(std::move(p));
 }
 
 Outcome run_request(const json& ntuple, const Request& r, world::RobotApi& world, Session& session,
@@ -159,7 +199,7 @@ Outcome run_request(const json& ntuple, const Request& r, world::RobotApi& world
       v = run_not_understood(r);
       break;
     case PredicateType::fragment:
-      v = detail::failed("internal: fragment outside a dialog");
+      v = detail::failed(detail::with_detail(outcome::Kind::internal, "fragment outside a dialog"));
       break;
   }
   const bool failed = v.status != Status::done && v.status != Status::answered;
@@ -170,7 +210,7 @@ Outcome run_request(const json& ntuple, const Request& r, world::RobotApi& world
   if (v.status == Status::done) world.settle();
   Outcome out;
   out.status = v.status;
-  out.reply = v.reply;
+  out.said.push_back(std::move(v.said));
   out.actions = ctx.actions;
   out.answer = v.answer;
   out.ntuple = ntuple;
@@ -183,10 +223,11 @@ Outcome run_request(const json& ntuple, const Request& r, world::RobotApi& world
   return out;
 }
 
-Outcome plain(Status s, std::string reply, const json& ntuple, const world::RobotApi& world) {
+Outcome plain(Status s, std::vector<Phrase> said, const json& ntuple,
+              const world::RobotApi& world) {
   Outcome out;
   out.status = s;
-  out.reply = std::move(reply);
+  out.said = std::move(said);
   out.ntuple = ntuple;
   out.world = world.objects();
   return out;
@@ -216,13 +257,21 @@ std::optional<json> merge(const json& pending, const json& fragment, const TypeO
   return merged;
 }
 
-Outcome ask_again(const Pending& p, const std::string& why, const json& ntuple,
+// Asks the pending question again, after `why` (none when there is nothing to add).
+Outcome ask_again(const Pending& p, std::optional<Phrase> why, const json& ntuple,
                   world::RobotApi& world, Session& session) {
   const json& d = p.ntuple.at(json::json_pointer(p.pointer));
   auto desc = parse_object(d, p.pointer);
-  const std::string words = desc ? describe(desc.value()) : d.value("type", "one");
-  Outcome out = plain(Status::clarify, why + " " + detail::which_question(words, p.candidates),
-                      ntuple, world);
+  ObjectDescriptor described;
+  if (desc) {
+    described = desc.value();
+  } else {
+    described.type = d.value("type", "");
+  }
+  std::vector<Phrase> said;
+  if (why) said.push_back(std::move(*why));
+  said.push_back(detail::which_question(described, p.candidates));
+  Outcome out = plain(Status::clarify, std::move(said), ntuple, world);
   out.pending = p;
   session.pending = p;
   return out;
@@ -231,19 +280,18 @@ Outcome ask_again(const Pending& p, const std::string& why, const json& ntuple,
 Outcome complete_pending(const json& ntuple, const Request& r, world::RobotApi& world,
                          Session& session, const TypeOracle& isa) {
   if (!session.pending) {
-    return plain(Status::error,
-                 "There is no question of mine that '" + describe(*r.fragment) + "' answers.",
-                 ntuple, world);
+    Phrase none = phrase(outcome::Kind::no_question);
+    none.description = *r.fragment;
+    return plain(Status::error, {std::move(none)}, ntuple, world);
   }
   const Pending p = *session.pending;
   const json::json_pointer at(p.pointer);
   const auto merged = merge(p.ntuple.at(at), ntuple.at("fragment"), isa);
-  if (!merged) {
-    return ask_again(p, "That is not one of them.", ntuple, world, session);
-  }
+  if (!merged) return ask_again(p, phrase(outcome::Kind::not_one_of_them), ntuple, world, session);
   auto desc = parse_object(*merged, p.pointer);
   if (!desc) {
-    return plain(Status::error, "I can't use that answer: " + desc.error().message + ".", ntuple,
+    return plain(Status::error,
+                 {detail::with_detail(outcome::Kind::bad_answer, desc.error().message)}, ntuple,
                  world);
   }
   Context ctx{world, isa, session.rng, {}, first_robot(world).value_or(""), {}};
@@ -252,10 +300,10 @@ Outcome complete_pending(const json& ntuple, const Request& r, world::RobotApi& 
   completed[at] = *merged;
   if (const auto* a = std::get_if<Ambiguous>(&found)) {
     Pending inner{completed, a->pointer, a->candidates};
-    return ask_again(inner, "", ntuple, world, session);
+    return ask_again(inner, std::nullopt, ntuple, world, session);
   }
   if (const auto* u = std::get_if<Unknown>(&found)) {
-    return ask_again(p, "Sorry, I don't know what '" + u->words + "' is.", ntuple, world, session);
+    return ask_again(p, detail::unknown_description(u->described), ntuple, world, session);
   }
   const Scene scene = ctx.scene();
   std::vector<std::string> hits;
@@ -265,22 +313,23 @@ Outcome complete_pending(const json& ntuple, const Request& r, world::RobotApi& 
       hits.push_back(name);
   }
   if (hits.empty()) {
-    return ask_again(p, "None of them is the " + describe(desc.value()) + ".", ntuple, world,
-                     session);
+    Phrase none = phrase(outcome::Kind::none_of_them);
+    none.description = desc.value();
+    none.description->givenness = Givenness::definite;
+    return ask_again(p, std::move(none), ntuple, world, session);
   }
-  if (hits.size() > 1) return ask_again({completed, p.pointer, hits}, "", ntuple, world, session);
+  if (hits.size() > 1)
+    return ask_again({completed, p.pointer, hits}, std::nullopt, ntuple, world, session);
   completed[at]["referent"] = hits.front();
   session.pending.reset();
   auto request = parse_request(completed);
-  if (!request)
-    return plain(Status::error, "internal: the completed request is unusable", completed, world);
+  if (!request) {
+    return plain(
+        Status::error,
+        {detail::with_detail(outcome::Kind::internal, "the completed request is unusable")},
+        completed, world);
+  }
   return run_request(completed, request.value(), world, session, isa);
-}
-
-std::string trim(std::string s) {
-  while (!s.empty() && s.front() == ' ')
-    s.erase(0, 1);
-  return s;
 }
 
 }  // namespace
@@ -290,15 +339,13 @@ Outcome solve(const json& ntuple, world::RobotApi& world, Session& session, cons
   if (!request) {
     const NtupleError& e = request.error();
     return plain(Status::error,
-                 "I can't use this n-tuple: " + (e.pointer.empty() ? std::string("/") : e.pointer) +
-                     ": " + e.message + ".",
+                 {detail::with_detail(
+                     outcome::Kind::bad_ntuple,
+                     (e.pointer.empty() ? std::string("/") : e.pointer) + ": " + e.message)},
                  ntuple, world);
   }
-  if (request.value().type == PredicateType::fragment) {
-    Outcome o = complete_pending(ntuple, request.value(), world, session, isa);
-    o.reply = trim(o.reply);
-    return o;
-  }
+  if (request.value().type == PredicateType::fragment)
+    return complete_pending(ntuple, request.value(), world, session, isa);
   session.pending.reset();
   return run_request(ntuple, request.value(), world, session, isa);
 }

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/phrase.hpp"
 #include "solver/type_oracle.hpp"
 #include "world/world.hpp"
 
@@ -47,6 +48,9 @@ struct Grounding {
 
 struct Outcome {
   Status status = Status::error;
+  // What the solver has to say, one phrase a sentence; the reply stage (reply/reply.hpp)
+  // words it into `reply`, which the solver leaves empty.
+  std::vector<Phrase> said;
   std::string reply;
   std::vector<Action> actions;
   nlohmann::json answer;                 // questions: {"value": true}, {"objects": [...]}, ...
@@ -75,7 +79,12 @@ nlohmann::json to_json(const Action& a);
 nlohmann::json to_json(const Pending& p);
 // {"objects": [{"name", "type", "color", "size", "x", "y", "yaw" (degrees)}, ...]}
 nlohmann::json world_to_json(const std::vector<world::ObjectInfo>& objects);
-// The outcome record: reply, status, ntuple, actions, world, and answer/pending when set.
+// A phrase without words: {"kind", and each slot it has: referents by name, descriptors by
+// their referent or type, places by relation, headings and numbers, nested "parts" and
+// "because"}.
+nlohmann::json to_json(const Phrase& p);
+// The outcome record: reply, status, said (the phrases), ntuple, actions, world, and
+// answer/pending when set.
 nlohmann::json to_json(const Outcome& o);
 
 }  // namespace construe::solver

@@ -204,6 +204,8 @@ std::string_view section_name(format::SectionId id) {
       return "example sentences";
     case S::Templates:
       return "templates";
+    case S::Replies:
+      return "replies";
   }
   return "unknown section";
 }

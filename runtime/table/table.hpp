@@ -114,6 +114,7 @@ class Table {
   std::span<const format::MappingRecord> mappings() const { return mappings_; }
   std::span<const std::uint32_t> examples() const { return examples_; }
   std::span<const std::byte> templates() const { return templates_; }
+  std::span<const format::ReplyRecord> replies() const { return replies_; }
   std::uint64_t checksum() const { return header().checksum; }
   std::uint64_t source_hash() const { return header().source_hash; }
   std::size_t size_bytes() const { return bytes_.size(); }
@@ -154,6 +155,7 @@ class Table {
   std::span<const format::MappingRecord> mappings_;
   std::span<const std::uint32_t> examples_;
   std::span<const std::byte> templates_;
+  std::span<const format::ReplyRecord> replies_;
 };
 
 // The checksum a table's header must hold: XXH3-64 of every byte after the header.

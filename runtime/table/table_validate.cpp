@@ -19,6 +19,7 @@
 #define CONSTRUE_XXH3_DISPATCH 1
 #endif
 
+#include "construe/outcome_kinds.hpp"
 #include "table/table.hpp"
 
 // The checks fold conditions with `&` on purpose: no short-circuit, so no branch per
@@ -192,7 +193,8 @@ struct TableValidator {
               section(S::ConstraintText, 4, t.constraint_text_) &&
               section(S::Parameters, sizeof(format::ParametersRecord), t.parameters_) &&
               section(S::Mappings, sizeof(format::MappingRecord), t.mappings_) &&
-              section(S::Examples, 4, t.examples_) && section(S::Templates, 1, raw);
+              section(S::Examples, 4, t.examples_) && section(S::Templates, 1, raw) &&
+              section(S::Replies, sizeof(format::ReplyRecord), t.replies_);
     t.templates_ = raw;
     strings = t.string_refs_.size();
     types = t.types_.size();
@@ -222,9 +224,22 @@ struct TableValidator {
     for (const format::InflectionRecord& i : t.inflections_)
       inflections &= i.key < strings;
     return check(texts, S::ConstraintText, "a bad string index") &&
-           check(examples, S::Examples, "a bad string index") &&
+           check(examples, S::Examples, "a bad string index") && replies() &&
            check(mappings, S::Mappings, "a bad string index") &&
            check(inflections, S::Inflections, "a bad string index");
+  }
+
+  // Reply entries: a known class, a known outcome kind for a wording, strings elsewhere.
+  bool replies() {
+    bool classes = true, keys = true, texts = true;
+    for (const format::ReplyRecord& r : t.replies_) {
+      classes &= r.entry_class < outcome::kEntryClasses.size();
+      keys &= r.entry_class == 0 ? r.key < outcome::kKindCount : r.key < strings;
+      texts &= (r.features < strings) & (r.text < strings);
+    }
+    return check(classes, S::Replies, "an unknown entry class") &&
+           check(keys, S::Replies, "an unknown outcome kind or a bad string index") &&
+           check(texts, S::Replies, "a bad string index");
   }
 
   bool lattices() {

@@ -6,7 +6,7 @@ construe_add_test(test_dialog
   LIBS construe_dialog construe_world)
 add_dependencies(test_dialog grammar_en-robot grammar_es-robot)
 construe_add_test(test_dialog_cli
-  SOURCES test_dialog_cli.cpp
+  SOURCES test_dialog_cli.cpp test_dialog_pipeline.cpp
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_dialog_cli ecg grammar_en-robot grammar_es-robot)
 

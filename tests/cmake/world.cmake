@@ -5,7 +5,10 @@ construe_add_test(test_world
 construe_add_test(test_solver
   SOURCES test_solver_ntuple.cpp test_solver_resolve.cpp test_solver_planner.cpp
           test_solver_questions.cpp test_solver_commands.cpp test_solver_dialog.cpp
-  LIBS construe_solver construe_world)
+          test_reply.cpp
+  LIBS construe_solver construe_reply construe_world)
+# The replies are worded by the compiled grammars' reply files.
+add_dependencies(test_solver grammar_en-robot grammar_es-robot)
 # Runs build/bin/ecg itself, so it needs the tool built first.
 construe_add_test(test_solver_cli
   SOURCES test_solver_cli.cpp

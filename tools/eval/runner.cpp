@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "dialog/session.hpp"
+#include "dialog/understand.hpp"
 #include "solver/reference_query.hpp"
 #include "solver/solver.hpp"
 #include "specializer/discourse.hpp"
@@ -61,20 +62,12 @@ struct LanguageOnly {
   ReferenceQuery refs;
 
   Observation say(const std::string& utterance) {
+    dialog::Understood u = dialog::understand(analyzer, specializer, discourse, utterance, &refs);
     Observation o;
-    auto t0 = Clock::now();
-    o.analysis = analyzer.analyze(utterance);
-    o.analysis_us = micros_since(t0);
-    auto t1 = Clock::now();
-    if (o.analysis.ok && !o.analysis.analyses.empty()) {
-      o.ntuple = discourse.resolve(
-          specializer.specialize(o.analysis.analyses.front().semspec, utterance), &refs);
-    } else {
-      std::vector<std::string> missing = unknown_word_messages(o.analysis);
-      if (missing.empty()) missing.emplace_back("a complete analysis of the utterance");
-      o.ntuple = Specializer::not_understood(utterance, std::move(missing));
-    }
-    o.specialization_us = micros_since(t1);
+    o.analysis = std::move(u.analysis);
+    o.ntuple = std::move(u.ntuple);
+    o.analysis_us = u.analysis_us;
+    o.specialization_us = u.specialization_us;
     return o;
   }
 };

@@ -142,6 +142,15 @@ struct TypeSet {
   }
 };
 
+// One entry of a reply file (docs/replies.md), checked.
+struct ReplyEntry {
+  std::uint32_t entry_class = 0;  // index into outcome::kEntryClasses
+  std::uint32_t kind = 0;         // "say": the outcome::Kind
+  std::string key;                // otherwise: the word, setting or list
+  std::string features;           // sorted, joined with ','
+  std::string text;
+};
+
 struct Grammar {
   std::vector<SchemaInfo> schemas, maps, situations;
   std::vector<ConstructionInfo> constructions;
@@ -154,6 +163,7 @@ struct Grammar {
   std::vector<std::string> packages;  // the selected packages, sorted
   std::vector<std::string> example_sentences;
   std::string templates_json;  // the compiled n-tuple templates (docs/templates.md), or ""
+  std::vector<ReplyEntry> replies;  // the checked reply file (docs/replies.md), or none
 
   // ancestors[lattice][i]: every supertype of i, i included (reflexive-transitive closure).
   std::vector<TypeSet> ancestors[5];

@@ -52,6 +52,7 @@ struct Project {
   std::optional<ast::InflectionTable> inflections;
   std::optional<ast::MappingFile> mappings;
   std::optional<FileId> templates;  // TEMPLATE_PATH: n-tuple templates (docs/templates.md)
+  std::optional<FileId> replies;    // REPLY_PATH: the wording of replies (docs/replies.md)
   Parameters parameters;
   std::vector<std::string> package_names;  // PACKAGE_NAME items, in order
   std::vector<Span> package_name_spans;

@@ -15,7 +15,7 @@
 namespace construe::format {
 
 inline constexpr std::array<char, 8> kMagic{'E', 'C', 'G', 'T', 'A', 'B', 'L', 'E'};
-inline constexpr std::uint32_t kFormatVersion = 1;
+inline constexpr std::uint32_t kFormatVersion = 2;  // 2: the Replies section
 inline constexpr std::uint32_t kNone = 0xffffffffu;
 inline constexpr std::uint32_t kAlignment = 8;
 // Limits the writer enforces and the reader relies on.
@@ -67,8 +67,9 @@ enum class SectionId : std::uint32_t {
   Mappings = 24,        // MappingRecord
   Examples = 25,        // u32 StringId: the prefs file's example sentences
   Templates = 26,       // char: reserved for the specializer's templates (may be empty)
+  Replies = 27,         // ReplyRecord: the reply file (docs/replies.md); empty when none
 };
-inline constexpr std::uint32_t kSectionCount = 26;
+inline constexpr std::uint32_t kSectionCount = 27;
 
 struct StringRef {
   std::uint32_t offset;  // into StringBytes
@@ -241,6 +242,17 @@ struct MappingRecord {
   std::uint32_t ontology_name, application_name;  // StringIds
 };
 
+// One entry of a grammar's reply file (docs/replies.md). `entry_class` is the index of its
+// class in outcome::kEntryClasses (construe/outcome_kinds.hpp); `key` is an outcome::Kind
+// for a "say" entry, else the StringId of the word, setting or list it gives; `features` the
+// StringId of its features, sorted and joined with ',' ("" for none); `text` its StringId.
+struct ReplyRecord {
+  std::uint32_t entry_class;
+  std::uint32_t key;
+  std::uint32_t features;
+  std::uint32_t text;
+};
+
 // Every record is trivially copyable, padded to a multiple of 4 bytes, with no implicit
 // padding between fields, so that the bytes on disk are the bytes in memory.
 template <class T>
@@ -252,6 +264,7 @@ static_assert(kIsRecord<SchemaRecord> && kIsRecord<ConstructionRecord>);
 static_assert(kIsRecord<NodeRecord> && kIsRecord<ArcRecord> && kIsRecord<OrthRecord>);
 static_assert(kIsRecord<FormRecord> && kIsRecord<AnalysisRecord> && kIsRecord<InflectionRecord>);
 static_assert(kIsRecord<LexEntryRecord> && kIsRecord<TokenRecord> && kIsRecord<MappingRecord>);
+static_assert(kIsRecord<ReplyRecord>);
 static_assert(sizeof(ConstituentRecord) == 72 && sizeof(ParametersRecord) == 56);
 static_assert(sizeof(Header) == 48 && sizeof(SectionEntry) == 24);
 

@@ -1,0 +1,27 @@
+// The language side of a turn, in one place: a sentence through the analyzer, the
+// specializer and the discourse into an n-tuple. `ecg ntuple`, `ecg run`, `ecg chat` (through
+// the dialog session) and `ecg eval` all call this, so the same input gives the same n-tuple
+// in each of them, understood or not.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string_view>
+
+#include "analyzer/analyzer.hpp"
+#include "specializer/discourse.hpp"
+#include "specializer/specializer.hpp"
+
+namespace construe::dialog {
+
+struct Understood {
+  AnalysisResult analysis;
+  nlohmann::json ntuple;  // discourse resolved, or a not_understood n-tuple saying why
+  double analysis_us = 0, specialization_us = 0;
+};
+
+// The best analysis, specialized and resolved against the discourse (which it updates);
+// `world`, when given, answers which objects a description fits ("the small one").
+Understood understand(Analyzer& analyzer, const Specializer& specializer, Discourse& discourse,
+                      std::string_view sentence, const ReferenceQuery* world = nullptr);
+
+}  // namespace construe::dialog

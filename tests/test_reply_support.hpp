@@ -1,0 +1,36 @@
+// Replies in words for solver tests: the solver says what it did (Outcome::said), the
+// grammar's reply file words it. These use the compiled English and Spanish grammars.
+#pragma once
+
+#include <catch2/catch.hpp>
+#include <string>
+
+#include "reply/reply.hpp"
+#include "solver/solver.hpp"
+#include "table/table.hpp"
+
+namespace construe::testing {
+
+inline reply::Replies replies_of(const std::string& grammar) {
+  auto table = Table::open(std::string(CONSTRUE_BINARY_DIR) + "/share/" + grammar + ".ecgt");
+  REQUIRE(table.has_value());
+  return reply::load_replies(table.value());
+}
+
+inline const reply::Replies& english() {
+  static const reply::Replies r = replies_of("en-robot");
+  return r;
+}
+
+inline const reply::Replies& spanish() {
+  static const reply::Replies r = replies_of("es-robot");
+  return r;
+}
+
+// The outcome with its reply worded (in English unless told otherwise).
+inline solver::Outcome worded(solver::Outcome o, const reply::Replies& r = english()) {
+  o.reply = reply::render(r, o.said);
+  return o;
+}
+
+}  // namespace construe::testing
