@@ -122,7 +122,7 @@ TEST_CASE("a definite description that fits several asks which", "[solver][resol
   const Ambiguous& a = std::get<Ambiguous>(f);
   CHECK(a.pointer == "/d");
   CHECK(a.candidates == Names{"box3", "box4"});
-  CHECK(reply::describe(testing::english(), a.described) == "red box");
+  CHECK(construe::reply::describe(construe::testing::english(), a.described) == "red box");
   // The biggest box is a three-way tie.
   Found big = resolve(desc({{"type", "box"}, {"size", "big"}, {"degree", "superlative"}}), s, rng);
   REQUIRE(std::holds_alternative<Ambiguous>(big));
@@ -152,13 +152,15 @@ TEST_CASE("a description nothing fits is unknown, in its own words", "[solver][r
       desc({{"type", "box"}, {"givenness", "definite"}, {"color", "green"}, {"size", "small"}}), s,
       rng);
   REQUIRE(std::holds_alternative<Unknown>(f));
-  CHECK(reply::describe(testing::english(), std::get<Unknown>(f).described) == "small green box");
+  CHECK(construe::reply::describe(construe::testing::english(), std::get<Unknown>(f).described) ==
+        "small green box");
   // A landmark that is unknown is the answer.
   Found g = resolve(desc(json::parse(R"({"type": "box", "location": {"relation": "near",
                       "object": {"type": "box", "givenness": "definite", "color": "purple"}}})")),
                     s, rng);
   REQUIRE(std::holds_alternative<Unknown>(g));
-  CHECK(reply::describe(testing::english(), std::get<Unknown>(g).described) == "purple box");
+  CHECK(construe::reply::describe(construe::testing::english(), std::get<Unknown>(g).described) ==
+        "purple box");
 }
 
 TEST_CASE("location relations come from the geometry", "[solver][resolve]") {

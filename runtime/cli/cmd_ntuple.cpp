@@ -31,8 +31,7 @@ int run_ntuple(Args args) {
   Discourse discourse(*table);
   int failures = 0;
   for (const std::string& s : read_sentences(positional, std::cin)) {
-    const nlohmann::json n =
-        dialog::understand(analyzer, specializer.value(), discourse, s).ntuple;
+    const nlohmann::json n = dialog::understand(analyzer, specializer.value(), discourse, s).ntuple;
     if (n.value("predicate_type", "") == "not_understood") ++failures;
     std::cout << n.dump(pretty ? 2 : -1) << '\n';
   }

@@ -55,7 +55,8 @@ solver::Phrase not_understood(const AnalysisResult& r, std::string_view input) {
     return solver::phrase(K::say_something);
   if (!r.error.empty() && r.tokens.empty()) return with_detail(K::unreadable, r.error);
   if (!r.unknown_words.empty()) {
-    solver::Phrase p = solver::phrase(r.unknown_words.size() > 1 ? K::unknown_words : K::unknown_word);
+    solver::Phrase p =
+        solver::phrase(r.unknown_words.size() > 1 ? K::unknown_words : K::unknown_word);
     p.names = words_at(r, r.unknown_words);
     return p;
   }

@@ -162,7 +162,7 @@ struct Grammar {
   Parameters parameters;
   std::vector<std::string> packages;  // the selected packages, sorted
   std::vector<std::string> example_sentences;
-  std::string templates_json;  // the compiled n-tuple templates (docs/templates.md), or ""
+  std::string templates_json;       // the compiled n-tuple templates (docs/templates.md), or ""
   std::vector<ReplyEntry> replies;  // the checked reply file (docs/replies.md), or none
 
   // ancestors[lattice][i]: every supertype of i, i included (reflexive-transitive closure).
