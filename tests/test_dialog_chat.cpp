@@ -111,12 +111,13 @@ TEST_CASE("chat: bad turns get a clear reply and the session goes on", "[dialog]
 TEST_CASE("chat: :lang switches the grammar and the world goes on", "[dialog][chat]") {
   dialog::Chat chat = open_chat();
   chat.handle("Robot1, push the blue box East!");
-  CHECK(chat.handle(":lang es").text.rfind("Now speaking Spanish", 0) == 0);
-  CHECK(chat.handle("dónde está la caja azul?").text == "The blue box is at (4.0, 2.0).");
-  CHECK(chat.handle(":lang fr").text.rfind("Sorry, I can't switch to 'fr'", 0) == 0);
+  // The Spanish table answers in Spanish, its own commands too.
+  CHECK(chat.handle(":lang es").text.rfind("Ahora hablo español", 0) == 0);
+  CHECK(chat.handle("dónde está la caja azul?").text == "La caja azul está en (4,0; 2,0).");
+  CHECK(chat.handle(":lang fr").text.rfind("Lo siento, no puedo cambiar a 'fr'", 0) == 0);
   CHECK(chat.handle("dónde está la caja azul?").record.at("status") == "answered");
   chat.handle(":reset");
-  CHECK(chat.handle("dónde está la caja azul?").text == "The blue box is at (3.0, 2.0).");
+  CHECK(chat.handle("dónde está la caja azul?").text == "La caja azul está en (3,0; 2,0).");
 }
 
 TEST_CASE("chat: the script replays the dialog without :save, :help or :quit", "[dialog][chat]") {

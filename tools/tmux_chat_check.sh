@@ -69,14 +69,14 @@ wait_for "robot1: Sorry, I don't know the word 'fly'."
 
 tmx send-keys -t "$session" -l ":lang es"
 tmx send-keys -t "$session" Enter
-wait_for "Now speaking Spanish"
+wait_for "Ahora hablo español"
 tmx send-keys -t "$session" -l "dónde está la caja azul?"
 tmx send-keys -t "$session" Enter
-wait_for "robot1: The blue box is at (5.0, 2.0)."
+wait_for "robot1: La caja azul está en (5,0; 2,0)."
 
 tmx send-keys -t "$session" -l ":quit"
 tmx send-keys -t "$session" Enter
-wait_for "Bye."
+wait_for "Adiós."
 # ecg has exited: the pane is dead.
 for _ in $(seq 1 50); do
   [ "$(tmx display-message -p -t "$session" '#{pane_dead}')" = 1 ] && break

@@ -9,6 +9,7 @@
 #include "dialog/html.hpp"
 #include "dialog/recorder.hpp"
 #include "dialog/scene_svg.hpp"
+#include "reply/reply.hpp"
 #include "world/sim_world.hpp"
 #include "world/world_file.hpp"
 
@@ -18,6 +19,7 @@ using nlohmann::json;
 
 namespace {
 
+// For the banner of an interactive chat.
 std::string language_name(const std::string& lang) {
   if (lang == "en") return "English";
   if (lang == "es") return "Spanish";
@@ -187,15 +189,24 @@ void world_changed(State& s, ChatEvent& ev, const char* suffix, const std::strin
   if (s.html && !svg.empty()) s.html->add_scene(what, svg);
 }
 
+// What the chat says to one of its commands, in the words of the session's table.
+std::string said(const State& s, outcome::Kind k, std::string detail = "",
+                 std::vector<std::string> names = {}) {
+  solver::Phrase p = solver::phrase(k);
+  p.detail = std::move(detail);
+  p.names = std::move(names);
+  return reply::render(s.session->replies(), {p});
+}
+
+// Switches the table; the reply is in the new table's language.
 std::string do_lang(State& s, const std::string& lang) {
   auto table = table_for(s, lang);
-  if (!table) return "Sorry, I can't switch to '" + lang + "': " + table.error().message + ".";
+  if (!table) return said(s, outcome::Kind::chat_cannot_switch, table.error().message, {lang});
   const world::Snapshot now = s.session->world().snapshot();
   auto started = start_session(s, table.value(), &now);
-  if (!started) return "Sorry, I can't switch to '" + lang + "': " + started.error().message + ".";
+  if (!started) return said(s, outcome::Kind::chat_cannot_switch, started.error().message, {lang});
   s.lang = lang;
-  return "Now speaking " + language_name(lang) +
-         "; the world goes on as it is (undo starts afresh).";
+  return said(s, outcome::Kind::chat_switched);
 }
 
 std::string script_of(const State& s) {
@@ -211,6 +222,7 @@ std::string script_of(const State& s) {
 }
 
 ChatEvent command(State& s, const std::string& line) {
+  using K = outcome::Kind;
   ChatEvent ev;
   ev.kind = ChatEvent::Kind::command;
   ev.line = line;
@@ -221,43 +233,42 @@ ChatEvent command(State& s, const std::string& line) {
   arg = trim(arg);
   bool html_done = false;
   if (name == ":why") {
-    ev.text = s.last ? why_text(*s.last_table, *s.last) : "Nothing has been said yet.";
+    ev.text = s.last ? why_text(*s.last_table, *s.last) : said(s, K::chat_nothing_said);
   } else if (name == ":world") {
     ev.text = world_table(s.session->world().objects());
   } else if (name == ":undo") {
     if (s.session->undo()) {
-      ev.text = "OK, the world is back as it was before the last command.";
+      ev.text = said(s, K::chat_undone);
       world_changed(s, ev, "-undo", "undone");
       html_done = true;
     } else {
-      ev.text = "There is nothing to undo.";
+      ev.text = said(s, K::chat_nothing_to_undo);
     }
   } else if (name == ":save") {
     if (arg.empty()) {
-      ev.text = "Which file? :save FILE";
+      ev.text = said(s, K::chat_which_file);
     } else if (write_file(arg, script_of(s))) {
-      ev.text = "Saved the dialog to " + arg + " (replay: ecg chat --script " + arg + ").";
+      ev.text = said(s, K::chat_saved, arg);
     } else {
-      ev.text = "Sorry, I can't write " + arg + ".";
+      ev.text = said(s, K::chat_cannot_write, arg);
     }
   } else if (name == ":help" || name == ":?") {
     ev.text = chat_help();
   } else if (name == ":quit" || name == ":q" || name == ":exit") {
-    ev.text = "Bye.";
+    ev.text = said(s, K::chat_bye);
     s.quit = true;
   } else if (name == ":lang") {
-    ev.text = arg.empty() ? "Speaking " + language_name(s.lang) + "; :lang en or :lang es switches."
-                          : do_lang(s, arg);
+    ev.text = arg.empty() ? said(s, K::chat_speaking) : do_lang(s, arg);
   } else if (name == ":reset") {
     auto started = start_session(s, s.table, nullptr);
-    ev.text = started ? "The world is back to its start; the dialog starts afresh."
-                      : "Sorry, I can't reset the world: " + started.error().message + ".";
+    ev.text =
+        started ? said(s, K::chat_reset) : said(s, K::chat_cannot_reset, started.error().message);
     if (started) {
       world_changed(s, ev, "-reset", "the world from its file again");
       html_done = true;
     }
   } else {
-    ev.text = "I don't know the command '" + name + "'; :help lists the commands.";
+    ev.text = said(s, K::chat_unknown_command, "", {name});
   }
   ev.record = json{{"command", line}, {"output", ev.text}};
   if (s.html && !html_done) s.html->add_command(line, ev.text);

@@ -117,6 +117,9 @@ const Table& Session::table() const {
 const solver::TypeOracle& Session::type_oracle() const {
   return state_->oracle;
 }
+const reply::Replies& Session::replies() const {
+  return state_->replies;
+}
 
 Turn Session::say(std::string_view utterance) {
   State& s = *state_;

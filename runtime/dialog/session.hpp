@@ -12,6 +12,7 @@
 
 #include "analyzer/analyzer.hpp"
 #include "construe/result.hpp"
+#include "reply/reply.hpp"
 #include "solver/solver.hpp"
 #include "table/table.hpp"
 #include "world/world.hpp"
@@ -54,6 +55,8 @@ class Session {
   const Table& table() const;
   // Type names of the table's ontology for the solver: is every `sub` a `super`?
   const solver::TypeOracle& type_oracle() const;
+  // The table's reply wording (docs/replies.md), for words beyond the turns' replies.
+  const reply::Replies& replies() const;
 
  private:
   struct State;

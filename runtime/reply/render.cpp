@@ -296,7 +296,7 @@ class Renderer {
     std::string s;
     for (char c : t.s) {
       if (c == ' ' && (s.empty() || s.back() == ' ' || s.back() == '(')) continue;
-      if (std::string_view(",.?!:;)").find(c) != std::string_view::npos && !s.empty() &&
+      if (std::string_view(",.?!)").find(c) != std::string_view::npos && !s.empty() &&
           s.back() == ' ')
         s.pop_back();
       s += c;

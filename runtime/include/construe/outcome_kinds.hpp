@@ -159,6 +159,20 @@ enum class Kind : std::uint32_t {
   is_not_category,      // {subject} is not {description} (it is {actual_kind})
   there_is,             // there is {subject}
   all_of,               // {parts} (a statement of each of several objects)
+  // ---- the chat's own commands (ecg chat: :why, :undo, :save, :lang, :reset, :quit)
+  chat_nothing_said,     // Nothing has been said yet.
+  chat_undone,           // OK, the world is back as it was before the last command.
+  chat_nothing_to_undo,  // There is nothing to undo.
+  chat_which_file,       // Which file? :save FILE
+  chat_saved,            // Saved the dialog to {detail} (replay: ecg chat --script {detail}).
+  chat_cannot_write,     // Sorry, I can't write {detail}.
+  chat_bye,              // Bye.
+  chat_speaking,         // Speaking English; :lang en or :lang es switches.
+  chat_switched,         // Now speaking English; the world goes on as it is (undo starts afresh).
+  chat_cannot_switch,    // Sorry, I can't switch to {names}: {detail}.
+  chat_reset,            // The world is back to its start; the dialog starts afresh.
+  chat_cannot_reset,     // Sorry, I can't reset the world: {detail}.
+  chat_unknown_command,  // I don't know the command {names}; :help lists the commands.
 };
 
 struct KindInfo {
@@ -265,8 +279,22 @@ inline constexpr std::array kKinds{
     KindInfo{"is_not_category", slots(S::subject, S::description, S::actual_kind)},
     KindInfo{"there_is", slots(S::subject)},
     KindInfo{"all_of", slots(S::parts)},
+    KindInfo{"chat_nothing_said", slots()},
+    KindInfo{"chat_undone", slots()},
+    KindInfo{"chat_nothing_to_undo", slots()},
+    KindInfo{"chat_which_file", slots()},
+    KindInfo{"chat_saved", slots(S::detail)},
+    KindInfo{"chat_cannot_write", slots(S::detail)},
+    KindInfo{"chat_bye", slots()},
+    KindInfo{"chat_speaking", slots()},
+    KindInfo{"chat_switched", slots()},
+    KindInfo{"chat_cannot_switch", slots(S::names, S::detail)},
+    KindInfo{"chat_reset", slots()},
+    KindInfo{"chat_cannot_reset", slots(S::detail)},
+    KindInfo{"chat_unknown_command", slots(S::names)},
 };
-inline constexpr std::uint32_t kKindCount = static_cast<std::uint32_t>(Kind::all_of) + 1;
+inline constexpr std::uint32_t kKindCount =
+    static_cast<std::uint32_t>(Kind::chat_unknown_command) + 1;
 static_assert(kKinds.size() == kKindCount, "one KindInfo per Kind, in order");
 
 constexpr const KindInfo& info(Kind k) {
