@@ -5,9 +5,9 @@
 #include <catch2/catch.hpp>
 #include <string>
 
-#include "reply/reply.hpp"
-#include "solver/solver.hpp"
-#include "table/table.hpp"
+#include "construe/reply/reply.hpp"
+#include "construe/solver/solver.hpp"
+#include "construe/table/table.hpp"
 
 namespace construe::testing {
 

@@ -4,11 +4,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include "solver/run_loop.hpp"
-#include "solver/solver.hpp"
+#include "construe/solver/run_loop.hpp"
+#include "construe/solver/solver.hpp"
+#include "construe/world/sim_world.hpp"
+#include "construe/world/world_file.hpp"
 #include "test_reply_support.hpp"
-#include "world/sim_world.hpp"
-#include "world/world_file.hpp"
 
 using namespace construe;
 using nlohmann::json;

@@ -1,13 +1,13 @@
-#include "dialog/session.hpp"
+#include "construe/dialog/session.hpp"
 
 #include <chrono>
 #include <unordered_map>
 
-#include "dialog/understand.hpp"
-#include "reply/reply.hpp"
-#include "solver/reference_query.hpp"
-#include "specializer/discourse.hpp"
-#include "specializer/specializer.hpp"
+#include "construe/dialog/understand.hpp"
+#include "construe/reply/reply.hpp"
+#include "construe/solver/reference_query.hpp"
+#include "construe/specializer/discourse.hpp"
+#include "construe/specializer/specializer.hpp"
 
 namespace construe::dialog {
 

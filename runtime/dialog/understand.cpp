@@ -1,4 +1,4 @@
-#include "dialog/understand.hpp"
+#include "construe/dialog/understand.hpp"
 
 #include <chrono>
 

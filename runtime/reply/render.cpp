@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "reply/reply.hpp"
+#include "construe/reply/reply.hpp"
 
 namespace construe::reply {
 

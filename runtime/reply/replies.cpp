@@ -1,5 +1,5 @@
 // The table's Replies section as lookups (validated by the loader: every index is in range).
-#include "reply/reply.hpp"
+#include "construe/reply/reply.hpp"
 
 namespace construe::reply {
 

@@ -1,8 +1,8 @@
 // Commands: processes (motion, caused motion, serial, stop) for the robot in the context.
 #include <algorithm>
 
-#include "solver/internal.hpp"
-#include "solver/thresholds.hpp"
+#include "internal.hpp"
+#include "thresholds.hpp"
 
 namespace construe::solver::detail {
 

@@ -2,10 +2,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "solver/internal.hpp"
-#include "solver/planner.hpp"
-#include "solver/spatial.hpp"
-#include "solver/thresholds.hpp"
+#include "internal.hpp"
+#include "planner.hpp"
+#include "spatial.hpp"
+#include "thresholds.hpp"
 
 namespace construe::solver::detail {
 

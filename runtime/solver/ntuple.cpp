@@ -1,4 +1,4 @@
-#include "solver/ntuple.hpp"
+#include "construe/solver/ntuple.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include "solver/phrase.hpp"
+#include "construe/solver/phrase.hpp"
 
 namespace construe::solver {
 

@@ -6,8 +6,8 @@
 #include <optional>
 #include <vector>
 
-#include "solver/ntuple.hpp"
-#include "world/geometry.hpp"
+#include "construe/solver/ntuple.hpp"
+#include "construe/world/geometry.hpp"
 
 namespace construe::solver {
 

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <functional>
 
-#include "solver/internal.hpp"
-#include "solver/spatial.hpp"
-#include "solver/thresholds.hpp"
+#include "internal.hpp"
+#include "spatial.hpp"
+#include "thresholds.hpp"
 
 namespace construe::solver::detail {
 

@@ -1,10 +1,10 @@
-#include "solver/resolve.hpp"
+#include "resolve.hpp"
 
 #include <algorithm>
 #include <cctype>
 
-#include "solver/spatial.hpp"
-#include "solver/thresholds.hpp"
+#include "spatial.hpp"
+#include "thresholds.hpp"
 
 namespace construe::solver {
 

@@ -1,9 +1,9 @@
 // The solver's entry point: requests, addressees, conditionals, clarification turns.
-#include "solver/solver.hpp"
+#include "construe/solver/solver.hpp"
 
 #include <algorithm>
 
-#include "solver/internal.hpp"
+#include "internal.hpp"
 
 namespace construe::solver {
 

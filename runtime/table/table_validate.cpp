@@ -20,7 +20,7 @@
 #endif
 
 #include "construe/outcome_kinds.hpp"
-#include "table/table.hpp"
+#include "construe/table/table.hpp"
 
 // The checks fold conditions with `&` on purpose: no short-circuit, so no branch per
 // condition in the per-record loops.
