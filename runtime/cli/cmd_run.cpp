@@ -16,6 +16,7 @@
 
 #include "common.hpp"
 #include "construe/dialog/session.hpp"
+#include "construe/reply/reply.hpp"
 #include "construe/solver/run_loop.hpp"
 #include "construe/world/located_json.hpp"
 #include "construe/world/sim_world.hpp"
@@ -150,11 +151,16 @@ int run_run(Args args) {
               << '\n';
     return 2;
   }
+  // The replies are worded in the table's language.
+  auto table = open_table(table_opts, "run");
+  if (!table) return 2;
+  const reply::Replies replies = reply::load_replies(*table);
   solver::Session session(seed);
   bool any_error = false;
-  solver::run_ntuples(ntuples.value(), *sim, session, [&](const nlohmann::json& record) {
-    any_error = any_error || record.at("status") == "error";
-    std::cout << json_text(record, indent) << '\n' << std::flush;
+  solver::run_ntuples(ntuples.value(), *sim, session, [&](solver::Outcome o) {
+    any_error = any_error || o.status == solver::Status::error;
+    o.reply = reply::render(replies, o.said);
+    std::cout << json_text(solver::to_json(o), indent) << '\n' << std::flush;
   });
   return any_error ? 1 : 0;
 }

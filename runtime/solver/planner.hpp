@@ -6,8 +6,8 @@
 #include <optional>
 #include <vector>
 
+#include "construe/solver/ntuple.hpp"
 #include "construe/world/geometry.hpp"
-#include "ntuple.hpp"
 
 namespace construe::solver {
 

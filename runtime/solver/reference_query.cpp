@@ -1,6 +1,6 @@
 #include "construe/solver/reference_query.hpp"
 
-#include "ntuple.hpp"
+#include "construe/solver/ntuple.hpp"
 #include "resolve.hpp"
 
 namespace construe::solver {

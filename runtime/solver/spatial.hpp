@@ -5,8 +5,8 @@
 #include <optional>
 #include <vector>
 
+#include "construe/solver/ntuple.hpp"
 #include "construe/world/world.hpp"
-#include "ntuple.hpp"
 
 namespace construe::solver {
 

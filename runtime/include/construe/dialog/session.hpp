@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "construe/analyzer/analyzer.hpp"
+#include "construe/reply/reply.hpp"
 #include "construe/result.hpp"
 #include "construe/solver/solver.hpp"
 #include "construe/table/table.hpp"
@@ -54,6 +55,8 @@ class Session {
   const Table& table() const;
   // Type names of the table's ontology for the solver: is every `sub` a `super`?
   const solver::TypeOracle& type_oracle() const;
+  // The table's reply wording (docs/replies.md), for words beyond the turns' replies.
+  const reply::Replies& replies() const;
 
  private:
   struct State;
