@@ -6,7 +6,7 @@ add_library(construe_format INTERFACE)
 target_include_directories(construe_format INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(construe_format INTERFACE PkgConfig::XXHASH)
 
-foreach(stage support table lexicon analyzer semspec specializer world solver dialog)
+foreach(stage support table lexicon analyzer semspec specializer world solver dialog serve)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})
   endif()

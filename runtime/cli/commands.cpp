@@ -14,6 +14,7 @@ int run_eval(Args args);
 int run_compare(Args args);
 int run_coverage(Args args);
 int run_chat(Args args);
+int run_serve(Args args);
 
 namespace {
 
@@ -31,6 +32,8 @@ constexpr std::array kCommands{
             "which constructions, schemas, tokens and forms a corpus uses; dead grammar",
             run_coverage},
     Command{"chat", "talk to the robot: a dialog on the terminal, or a script replayed", run_chat},
+    Command{"serve", "the workbench in a browser: a local web page and a JSON HTTP API",
+            run_serve},
 };
 
 }  // namespace
