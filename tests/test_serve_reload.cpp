@@ -70,7 +70,7 @@ TEST_CASE("serve: a saved file is picked up; errors keep the last good table", "
   TempFolder dir("reload");
   const fs::path prefs = copy_english_grammar(dir.path / "g");
   Served s({{"en", prefs, {}, {}}}, dir.path);
-  const std::string sentence = "Robot1, push the azure box East!";
+  const std::string sentence = "Robot1, push the blue package East!";
   CHECK(post(s.port, "/api/analyze", {{"sentence", sentence}}).data().at("ok") == false);
   const std::string id = post(s.port, "/api/sessions", {{"lang", "en"}}).data().at("id");
   CHECK(post(s.port, "/api/sessions/" + id + "/say", {{"utterance", "Robot1, move to location 1 2!"}})
@@ -78,9 +78,9 @@ TEST_CASE("serve: a saved file is picked up; errors keep the last good table", "
             .at("status") == "done");
   CHECK(s.bench->check_files().empty());  // nothing changed yet
 
-  // A new colour word in the token file.
+  // A new word for a box in the token file.
   append(dir.path / "g" / "tokens" / "en-robot.tokens",
-         "azure :: ColorAdjType :: self.m.value <-- @blue\n");
+         "package :: CountNounType :: self.m.category <-- @box\n");
   const auto report = s.bench->check_files();
   REQUIRE(report.size() == 1);
   CHECK(report.front().find("rebuilt") != std::string::npos);
@@ -129,11 +129,11 @@ TEST_CASE("serve: the watcher rebuilds on its own and re-runs the corpus", "[ser
   fs::create_directories(dir.path / "corpus");
   std::ofstream(dir.path / "corpus" / "small.corpus")
       << "=== push\n> Robot1, push the blue box East!\nstatus: done\n\n"
-         "=== azure\n> Robot1, push the azure box East!\nstatus: done\n";
+         "=== package\n> Robot1, push the blue package East!\nstatus: done\n";
   Served s({{"en", prefs, {}, dir.path / "corpus"}}, dir.path);
   s.bench->watch(std::chrono::milliseconds(50));
   append(dir.path / "g" / "tokens" / "en-robot.tokens",
-         "azure :: ColorAdjType :: self.m.value <-- @blue\n");
+         "package :: CountNounType :: self.m.category <-- @box\n");
   json st;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   do {

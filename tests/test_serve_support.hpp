@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <utility>  // before Boost.Asio 1.74, whose awaitable.hpp uses std::exchange unincluded
 #include <boost/asio.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>

@@ -126,8 +126,12 @@ test('the seed dialog: replies, a clarification and the scene changing', async (
     if (sentence === 'Robot1, move to the small green box!') assert.match(reply.text, /don't know what 'small green box' is/);
   }
   assert.ok(pushedEast);
+  // The push again, for the picture of the page: its scene, tree, SemSpec and n-tuple.
+  const push = en.indexOf('Robot1, push the blue box East!') + 1;
+  await page.click(`#transcript li.robot[data-turn="${push}"]`);
+  await page.waitForFunction(() => document.querySelector('#turn-title').textContent.includes('push the blue box East'));
   fs.mkdirSync(path.join(build, 'serve'), { recursive: true });
-  await page.screenshot({ path: path.join(build, 'serve', 'workbench.png') });
+  await page.screenshot({ path: path.join(build, 'serve', 'workbench.png'), fullPage: true });
 
   // Spanish: a new session on the Spanish grammar.
   await page.selectOption('#lang', 'es');
@@ -181,11 +185,13 @@ test('the corpus tab: a run with progress, each item and its verdict', async () 
 
 test('a grammar file edited on disk is picked up; errors keep the last good table', async () => {
   await page.click('button[data-tab="dialog"]');
-  const unknown = await sayAndWait('Robot1, push the azure box East!');
-  assert.match(unknown.text, /don't know the word 'azure'/);
-  fs.appendFileSync(tokens, 'azure :: ColorAdjType :: self.m.value <-- @blue\n');
+  await page.click('#new-session');
+  await page.waitForFunction(() => document.querySelectorAll('#transcript li').length === 0);
+  const unknown = await sayAndWait('Robot1, push the blue package East!');
+  assert.match(unknown.text, /don't know the word 'package'/);
+  fs.appendFileSync(tokens, 'package :: CountNounType :: self.m.category <-- @box\n');
   await page.waitForSelector('#status[data-generation="2"]', { timeout: 60000 });
-  const known = await sayAndWait('Robot1, push the azure box East!');
+  const known = await sayAndWait('Robot1, push the blue package East!');
   assert.equal(known.status, 'done');
   // A broken construction: the page says so and the robot still understands.
   fs.appendFileSync(verbs, '\nconstruction Broken\n  subcase of NoSuchConstruction\n');

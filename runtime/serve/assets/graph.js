@@ -1,5 +1,7 @@
-// The SemSpec as a graph drawn in the page: the nodes reachable from the root, one column
-// per distance from it, an arrow per role labelled with the role's name.
+// The SemSpec as a graph drawn in the page: its meaning, from the root's meaning pole, one
+// column per distance from it, an arrow per role labelled with the role's name. Like the
+// text view of `ecg chat :why`, constructions are left out (the tree shows the form), and
+// so are slots that say nothing (no type, no value).
 const SVG = 'http://www.w3.org/2000/svg';
 const MAX_NODES = 120;
 
@@ -17,14 +19,20 @@ function label(node) {
 }
 
 // Breadth-first columns from the root.
+function says(node) {
+  return node && node.lattice !== 'construction' && (node.type || node.value !== undefined);
+}
+
 function columns(semspec) {
   const byId = new Map(semspec.nodes.map((n) => [n.id, n]));
-  const depth = new Map([[semspec.root, 0]]);
-  const queue = [semspec.root];
+  const root = byId.get(semspec.root);
+  const start = root?.roles?.m !== undefined ? root.roles.m : semspec.root;
+  const depth = new Map([[start, 0]]);
+  const queue = [start];
   while (queue.length && depth.size < MAX_NODES) {
     const id = queue.shift();
     for (const target of Object.values(byId.get(id)?.roles || {})) {
-      if (!depth.has(target) && byId.has(target)) {
+      if (!depth.has(target) && says(byId.get(target))) {
         depth.set(target, depth.get(id) + 1);
         queue.push(target);
       }
