@@ -14,9 +14,9 @@ namespace {
 
 // What the ecg binary prints for one sentence, as JSON.
 json ecg_prints(const std::string& command, const std::string& sentence, const std::string& lang) {
-  auto r = serve::run_process({(binary_dir() / "bin" / "ecg").string(), command, "--lang", lang,
-                               sentence},
-                              std::chrono::seconds(60));
+  auto r = serve::run_process(
+      {(binary_dir() / "bin" / "ecg").string(), command, "--lang", lang, sentence},
+      std::chrono::seconds(60));
   REQUIRE(r);
   INFO(r.value().err);
   return json::parse(r.value().out);
@@ -40,9 +40,9 @@ json object_named(const json& world, const std::string& name) {
 
 TEST_CASE("serve: /api/analyze answers the record ecg analyze prints", "[serve]") {
   Served s;
-  for (const auto& [lang, sentence] :
-       std::vector<std::pair<std::string, std::string>>{
-           {"en", "Robot1, push the blue box East!"}, {"es", "Robot1, empuje la caja azul al este!"}}) {
+  for (const auto& [lang, sentence] : std::vector<std::pair<std::string, std::string>>{
+           {"en", "Robot1, push the blue box East!"},
+           {"es", "Robot1, empuje la caja azul al este!"}}) {
     const Reply r = post(s.port, "/api/analyze", {{"sentence", sentence}, {"lang", lang}});
     REQUIRE(r.status == 200);
     CHECK(r.content_type == "application/json");

@@ -58,8 +58,7 @@ double percentile(std::vector<double>& v, double p) {
 
 }  // namespace
 
-TEST_CASE("serve: 20 concurrent sessions for 30 s, no error, latencies reported",
-          "[serve][load]") {
+TEST_CASE("serve: 20 concurrent sessions for 30 s, no error, latencies reported", "[serve][load]") {
   const char* env = std::getenv("CONSTRUE_SERVE_LOAD_SECONDS");
   const double seconds = env ? std::atof(env) : 30.0;
   constexpr int kSessions = 20;
@@ -70,8 +69,8 @@ TEST_CASE("serve: 20 concurrent sessions for 30 s, no error, latencies reported"
   std::vector<double> latencies;
   std::vector<std::string> errors;
   std::atomic<int> ready{0};
-  const auto stop_at =
-      std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<int>(seconds * 1000));
+  const auto stop_at = std::chrono::steady_clock::now() +
+                       std::chrono::milliseconds(static_cast<int>(seconds * 1000));
   auto client = [&](int n) {
     std::vector<double> mine;
     std::vector<std::string> bad;
@@ -82,12 +81,15 @@ TEST_CASE("serve: 20 concurrent sessions for 30 s, no error, latencies reported"
       if (status != 201) throw std::runtime_error("create: " + body);
       const std::string id = json::parse(body).at("id");
       ++ready;
-      for (std::size_t i = static_cast<std::size_t>(n); std::chrono::steady_clock::now() < stop_at; ++i) {
+      for (std::size_t i = static_cast<std::size_t>(n); std::chrono::steady_clock::now() < stop_at;
+           ++i) {
         const std::string& u = sentences[i % sentences.size()];
         const auto t0 = std::chrono::steady_clock::now();
         auto [st, reply] = c.request(bhttp::verb::post, "/api/sessions/" + id + "/say",
                                      json{{"utterance", u}}.dump());
-        mine.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        mine.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count());
         const json r = json::parse(reply, nullptr, false);
         // "status": "error" is a reply too (the seed dialog has a word the grammar lacks).
         if (st != 200 || !r.is_object() || !r.contains("reply") || !r.contains("status"))
@@ -114,8 +116,9 @@ TEST_CASE("serve: 20 concurrent sessions for 30 s, no error, latencies reported"
   const std::size_t turns = latencies.size();
   const double p50 = percentile(latencies, 0.50), p99 = percentile(latencies, 0.99),
                max = latencies.back();
-  std::printf("serve load: %d sessions, %.0f s, %zu turns (%.1f turns/s); latency p50 %.1f ms, "
-              "p99 %.1f ms, max %.1f ms\n",
-              kSessions, seconds, turns, static_cast<double>(turns) / seconds, p50, p99, max);
+  std::printf(
+      "serve load: %d sessions, %.0f s, %zu turns (%.1f turns/s); latency p50 %.1f ms, "
+      "p99 %.1f ms, max %.1f ms\n",
+      kSessions, seconds, turns, static_cast<double>(turns) / seconds, p50, p99, max);
   CHECK(turns >= static_cast<std::size_t>(kSessions));
 }

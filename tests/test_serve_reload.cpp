@@ -54,8 +54,9 @@ TEST_CASE("serve: the grammar browser gives each definition with its source", "[
     if (e.at("name") == "MotionVerbType") verb = e;
   REQUIRE(verb.is_object());
   CHECK(verb.at("kind").is_string());
-  const Reply src = http(s.port, "GET", "/api/grammar/source?lang=en&file=" +
-                                            verb.at("location").at("file").get<std::string>());
+  const Reply src =
+      http(s.port, "GET",
+           "/api/grammar/source?lang=en&file=" + verb.at("location").at("file").get<std::string>());
   REQUIRE(src.status == 200);
   CHECK(src.data().at("text").get<std::string>().find("construction MotionVerbType") !=
         std::string::npos);
@@ -73,9 +74,10 @@ TEST_CASE("serve: a saved file is picked up; errors keep the last good table", "
   const std::string sentence = "Robot1, push the blue package East!";
   CHECK(post(s.port, "/api/analyze", {{"sentence", sentence}}).data().at("ok") == false);
   const std::string id = post(s.port, "/api/sessions", {{"lang", "en"}}).data().at("id");
-  CHECK(post(s.port, "/api/sessions/" + id + "/say", {{"utterance", "Robot1, move to location 1 2!"}})
-            .data()
-            .at("status") == "done");
+  CHECK(
+      post(s.port, "/api/sessions/" + id + "/say", {{"utterance", "Robot1, move to location 1 2!"}})
+          .data()
+          .at("status") == "done");
   CHECK(s.bench->check_files().empty());  // nothing changed yet
 
   // A new word for a box in the token file.
@@ -87,8 +89,7 @@ TEST_CASE("serve: a saved file is picked up; errors keep the last good table", "
   CHECK(status_of(s.port).at("generation") == 2);
   CHECK(post(s.port, "/api/analyze", {{"sentence", sentence}}).data().at("ok") == true);
   // The session goes on in its world with the new grammar.
-  const json said =
-      post(s.port, "/api/sessions/" + id + "/say", {{"utterance", sentence}}).data();
+  const json said = post(s.port, "/api/sessions/" + id + "/say", {{"utterance", sentence}}).data();
   CHECK(said.at("status") == "done");
   CHECK(said.at("turn") == 2);
 
@@ -104,8 +105,9 @@ TEST_CASE("serve: a saved file is picked up; errors keep the last good table", "
   const json diags = http(s.port, "GET", "/api/grammar/diagnostics?lang=en").data();
   bool named = false;
   for (const json& d : diags.at("diagnostics"))
-    named = named || (d.at("severity") == "error" &&
-                      fs::weakly_canonical(d.at("file").get<std::string>()) == fs::weakly_canonical(verbs));
+    named = named ||
+            (d.at("severity") == "error" &&
+             fs::weakly_canonical(d.at("file").get<std::string>()) == fs::weakly_canonical(verbs));
   CHECK(named);
   const json src = http(s.port, "GET", "/api/grammar/source?lang=en&file=" + verbs.string()).data();
   CHECK(!src.at("diagnostics").empty());

@@ -1,6 +1,7 @@
 // Requests `ecg serve` refuses, each with the right 4xx and a JSON error, and the server
 // going on serving afterwards: bad JSON, bodies and sentences over the bounds, unknown
 // sessions, routes and languages, path traversal, bytes that are not HTTP.
+#include "serve/process.hpp"
 #include "test_serve_support.hpp"
 
 using namespace serve_test;
@@ -43,8 +44,9 @@ TEST_CASE("serve: malformed JSON and wrong shapes get 400", "[serve]") {
   check_error(http(s.port, "POST", "/api/analyze", "{\"sentence\": 3}"), 400);
   check_error(http(s.port, "POST", "/api/analyze", "{}"), 400);
   check_error(http(s.port, "POST", "/api/analyze", "{\"sentence\": \"\xff\xfe\"}"), 400);
-  check_error(http(s.port, "POST", "/api/analyze", "sentence=hi", "application/x-www-form-urlencoded"),
-              400);
+  check_error(
+      http(s.port, "POST", "/api/analyze", "sentence=hi", "application/x-www-form-urlencoded"),
+      400);
   check_error(post(s.port, "/api/analyze", {{"sentence", "hi"}, {"lang", "fr"}}), 400);
   check_error(post(s.port, "/api/sessions", {{"lang", "en"}, {"seed", "x"}}), 400);
 }
@@ -53,8 +55,9 @@ TEST_CASE("serve: bodies and sentences over the bounds get 413", "[serve]") {
   Served s;
   check_error(post(s.port, "/api/analyze", {{"sentence", std::string(5000, 'a')}}), 413);
   // A body over the limit is refused from its Content-Length, before it is read.
-  const std::string head = "POST /api/analyze HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
-                           "Content-Length: 100000000\r\n\r\n{\"sentence\": \"";
+  const std::string head =
+      "POST /api/analyze HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+      "Content-Length: 100000000\r\n\r\n{\"sentence\": \"";
   const std::string got = raw_exchange(s.port, head + std::string(1000, 'a'));
   CHECK(got.rfind("HTTP/1.1 413", 0) == 0);
   CHECK(got.find("\"error\"") != std::string::npos);
@@ -85,8 +88,9 @@ TEST_CASE("serve: paths outside the page and the grammar are refused", "[serve]"
   check_error(http(s.port, "GET", "/%2e%2e/%2e%2e/etc/passwd"), 400);
   check_error(http(s.port, "GET", "/a%2fb"), 400);
   check_error(http(s.port, "GET", "/api/grammar/source?lang=en&file=/etc/passwd"), 403);
-  check_error(http(s.port, "GET", "/api/grammar/source?lang=en&file=" +
-                                      (source_dir() / "grammars" / ".." / "README.md").string()),
+  check_error(http(s.port, "GET",
+                   "/api/grammar/source?lang=en&file=" +
+                       (source_dir() / "grammars" / ".." / "README.md").string()),
               403);
   check_error(http(s.port, "GET", "/api/grammar/source?lang=en"), 400);
 }
@@ -99,4 +103,30 @@ TEST_CASE("serve: bytes that are not HTTP get 400 and the server goes on", "[ser
       "GET / HTTP/1.1\r\nHost: x\r\nX-Long: " + std::string(64 * 1024, 'a') + "\r\n\r\n";
   CHECK(raw_exchange(s.port, big_head).rfind("HTTP/1.1 431", 0) == 0);
   CHECK(http(s.port, "GET", "/api/status").status == 200);
+}
+
+TEST_CASE("serve: a connection that hangs half-way holds up no other request", "[serve]") {
+  Served s;
+  boost::asio::io_context io;
+  boost::asio::ip::tcp::socket stalled(io);
+  stalled.connect({boost::asio::ip::make_address("127.0.0.1"), s.port});
+  boost::asio::write(stalled,
+                     boost::asio::buffer(std::string("POST /api/analyze HTTP/1.1\r\nHost: x\r\n")));
+  const Reply r = post(s.port, "/api/analyze", {{"sentence", "Robot1, move to location 1 2!"}});
+  CHECK(r.status == 200);
+  CHECK(r.data().at("ok") == true);
+}
+
+TEST_CASE("ecg serve: a host that is not loopback needs --allow-remote", "[serve]") {
+  auto r =
+      serve::run_process({(binary_dir() / "bin" / "ecg").string(), "serve", "--host", "0.0.0.0"},
+                         std::chrono::seconds(30));
+  REQUIRE(r);
+  CHECK(r.value().status == 2);
+  CHECK(r.value().err.find("--allow-remote") != std::string::npos);
+  auto help = serve::run_process({(binary_dir() / "bin" / "ecg").string(), "serve", "--help"},
+                                 std::chrono::seconds(30));
+  REQUIRE(help);
+  CHECK(help.value().status == 0);
+  CHECK(help.value().out.find("--port") != std::string::npos);
 }

@@ -5,7 +5,9 @@
 
 #include <unistd.h>
 
-#include <utility>  // before Boost.Asio 1.74, whose awaitable.hpp uses std::exchange unincluded
+// Before Boost.Asio: 1.74's awaitable.hpp uses std::exchange without including <utility>.
+#include <utility>
+
 #include <boost/asio.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
@@ -26,14 +28,18 @@ namespace fs = std::filesystem;
 namespace serve = construe::serve;
 using nlohmann::json;
 
-inline fs::path source_dir() { return CONSTRUE_SOURCE_DIR; }
-inline fs::path binary_dir() { return CONSTRUE_BINARY_DIR; }
+inline fs::path source_dir() {
+  return CONSTRUE_SOURCE_DIR;
+}
+inline fs::path binary_dir() {
+  return CONSTRUE_BINARY_DIR;
+}
 
 struct TempFolder {
   fs::path path;
   explicit TempFolder(const std::string& what) {
-    path = fs::temp_directory_path() /
-           ("ecg_serve_test_" + std::to_string(::getpid()) + "_" + what);
+    path =
+        fs::temp_directory_path() / ("ecg_serve_test_" + std::to_string(::getpid()) + "_" + what);
     fs::remove_all(path);
     fs::create_directories(path);
   }
@@ -59,7 +65,8 @@ inline fs::path copy_english_grammar(const fs::path& dir) {
   fs::create_directories(dir / "tokens");
   fs::copy(source_dir() / "grammars" / "en-robot", dir / "grammars" / "en-robot",
            fs::copy_options::recursive);
-  fs::copy_file(source_dir() / "grammars" / "robot.templates", dir / "grammars" / "robot.templates");
+  fs::copy_file(source_dir() / "grammars" / "robot.templates",
+                dir / "grammars" / "robot.templates");
   fs::copy_file(source_dir() / "tokens" / "en-robot.tokens", dir / "tokens" / "en-robot.tokens");
   return dir / "grammars" / "en-robot" / "en-robot.prefs";
 }
@@ -113,7 +120,9 @@ struct Served {
     serve::WorkbenchConfig config;
     if (grammars.empty()) {
       for (const char* lang : {"en", "es"}) {
-        config.grammars.push_back({lang, {}, binary_dir() / "share" / (std::string(lang) + "-robot.ecgt"),
+        config.grammars.push_back({lang,
+                                   {},
+                                   binary_dir() / "share" / (std::string(lang) + "-robot.ecgt"),
                                    source_dir() / "corpora" / (std::string(lang) + "-robot")});
       }
     } else {
@@ -127,9 +136,8 @@ struct Served {
     auto b = serve::Workbench::open(config);
     if (!b) FAIL(b.error().message);
     bench = std::move(b).value();
-    auto s = serve::HttpServer::start({}, [w = bench.get()](const serve::Request& r) {
-      return w->handle(r);
-    });
+    auto s = serve::HttpServer::start(
+        {}, [w = bench.get()](const serve::Request& r) { return w->handle(r); });
     if (!s) FAIL(s.error().message);
     server = std::move(s).value();
     port = server->port();

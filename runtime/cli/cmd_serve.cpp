@@ -80,16 +80,17 @@ int run_serve(Args args) {
   std::vector<std::string> corpora, tables, prefs;
   serve::WorkbenchConfig config;
   po::options_description opts("options");
-  opts.add_options()("help,h", "show this help")(
-      "port", po::value(&port)->default_value(port), "TCP port (0: any free one)")(
+  opts.add_options()("help,h", "show this help")("port", po::value(&port)->default_value(port),
+                                                 "TCP port (0: any free one)")(
       "host", po::value(&host)->default_value(host), "address to listen on (loopback by default)")(
       "allow-remote", po::bool_switch(&allow_remote),
       "allow a --host other than loopback: anyone who reaches it can use the workbench")(
       "corpus", po::value(&corpora)->composing(), "LANG=PATH: the corpus of that grammar")(
       "table", po::value(&tables)->composing(), "LANG=FILE.ecgt: serve a prebuilt table")(
       "world,w", po::value(&world_file), "the sessions' world (default: the seed scene)")(
-      "poll", po::value(&poll_ms)->default_value(poll_ms), "milliseconds between looks at the files")(
-      "no-watch", po::bool_switch(&no_watch), "do not rebuild grammars when their files change")(
+      "poll", po::value(&poll_ms)->default_value(poll_ms),
+      "milliseconds between looks at the files")("no-watch", po::bool_switch(&no_watch),
+                                                 "do not rebuild grammars when their files change")(
       "max-words", po::value(&config.analyzer.max_words)->default_value(config.analyzer.max_words),
       "refuse longer sentences")(
       "timeout", po::value(&config.analyzer.timeout_ms)->default_value(config.analyzer.timeout_ms),
@@ -161,7 +162,8 @@ int run_serve(Args args) {
   serve::HttpOptions http;
   http.host = host;
   http.port = port;
-  auto server = serve::HttpServer::start(http, [&w](const serve::Request& r) { return w.handle(r); });
+  auto server =
+      serve::HttpServer::start(http, [&w](const serve::Request& r) { return w.handle(r); });
   if (!server) {
     std::cerr << "ecg serve: " << server.error().message << '\n';
     return 1;

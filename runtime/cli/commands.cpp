@@ -32,8 +32,7 @@ constexpr std::array kCommands{
             "which constructions, schemas, tokens and forms a corpus uses; dead grammar",
             run_coverage},
     Command{"chat", "talk to the robot: a dialog on the terminal, or a script replayed", run_chat},
-    Command{"serve", "the workbench in a browser: a local web page and a JSON HTTP API",
-            run_serve},
+    Command{"serve", "the workbench in a browser: a local web page and a JSON HTTP API", run_serve},
 };
 
 }  // namespace

@@ -57,7 +57,8 @@ std::optional<Target> parse_target(std::string_view target) {
   std::size_t at = 1;
   while (at <= path.size()) {
     const auto slash = path.find('/', at);
-    std::string_view raw = path.substr(at, slash == std::string_view::npos ? path.npos : slash - at);
+    std::string_view raw =
+        path.substr(at, slash == std::string_view::npos ? path.npos : slash - at);
     auto seg = percent_decode(raw, false);
     if (!seg || *seg == ".." || *seg == "." || seg->find('/') != std::string::npos)
       return std::nullopt;
@@ -69,7 +70,8 @@ std::optional<Target> parse_target(std::string_view target) {
 }
 
 Response json_response(const nlohmann::json& j, unsigned status) {
-  return {status, "application/json", j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)};
+  return {status, "application/json",
+          j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)};
 }
 
 std::variant<nlohmann::json, Response> json_body(const Request& r) {

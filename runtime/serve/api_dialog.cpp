@@ -34,7 +34,8 @@ Response analyze(Workbench& w, const Request& r) {
   if (auto* e = std::get_if<Response>(&req)) return *e;
   auto& s = std::get<SentenceRequest>(req);
   Analyzer analyzer(*s.grammar.table, w.config().analyzer);
-  return json_response(cli::analysis_json(*s.grammar.table, s.sentence, analyzer.analyze(s.sentence)));
+  return json_response(
+      cli::analysis_json(*s.grammar.table, s.sentence, analyzer.analyze(s.sentence)));
 }
 
 Response ntuple(Workbench& w, const Request& r) {
@@ -46,8 +47,8 @@ Response ntuple(Workbench& w, const Request& r) {
   if (!specializer) return json_error(500, specializer.error().message);
   Analyzer analyzer(table, w.config().analyzer);
   Discourse discourse(table);
-  return json_response(
-      cli::understand(table, analyzer, specializer.value(), discourse, s.sentence, nullptr, nullptr));
+  return json_response(cli::understand(table, analyzer, specializer.value(), discourse, s.sentence,
+                                       nullptr, nullptr));
 }
 
 Response create_session(Workbench& w, const Request& r) {
@@ -59,7 +60,8 @@ Response create_session(Workbench& w, const Request& r) {
   world::WorldSpec spec = w.config().world;
   if (auto it = j.find("world"); it != j.end() && !it->is_null()) {
     const std::string text = it->dump();
-    if (text.size() > w.config().limits.max_world_bytes) return json_error(413, "the world is too large");
+    if (text.size() > w.config().limits.max_world_bytes)
+      return json_error(413, "the world is too large");
     auto parsed = world::parse_world(text, "world");
     if (!parsed) return json_error(422, parsed.error().text());
     spec = std::move(parsed).value();
@@ -125,7 +127,8 @@ Response session_route(Workbench& w, const Request& r, const Target& t) {
     const bool undone = slot->session->undo();
     return json_response({{"undone", undone}, {"world", slot->session->world_json()}});
   }
-  if (what == "world" && get && t.segments.size() == 4) return json_response(slot->session->world_json());
+  if (what == "world" && get && t.segments.size() == 4)
+    return json_response(slot->session->world_json());
   if (what == "scene" && get && t.segments.size() == 4)
     return Response{200, "image/svg+xml", slot->session->scene()};
   if (what == "turns" && get && t.segments.size() == 5) {
@@ -136,7 +139,9 @@ Response session_route(Workbench& w, const Request& r, const Target& t) {
     return json_response({{"record", v->record}, {"analysis", v->analysis}, {"scene", v->scene}});
   }
   if (what.empty() && get) {
-    return json_response({{"id", id}, {"lang", slot->lang}, {"turns", slot->session->turns()},
+    return json_response({{"id", id},
+                          {"lang", slot->lang},
+                          {"turns", slot->session->turns()},
                           {"generation", slot->generation}});
   }
   return json_error(t.segments.size() <= 4 ? 405 : 404,

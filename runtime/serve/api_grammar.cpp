@@ -27,12 +27,9 @@ json build_json(const Grammar& g) {
 }
 
 json grammar_summary(const Grammar& g) {
-  return {{"lang", g.spec.lang},
-          {"prefs", g.spec.prefs.string()},
-          {"generation", g.generation},
-          {"watched", !g.spec.prefs.empty()},
-          {"build", build_json(g)},
-          {"corpus", g.corpus->status(false)}};
+  return {{"lang", g.spec.lang},        {"prefs", g.spec.prefs.string()},
+          {"generation", g.generation}, {"watched", !g.spec.prefs.empty()},
+          {"build", build_json(g)},     {"corpus", g.corpus->status(false)}};
 }
 
 Response status(Workbench& w) {
@@ -63,7 +60,8 @@ json types_json(const Grammar& g, format::Lattice lattice) {
     if (lattice == format::Lattice::Construction)
       e["kind"] = construction_kind(t.construction(t.construction_of(id)).flags);
     if (auto it = g.definitions.find(name); it != g.definitions.end())
-      e["location"] = {{"file", it->second.file}, {"line", it->second.line}, {"column", it->second.column}};
+      e["location"] = {
+          {"file", it->second.file}, {"line", it->second.line}, {"column", it->second.column}};
     out.push_back(std::move(e));
   }
   return out;
@@ -107,8 +105,8 @@ Response diagnostics(Workbench& w, const Target& t) {
   Response refusal;
   const Grammar* g = grammar_of(w, t, refusal);
   if (!g) return refusal;
-  return json_response({{"lang", g->spec.lang}, {"build", build_json(*g)},
-                        {"diagnostics", g->build.diagnostics}});
+  return json_response(
+      {{"lang", g->spec.lang}, {"build", build_json(*g)}, {"diagnostics", g->build.diagnostics}});
 }
 
 // A file of the served grammar with its diagnostics; any other path is refused, whatever
@@ -123,7 +121,8 @@ Response source(Workbench& w, const Target& t) {
   std::error_code ec;
   const fs::path asked = fs::weakly_canonical(fs::path(file->second), ec);
   const bool ours = !ec && std::find(g->files.begin(), g->files.end(), asked) != g->files.end();
-  if (!ours) return json_error(403, "not a file of the served grammar: " + file->second.substr(0, 200));
+  if (!ours)
+    return json_error(403, "not a file of the served grammar: " + file->second.substr(0, 200));
   std::ifstream in(asked, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
@@ -193,8 +192,12 @@ Response coverage_of(Workbench& w, const Target& t) {
       ++complete;
       continue;
     }
-    sentences.push_back({{"text", s.text}, {"source", s.source}, {"kind", s.kind},
-                         {"uncovered", s.uncovered}, {"unknown", s.unknown}, {"error", s.error}});
+    sentences.push_back({{"text", s.text},
+                         {"source", s.source},
+                         {"kind", s.kind},
+                         {"uncovered", s.uncovered},
+                         {"unknown", s.unknown},
+                         {"error", s.error}});
   }
   return json_response({{"sentences", report.sentences.size()},
                         {"complete", complete},
@@ -219,7 +222,8 @@ std::optional<Response> grammar_routes(Workbench& w, const Request& r, const Tar
     return std::nullopt;
   }
   if (s.size() == 2 && s[1] == "corpus") return corpus(w, r, t);
-  if (s.size() == 2 && s[1] == "coverage") return get ? coverage_of(w, t) : json_error(405, "use GET");
+  if (s.size() == 2 && s[1] == "coverage")
+    return get ? coverage_of(w, t) : json_error(405, "use GET");
   return std::nullopt;
 }
 

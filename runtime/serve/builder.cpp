@@ -20,7 +20,8 @@ std::string last_line(const std::string& text) {
 }
 
 std::string ran_badly(const std::string& what, const ProcessResult& r) {
-  if (r.timed_out) return what + " took longer than " + std::to_string(kLimit.count() / 1000) + " s";
+  if (r.timed_out)
+    return what + " took longer than " + std::to_string(kLimit.count() / 1000) + " s";
   const std::string why = last_line(r.err);
   return what + " failed (exit status " + std::to_string(r.status) + ")" +
          (why.empty() ? "" : ": " + why);

@@ -9,8 +9,8 @@
 namespace construe::serve {
 
 struct BuildOutcome {
-  bool ok = false;       // a table was written
-  std::string table;     // its path when ok
+  bool ok = false;                                       // a table was written
+  std::string table;                                     // its path when ok
   nlohmann::json diagnostics = nlohmann::json::array();  // ecgc's JSON diagnostics
   std::size_t errors = 0, warnings = 0;
   std::string message;  // one line for people: what was built, or why nothing was

@@ -50,8 +50,8 @@ bool CorpusRuns::start(std::shared_ptr<const Table> table, std::uint64_t generat
   std::lock_guard lock(mutex_);
   if (corpus_.empty() || state_.value("state", "") == "running") return false;
   if (worker_.joinable()) worker_.join();  // finished: its result is in state_
-  state_ = {{"state", "running"}, {"done", 0},          {"total", 0},
-            {"passed", 0},        {"failed", 0},        {"generation", generation},
+  state_ = {{"state", "running"}, {"done", 0},   {"total", 0},
+            {"passed", 0},        {"failed", 0}, {"generation", generation},
             {"reason", reason}};
   worker_ = std::thread([this, table = std::move(table)] { run(table); });
   return true;
@@ -114,8 +114,8 @@ json CorpusRuns::status(bool items) const {
   j["items"] = std::move(list);
   if (!previous_.empty()) {
     const eval::Comparison c = eval::compare_runs(previous_, current_, {});
-    j["changes"] = {{"broke", changes_json(c.broke)},       {"fixed", changes_json(c.fixed)},
-                    {"analyses", changes_json(c.analyses)}, {"cost", changes_json(c.cost)},
+    j["changes"] = {{"broke", changes_json(c.broke)},        {"fixed", changes_json(c.fixed)},
+                    {"analyses", changes_json(c.analyses)},  {"cost", changes_json(c.cost)},
                     {"only_before", changes_json(c.only_a)}, {"only_now", changes_json(c.only_b)}};
   }
   return j;

@@ -123,7 +123,8 @@ std::map<std::string, SourceLocation> definitions(const std::vector<fs::path>& f
     for (int n = 1; std::getline(in, line); ++n) {
       std::smatch m;
       if (!std::regex_search(line, m, *pattern)) continue;
-      out.try_emplace(m[2].str(), SourceLocation{f.string(), n, static_cast<int>(m[1].length()) + 1});
+      out.try_emplace(m[2].str(),
+                      SourceLocation{f.string(), n, static_cast<int>(m[1].length()) + 1});
     }
   }
   return out;

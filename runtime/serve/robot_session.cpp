@@ -80,7 +80,8 @@ nlohmann::json RobotSession::world_json() const {
   const world::RobotApi& w = *dialog_->world;
   const world::Room& room = w.room();
   nlohmann::json j = solver::world_to_json(w.objects());
-  j["room"] = {{"min_x", room.min_x}, {"max_x", room.max_x}, {"min_y", room.min_y}, {"max_y", room.max_y}};
+  j["room"] = {
+      {"min_x", room.min_x}, {"max_x", room.max_x}, {"min_y", room.min_y}, {"max_y", room.max_y}};
   j["time"] = w.time();
   return j;
 }

@@ -131,10 +131,11 @@ std::vector<std::string> Workbench::check_files() {
       ++g.generation;
       if (config_.rerun_corpus && g.corpus->available())
         g.corpus->start(g.table, g.generation, "the grammar changed");
-      report.push_back(spec.lang + ": rebuilt (table " + std::to_string(g.generation) + "): " +
-                       g.build.message);
+      report.push_back(spec.lang + ": rebuilt (table " + std::to_string(g.generation) +
+                       "): " + g.build.message);
     } else {
-      report.push_back(spec.lang + ": " + g.build.message + "; the last good table stays in service");
+      report.push_back(spec.lang + ": " + g.build.message +
+                       "; the last good table stays in service");
     }
   }
   return report;

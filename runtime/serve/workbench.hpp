@@ -48,8 +48,8 @@ struct WorkbenchConfig {
   world::WorldSpec world;          // the sessions' world unless a request brings one
   AnalyzerOptions analyzer;        // bounds every analysis (words, time, memory)
   Limits limits;
-  int corpus_jobs = 0;             // 0: every core
-  bool rerun_corpus = true;        // after a successful rebuild
+  int corpus_jobs = 0;       // 0: every core
+  bool rerun_corpus = true;  // after a successful rebuild
 };
 
 // One grammar as it is served now.
