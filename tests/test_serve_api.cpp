@@ -63,7 +63,7 @@ TEST_CASE("serve: /api/ntuple answers the n-tuple ecg ntuple prints", "[serve]")
   CHECK(r.data().at("predicate_type") == "command");
 }
 
-TEST_CASE("serve: a session acts in its own world; undo, turns, delete", "[serve]") {
+TEST_CASE("serve: a session acts in its own world, with undo, turns and delete", "[serve]") {
   Served s;
   const Reply created = post(s.port, "/api/sessions", {{"lang", "en"}});
   REQUIRE(created.status == 201);

@@ -67,7 +67,7 @@ TEST_CASE("serve: the grammar browser gives each definition with its source", "[
           200);
 }
 
-TEST_CASE("serve: a saved file is picked up; errors keep the last good table", "[serve][reload]") {
+TEST_CASE("serve: a saved file is picked up, and errors keep the last good table", "[serve][reload]") {
   TempFolder dir("reload");
   const fs::path prefs = copy_english_grammar(dir.path / "g");
   Served s({{"en", prefs, {}, {}}}, dir.path);

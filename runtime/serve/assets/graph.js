@@ -46,7 +46,7 @@ function columns(semspec) {
 export function semspecSvg(semspec) {
   if (!semspec || !semspec.nodes || !semspec.nodes.length) return null;
   const { cols, depth, byId } = columns(semspec);
-  const colWidth = 230, rowHeight = 34, boxH = 22;
+  const colWidth = 280, rowHeight = 34, boxH = 22;
   const pos = new Map();
   cols.forEach((col, c) => col.forEach((n, r) => pos.set(n.id, { x: 10 + c * colWidth, y: 10 + r * rowHeight })));
   const height = 20 + Math.max(...cols.map((c) => c.length)) * rowHeight;
@@ -61,8 +61,9 @@ export function semspecSvg(semspec) {
       if (!q || depth.get(target) <= depth.get(id)) continue;  // draw the tree edges only
       const x1 = p.x + 180, y1 = p.y + boxH / 2, x2 = q.x, y2 = q.y + boxH / 2;
       svg.appendChild(el('line', { x1, y1, x2, y2, stroke: '#999', 'marker-end': 'url(#arrow)' }));
-      svg.appendChild(el('text', { x: (x1 + x2) / 2, y: (y1 + y2) / 2 - 2, 'font-size': 10,
-                                   fill: '#555', 'text-anchor': 'middle' }, role));
+      // The role's name at the arrow's head: every target has a row of its own.
+      svg.appendChild(el('text', { x: x2 - 6, y: y2 - 3, 'font-size': 10, fill: '#555',
+                                   'text-anchor': 'end' }, role));
     }
   }
   for (const [id, p] of pos) {
