@@ -5,7 +5,6 @@
 #include <chrono>
 #include <thread>
 
-#include "serve/process.hpp"
 #include "test_serve_support.hpp"
 
 using namespace serve_test;
@@ -14,12 +13,10 @@ namespace {
 
 // What the ecg binary prints for one sentence, as JSON.
 json ecg_prints(const std::string& command, const std::string& sentence, const std::string& lang) {
-  auto r = serve::run_process(
-      {(binary_dir() / "bin" / "ecg").string(), command, "--lang", lang, sentence},
-      std::chrono::seconds(60));
-  REQUIRE(r);
-  INFO(r.value().err);
-  return json::parse(r.value().out);
+  const test_support::Ran r =
+      test_support::run(test_support::binary("ecg"), {command, "--lang", lang, sentence});
+  INFO(r.err);
+  return json::parse(r.out);
 }
 
 json say(unsigned short port, const std::string& id, const std::string& utterance) {

@@ -1,7 +1,6 @@
 // Requests `ecg serve` refuses, each with the right 4xx and a JSON error, and the server
 // going on serving afterwards: bad JSON, bodies and sentences over the bounds, unknown
 // sessions, routes and languages, path traversal, bytes that are not HTTP.
-#include "serve/process.hpp"
 #include "test_serve_support.hpp"
 
 using namespace serve_test;
@@ -118,15 +117,12 @@ TEST_CASE("serve: a connection that hangs half-way holds up no other request", "
 }
 
 TEST_CASE("ecg serve: a host that is not loopback needs --allow-remote", "[serve]") {
-  auto r =
-      serve::run_process({(binary_dir() / "bin" / "ecg").string(), "serve", "--host", "0.0.0.0"},
-                         std::chrono::seconds(30));
-  REQUIRE(r);
-  CHECK(r.value().status == 2);
-  CHECK(r.value().err.find("--allow-remote") != std::string::npos);
-  auto help = serve::run_process({(binary_dir() / "bin" / "ecg").string(), "serve", "--help"},
-                                 std::chrono::seconds(30));
-  REQUIRE(help);
-  CHECK(help.value().status == 0);
-  CHECK(help.value().out.find("--port") != std::string::npos);
+  const test_support::Ran r =
+      test_support::run(test_support::binary("ecg"), {"serve", "--host", "0.0.0.0"});
+  CHECK(r.status == 2);
+  CHECK(r.err.find("--allow-remote") != std::string::npos);
+  const test_support::Ran help =
+      test_support::run(test_support::binary("ecg"), {"serve", "--help"});
+  CHECK(help.status == 0);
+  CHECK(help.out.find("--port") != std::string::npos);
 }

@@ -18,9 +18,10 @@
 #include <sstream>
 #include <string>
 
-#include "serve/http.hpp"
-#include "serve/workbench.hpp"
-#include "world/world_file.hpp"
+#include "construe/serve/http.hpp"
+#include "construe/serve/workbench.hpp"
+#include "construe/world/world_file.hpp"
+#include "support/process.hpp"
 
 namespace serve_test {
 
@@ -58,15 +59,16 @@ inline std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-// The English grammar with its templates and tokens, laid out as in the repository
-// (grammars/en-robot, grammars/robot.templates, tokens/) under `dir`; returns the prefs.
+// The English grammar with what it shares with the Spanish one and its tokens, laid out as
+// in the repository (grammars/en-robot, grammars/robot, tokens/) under `dir`; returns the
+// prefs.
 inline fs::path copy_english_grammar(const fs::path& dir) {
   fs::create_directories(dir / "grammars");
   fs::create_directories(dir / "tokens");
   fs::copy(source_dir() / "grammars" / "en-robot", dir / "grammars" / "en-robot",
            fs::copy_options::recursive);
-  fs::copy_file(source_dir() / "grammars" / "robot.templates",
-                dir / "grammars" / "robot.templates");
+  fs::copy(source_dir() / "grammars" / "robot", dir / "grammars" / "robot",
+           fs::copy_options::recursive);
   fs::copy_file(source_dir() / "tokens" / "en-robot.tokens", dir / "tokens" / "en-robot.tokens");
   return dir / "grammars" / "en-robot" / "en-robot.prefs";
 }

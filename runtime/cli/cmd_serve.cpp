@@ -13,11 +13,10 @@
 #include <filesystem>
 #include <iostream>
 
-#include "cli/common.hpp"
-#include "serve/builder.hpp"
-#include "serve/http.hpp"
-#include "serve/workbench.hpp"
-#include "world/world_file.hpp"
+#include "common.hpp"
+#include "construe/serve/http.hpp"
+#include "construe/serve/workbench.hpp"
+#include "construe/world/world_file.hpp"
 
 namespace construe::cli {
 
@@ -133,7 +132,7 @@ int run_serve(Args args) {
     return 2;
   }
   config.world = std::move(world).value();
-  config.ecgc = serve::ecgc_beside(executable_dir());
+  config.ecgc = fs::path(executable_dir()) / "ecgc";  // beside ecg, never linked
   config.assets = fs::path(executable_dir()) / ".." / "share" / "serve";
   std::string pattern = (fs::temp_directory_path() / "ecg-serve-XXXXXX").string();
   if (!::mkdtemp(pattern.data())) {

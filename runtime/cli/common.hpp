@@ -9,11 +9,13 @@
 #include <string>
 #include <vector>
 
-#include "analyzer/analyzer.hpp"
-#include "cli/commands.hpp"
-#include "specializer/discourse.hpp"
-#include "specializer/specializer.hpp"
-#include "table/table.hpp"
+#include "commands.hpp"
+#include "construe/analyzer/analysis_json.hpp"
+#include "construe/analyzer/analyzer.hpp"
+#include "construe/dialog/understand.hpp"
+#include "construe/specializer/discourse.hpp"
+#include "construe/specializer/specializer.hpp"
+#include "construe/table/table.hpp"
 
 namespace construe::cli {
 
@@ -38,18 +40,10 @@ int parse_args(Args args, boost::program_options::options_description& opts,
 std::vector<std::string> read_sentences(const std::vector<std::string>& positional,
                                         std::istream& in);
 
-// The construction tree of an analysis as nested JSON.
-nlohmann::json tree_json(const Table& t, const AnalysisResult& r, const Analysis& a,
-                         std::uint32_t node);
-// One JSON record for an analysed sentence (the shape `ecg analyze` prints, docs/analyzer.md).
-nlohmann::json analysis_json(const Table& t, std::string_view input, const AnalysisResult& r);
-
-// Analysis, specialization and discourse resolution of one sentence; a sentence with no
-// complete analysis gives a not_understood n-tuple naming the unknown words. The analysis is
-// handed back through `analysis_out` when given.
-nlohmann::json understand(const Table& table, Analyzer& analyzer, const Specializer& specializer,
-                          Discourse& discourse, const std::string& sentence,
-                          const ReferenceQuery* world, AnalysisResult* analysis_out);
+// The records `ecg analyze` and `ecg ntuple` print (shared with `ecg serve`).
+using construe::analysis_json;
+using construe::tree_json;
+using construe::dialog::understand;
 
 // The executable's folder (for the default table and world).
 std::string executable_dir();

@@ -1,4 +1,4 @@
-#include "dialog/recorder.hpp"
+#include "construe/dialog/recorder.hpp"
 
 namespace construe::dialog {
 

@@ -2,7 +2,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "serve/api_support.hpp"
+#include "api_support.hpp"
 
 namespace construe::serve {
 
@@ -96,7 +96,7 @@ std::variant<std::string, Response> string_member(const nlohmann::json& body, co
   return s;
 }
 
-std::variant<std::string, Response> lang_of(const Workbench& w, const std::string& lang) {
+std::variant<std::string, Response> lang_of(const State& w, const std::string& lang) {
   if (lang.empty()) return w.config().grammars.front().lang;
   if (!w.current(lang)) return json_error(400, "no grammar is served for language '" + lang + "'");
   return lang;
@@ -105,7 +105,7 @@ std::variant<std::string, Response> lang_of(const Workbench& w, const std::strin
 namespace {
 
 // The page's files: a fixed list, so no request names a file on disk.
-std::optional<Response> asset(const Workbench& w, const Target& t) {
+std::optional<Response> asset(const State& w, const Target& t) {
   static const std::map<std::string, std::string> kTypes{
       {"index.html", "text/html; charset=utf-8"},
       {"app.js", "text/javascript; charset=utf-8"},
@@ -124,20 +124,20 @@ std::optional<Response> asset(const Workbench& w, const Target& t) {
 
 }  // namespace
 
-}  // namespace api
-
-Response Workbench::handle(const Request& request) {
+Response handle(State& w, const Request& request) {
   auto target = api::parse_target(request.target);
   if (!target) return json_error(400, "not a clean path: " + request.target.substr(0, 200));
   if (target->segments.empty() || target->segments.front() != "api") {
     if (request.method != "GET" && request.method != "HEAD")
       return json_error(405, "the page's files are read with GET");
-    if (auto r = api::asset(*this, *target)) return *r;
+    if (auto r = asset(w, *target)) return *r;
     return json_error(404, "no such page: " + request.target.substr(0, 200));
   }
-  if (auto r = api::dialog_routes(*this, request, *target)) return *r;
-  if (auto r = api::grammar_routes(*this, request, *target)) return *r;
+  if (auto r = dialog_routes(w, request, *target)) return *r;
+  if (auto r = grammar_routes(w, request, *target)) return *r;
   return json_error(404, "no such route: " + request.method + " " + request.target.substr(0, 200));
 }
+
+}  // namespace api
 
 }  // namespace construe::serve

@@ -1,10 +1,11 @@
 // /api/analyze, /api/ntuple and /api/sessions/...: the language side on one sentence, and
 // dialogs with the robot, each session in its own world.
-#include "cli/common.hpp"
-#include "serve/api_support.hpp"
-#include "specializer/discourse.hpp"
-#include "specializer/specializer.hpp"
-#include "world/world_file.hpp"
+#include "api_support.hpp"
+#include "construe/analyzer/analysis_json.hpp"
+#include "construe/dialog/understand.hpp"
+#include "construe/specializer/discourse.hpp"
+#include "construe/specializer/specializer.hpp"
+#include "construe/world/world_file.hpp"
 
 namespace construe::serve::api {
 
@@ -15,10 +16,10 @@ namespace {
 // The sentence and the table a one-sentence request works on.
 struct SentenceRequest {
   std::string sentence;
-  Workbench::Snapshot grammar;
+  Snapshot grammar;
 };
 
-std::variant<SentenceRequest, Response> sentence_request(Workbench& w, const Request& r) {
+std::variant<SentenceRequest, Response> sentence_request(State& w, const Request& r) {
   auto body = json_body(r);
   if (auto* e = std::get_if<Response>(&body)) return *e;
   const json& j = std::get<json>(body);
@@ -29,16 +30,15 @@ std::variant<SentenceRequest, Response> sentence_request(Workbench& w, const Req
   return SentenceRequest{std::get<std::string>(sentence), *w.current(std::get<std::string>(lang))};
 }
 
-Response analyze(Workbench& w, const Request& r) {
+Response analyze(State& w, const Request& r) {
   auto req = sentence_request(w, r);
   if (auto* e = std::get_if<Response>(&req)) return *e;
   auto& s = std::get<SentenceRequest>(req);
   Analyzer analyzer(*s.grammar.table, w.config().analyzer);
-  return json_response(
-      cli::analysis_json(*s.grammar.table, s.sentence, analyzer.analyze(s.sentence)));
+  return json_response(analysis_json(*s.grammar.table, s.sentence, analyzer.analyze(s.sentence)));
 }
 
-Response ntuple(Workbench& w, const Request& r) {
+Response ntuple(State& w, const Request& r) {
   auto req = sentence_request(w, r);
   if (auto* e = std::get_if<Response>(&req)) return *e;
   auto& s = std::get<SentenceRequest>(req);
@@ -47,11 +47,11 @@ Response ntuple(Workbench& w, const Request& r) {
   if (!specializer) return json_error(500, specializer.error().message);
   Analyzer analyzer(table, w.config().analyzer);
   Discourse discourse(table);
-  return json_response(cli::understand(table, analyzer, specializer.value(), discourse, s.sentence,
-                                       nullptr, nullptr));
+  return json_response(dialog::understand(table, analyzer, specializer.value(), discourse,
+                                          s.sentence, nullptr, nullptr));
 }
 
-Response create_session(Workbench& w, const Request& r) {
+Response create_session(State& w, const Request& r) {
   auto body = json_body(r);
   if (auto* e = std::get_if<Response>(&body)) return *e;
   const json& j = std::get<json>(body);
@@ -86,20 +86,20 @@ Response create_session(Workbench& w, const Request& r) {
   return json_response({{"id", id}, {"lang", std::get<std::string>(lang)}}, 201);
 }
 
-std::shared_ptr<SessionSlot> find_session(Workbench& w, const std::string& id) {
+std::shared_ptr<SessionSlot> find_session(State& w, const std::string& id) {
   std::lock_guard lock(w.mutex);
   auto it = w.sessions_.find(id);
   return it == w.sessions_.end() ? nullptr : it->second;
 }
 
 // A session whose grammar was rebuilt goes on with the new table, in the same world.
-void catch_up(Workbench& w, SessionSlot& slot) {
+void catch_up(State& w, SessionSlot& slot) {
   auto now = w.current(slot.lang);
   if (!now || now->generation == slot.generation) return;
   if (slot.session->adopt(now->table)) slot.generation = now->generation;
 }
 
-Response say(Workbench& w, const Request& r, SessionSlot& slot) {
+Response say(State& w, const Request& r, SessionSlot& slot) {
   auto body = json_body(r);
   if (auto* e = std::get_if<Response>(&body)) return *e;
   auto utterance =
@@ -110,7 +110,7 @@ Response say(Workbench& w, const Request& r, SessionSlot& slot) {
   return json_response(slot.session->say(std::get<std::string>(utterance)).record);
 }
 
-Response session_route(Workbench& w, const Request& r, const Target& t) {
+Response session_route(State& w, const Request& r, const Target& t) {
   const std::string& id = t.segments[2];
   auto slot = find_session(w, id);
   if (!slot) return json_error(404, "no session '" + id.substr(0, 64) + "'");
@@ -150,7 +150,7 @@ Response session_route(Workbench& w, const Request& r, const Target& t) {
 
 }  // namespace
 
-std::optional<Response> dialog_routes(Workbench& w, const Request& r, const Target& t) {
+std::optional<Response> dialog_routes(State& w, const Request& r, const Target& t) {
   const auto& s = t.segments;
   if (s.size() == 2 && (s[1] == "analyze" || s[1] == "ntuple")) {
     if (r.method != "POST") return json_error(405, "use POST with {\"sentence\": ...}");

@@ -3,9 +3,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "corpus/corpus.hpp"
-#include "coverage/coverage.hpp"
-#include "serve/api_support.hpp"
+#include "api_support.hpp"
+#include "construe/corpus/corpus.hpp"
+#include "construe/coverage/coverage.hpp"
 
 namespace construe::serve::api {
 
@@ -32,7 +32,7 @@ json grammar_summary(const Grammar& g) {
           {"build", build_json(g)},     {"corpus", g.corpus->status(false)}};
 }
 
-Response status(Workbench& w) {
+Response status(State& w) {
   std::lock_guard lock(w.mutex);
   json grammars = json::array();
   for (const GrammarSpec& spec : w.config().grammars)
@@ -75,7 +75,7 @@ json files_json(const Grammar& g) {
 }
 
 // The grammar a request names; the caller holds the workbench's lock.
-const Grammar* grammar_of(Workbench& w, const Target& t, Response& refusal) {
+const Grammar* grammar_of(State& w, const Target& t, Response& refusal) {
   auto q = t.query.find("lang");
   const std::string lang =
       q == t.query.end() || q->second.empty() ? w.config().grammars.front().lang : q->second;
@@ -87,7 +87,7 @@ const Grammar* grammar_of(Workbench& w, const Target& t, Response& refusal) {
   return &it->second;
 }
 
-Response browse(Workbench& w, const Target& t) {
+Response browse(State& w, const Target& t) {
   std::lock_guard lock(w.mutex);
   Response refusal;
   const Grammar* g = grammar_of(w, t, refusal);
@@ -100,7 +100,7 @@ Response browse(Workbench& w, const Target& t) {
   return json_response(j);
 }
 
-Response diagnostics(Workbench& w, const Target& t) {
+Response diagnostics(State& w, const Target& t) {
   std::lock_guard lock(w.mutex);
   Response refusal;
   const Grammar* g = grammar_of(w, t, refusal);
@@ -111,7 +111,7 @@ Response diagnostics(Workbench& w, const Target& t) {
 
 // A file of the served grammar with its diagnostics; any other path is refused, whatever
 // it looks like (relative, with "..", a link out of the grammar).
-Response source(Workbench& w, const Target& t) {
+Response source(State& w, const Target& t) {
   std::lock_guard lock(w.mutex);
   Response refusal;
   const Grammar* g = grammar_of(w, t, refusal);
@@ -137,7 +137,7 @@ Response source(Workbench& w, const Target& t) {
   return json_response({{"file", asked.string()}, {"text", body}, {"diagnostics", diags}});
 }
 
-Response corpus(Workbench& w, const Request& r, const Target& t) {
+Response corpus(State& w, const Request& r, const Target& t) {
   std::string lang_name = t.query.count("lang") ? t.query.at("lang") : "";
   if (r.method == "POST") {
     auto body = json_body(r);
@@ -165,7 +165,7 @@ json uses_json(const std::vector<coverage::Use>& uses) {
   return {{"used", c.used}, {"total", c.total}, {"dead", dead}};
 }
 
-Response coverage_of(Workbench& w, const Target& t) {
+Response coverage_of(State& w, const Target& t) {
   std::shared_ptr<const Table> table;
   std::string corpus;
   {
@@ -210,7 +210,7 @@ Response coverage_of(Workbench& w, const Target& t) {
 
 }  // namespace
 
-std::optional<Response> grammar_routes(Workbench& w, const Request& r, const Target& t) {
+std::optional<Response> grammar_routes(State& w, const Request& r, const Target& t) {
   const auto& s = t.segments;
   const bool get = r.method == "GET";
   if (s.size() == 2 && s[1] == "status") return get ? status(w) : json_error(405, "use GET");

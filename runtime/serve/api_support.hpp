@@ -9,8 +9,8 @@
 #include <variant>
 #include <vector>
 
-#include "serve/http.hpp"
-#include "serve/workbench.hpp"
+#include "construe/serve/http.hpp"
+#include "state.hpp"
 
 namespace construe::serve::api {
 
@@ -31,10 +31,13 @@ std::variant<std::string, Response> string_member(const nlohmann::json& body, co
                                                   std::size_t max_bytes);
 
 // The language a request names ("lang", default the first grammar's), or a 400.
-std::variant<std::string, Response> lang_of(const Workbench& w, const std::string& lang);
+std::variant<std::string, Response> lang_of(const State& w, const std::string& lang);
+
+// Every request: the page's files, then the API's routes.
+Response handle(State& w, const Request& r);
 
 // Handlers by area (api_dialog.cpp, api_grammar.cpp); nothing when no route matched.
-std::optional<Response> dialog_routes(Workbench& w, const Request& r, const Target& t);
-std::optional<Response> grammar_routes(Workbench& w, const Request& r, const Target& t);
+std::optional<Response> dialog_routes(State& w, const Request& r, const Target& t);
+std::optional<Response> grammar_routes(State& w, const Request& r, const Target& t);
 
 }  // namespace construe::serve::api

@@ -1,8 +1,8 @@
-#include "serve/builder.hpp"
+#include "builder.hpp"
 
 #include <chrono>
 
-#include "serve/process.hpp"
+#include "construe/process/process.hpp"
 
 namespace construe::serve {
 
@@ -19,19 +19,15 @@ std::string last_line(const std::string& text) {
                      end - (begin == std::string::npos ? 0 : begin + 1) + 1);
 }
 
-std::string ran_badly(const std::string& what, const ProcessResult& r) {
+std::string ran_badly(const std::string& what, const process::Finished& r) {
   if (r.timed_out)
     return what + " took longer than " + std::to_string(kLimit.count() / 1000) + " s";
   const std::string why = last_line(r.err);
-  return what + " failed (exit status " + std::to_string(r.status) + ")" +
+  return what + " failed (exit status " + std::to_string(r.exit_code) + ")" +
          (why.empty() ? "" : ": " + why);
 }
 
 }  // namespace
-
-std::filesystem::path ecgc_beside(const std::filesystem::path& exe_dir) {
-  return exe_dir / "ecgc";
-}
 
 BuildOutcome build_grammar(const std::filesystem::path& ecgc, const std::filesystem::path& prefs,
                            const std::filesystem::path& out) {
@@ -42,7 +38,8 @@ BuildOutcome build_grammar(const std::filesystem::path& ecgc, const std::filesys
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return b;
   };
-  auto lint = run_process({ecgc.string(), "lint", prefs.string(), "--format", "json"}, kLimit);
+  const process::Options limited{{}, kLimit, {}, {}};
+  auto lint = process::run({ecgc.string(), "lint", prefs.string(), "--format", "json"}, limited);
   if (!lint) {
     b.message = lint.error().message;
     return finish();
@@ -58,17 +55,18 @@ BuildOutcome build_grammar(const std::filesystem::path& ecgc, const std::filesys
     if (severity == "error") ++b.errors;
     if (severity == "warning") ++b.warnings;
   }
-  if (b.errors > 0 || lint.value().status > 1 || lint.value().status < 0) {
+  if (b.errors > 0 || lint.value().exit_code > 1 || lint.value().exit_code < 0 ||
+      lint.value().timed_out) {
     b.message = b.errors > 0 ? std::to_string(b.errors) + " error(s) in the grammar; no table built"
                              : ran_badly("ecgc lint", lint.value());
     return finish();
   }
-  auto build = run_process({ecgc.string(), "build", prefs.string(), "-o", out.string()}, kLimit);
+  auto build = process::run({ecgc.string(), "build", prefs.string(), "-o", out.string()}, limited);
   if (!build) {
     b.message = build.error().message;
     return finish();
   }
-  if (build.value().status != 0) {
+  if (!build.value().ok()) {
     b.message = ran_badly("ecgc build", build.value());
     return finish();
   }

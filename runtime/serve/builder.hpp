@@ -21,7 +21,4 @@ struct BuildOutcome {
 BuildOutcome build_grammar(const std::filesystem::path& ecgc, const std::filesystem::path& prefs,
                            const std::filesystem::path& out);
 
-// The ecgc beside the running executable (build/bin/ecgc next to build/bin/ecg).
-std::filesystem::path ecgc_beside(const std::filesystem::path& exe_dir);
-
 }  // namespace construe::serve

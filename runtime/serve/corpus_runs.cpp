@@ -1,10 +1,10 @@
-#include "serve/corpus_runs.hpp"
+#include "corpus_runs.hpp"
 
 #include <chrono>
 
-#include "corpus/corpus.hpp"
-#include "eval/compare.hpp"
-#include "eval/runner.hpp"
+#include "construe/corpus/corpus.hpp"
+#include "construe/eval/compare.hpp"
+#include "construe/eval/runner.hpp"
 
 namespace construe::serve {
 

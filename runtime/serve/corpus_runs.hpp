@@ -11,9 +11,9 @@
 #include <thread>
 #include <vector>
 
-#include "store/store.hpp"
-#include "table/table.hpp"
-#include "world/spec.hpp"
+#include "construe/store/store.hpp"
+#include "construe/table/table.hpp"
+#include "construe/world/spec.hpp"
 
 namespace construe::serve {
 

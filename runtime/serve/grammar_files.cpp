@@ -1,4 +1,4 @@
-#include "serve/grammar_files.hpp"
+#include "grammar_files.hpp"
 
 #include <algorithm>
 #include <fstream>

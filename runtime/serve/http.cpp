@@ -1,4 +1,4 @@
-#include "serve/http.hpp"
+#include "construe/serve/http.hpp"
 
 #include <sys/socket.h>
 

@@ -1,11 +1,11 @@
-#include "serve/robot_session.hpp"
+#include "robot_session.hpp"
 
-#include "cli/common.hpp"
-#include "dialog/recorder.hpp"
-#include "dialog/scene_svg.hpp"
-#include "dialog/session.hpp"
-#include "solver/solver.hpp"
-#include "world/sim_world.hpp"
+#include "construe/analyzer/analysis_json.hpp"
+#include "construe/dialog/recorder.hpp"
+#include "construe/dialog/scene_svg.hpp"
+#include "construe/dialog/session.hpp"
+#include "construe/solver/solver.hpp"
+#include "construe/world/sim_world.hpp"
 
 namespace construe::serve {
 
@@ -59,7 +59,7 @@ const TurnView& RobotSession::say(std::string_view utterance) {
   TurnView view;
   view.record = turn.record();
   view.record["turn"] = turns() + 1;
-  view.analysis = cli::analysis_json(*table_, utterance, turn.analysis);
+  view.analysis = analysis_json(*table_, utterance, turn.analysis);
   title_ = std::to_string(turns() + 1) + " · " + std::string(utterance);
   view.scene = scene();
   views_.push_back(std::move(view));

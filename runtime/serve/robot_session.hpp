@@ -11,10 +11,10 @@
 #include <string>
 #include <string_view>
 
-#include "analyzer/analyzer.hpp"
+#include "construe/analyzer/analyzer.hpp"
 #include "construe/result.hpp"
-#include "table/table.hpp"
-#include "world/spec.hpp"
+#include "construe/table/table.hpp"
+#include "construe/world/spec.hpp"
 
 namespace construe::serve {
 

@@ -1,9 +1,12 @@
-#include "serve/workbench.hpp"
+#include "construe/serve/workbench.hpp"
 
 #include <atomic>
 #include <condition_variable>
 #include <random>
 #include <thread>
+
+#include "api_support.hpp"
+#include "state.hpp"
 
 namespace construe::serve {
 
@@ -51,28 +54,40 @@ Built build_from_files(const WorkbenchConfig& config, const GrammarSpec& spec,
 
 }  // namespace
 
-Workbench::Workbench(WorkbenchConfig config) : config_(std::move(config)) {
+State::State(WorkbenchConfig c) : config_(std::move(c)) {
   std::random_device seed;
   id_state_ = (static_cast<std::uint64_t>(seed()) << 32) ^ seed();
 }
 
-Workbench::~Workbench() {
-  if (watcher_) {
-    {
-      std::lock_guard lock(watcher_->mutex);
-      watcher_->stop = true;
-    }
-    watcher_->wake.notify_all();
-    watcher_->thread.join();
-  }
+State::~State() {
   // Corpus runs refer to tables held here: they stop first.
   for (auto& [lang, g] : grammars_)
     g.corpus.reset();
 }
 
+Workbench::Workbench(std::unique_ptr<State> state) : state_(std::move(state)) {}
+
+Workbench::~Workbench() {
+  if (!watcher_) return;
+  {
+    std::lock_guard lock(watcher_->mutex);
+    watcher_->stop = true;
+  }
+  watcher_->wake.notify_all();
+  watcher_->thread.join();
+}
+
+Response Workbench::handle(const Request& request) {
+  return api::handle(*state_, request);
+}
+
+std::vector<std::string> Workbench::check_files() {
+  return state_->check_files();
+}
+
 Result<std::unique_ptr<Workbench>, Error> Workbench::open(WorkbenchConfig config) {
   if (config.grammars.empty()) return Error{"no grammar to serve"};
-  std::unique_ptr<Workbench> w(new Workbench(std::move(config)));
+  auto w = std::make_unique<State>(std::move(config));
   for (const GrammarSpec& spec : w->config_.grammars) {
     if (w->grammars_.count(spec.lang)) return Error{"two grammars for '" + spec.lang + "'"};
     Grammar g;
@@ -98,17 +113,17 @@ Result<std::unique_ptr<Workbench>, Error> Workbench::open(WorkbenchConfig config
                                             w->config_.corpus_jobs);
     w->grammars_.emplace(spec.lang, std::move(g));
   }
-  return w;
+  return std::unique_ptr<Workbench>(new Workbench(std::move(w)));
 }
 
-std::optional<Workbench::Snapshot> Workbench::current(const std::string& lang) const {
+std::optional<Snapshot> State::current(const std::string& lang) const {
   std::lock_guard lock(mutex);
   auto it = grammars_.find(lang);
   if (it == grammars_.end()) return std::nullopt;
   return Snapshot{it->second.table, it->second.generation};
 }
 
-std::vector<std::string> Workbench::check_files() {
+std::vector<std::string> State::check_files() {
   std::lock_guard checking(checking_);
   std::vector<std::string> report;
   for (const GrammarSpec& spec : config_.grammars) {
@@ -148,14 +163,14 @@ void Workbench::watch(std::chrono::milliseconds interval) {
     std::unique_lock lock(watcher_->mutex);
     while (!watcher_->wake.wait_for(lock, interval, [this] { return watcher_->stop; })) {
       lock.unlock();
-      for (const std::string& line : check_files())
+      for (const std::string& line : state_->check_files())
         std::fprintf(stderr, "ecg serve: %s\n", line.c_str());
       lock.lock();
     }
   });
 }
 
-std::string Workbench::new_session_id() {
+std::string State::new_session_id() {
   // splitmix64 over a random start: ids nobody guesses by counting.
   id_state_ += 0x9e3779b97f4a7c15ULL;
   std::uint64_t z = id_state_;

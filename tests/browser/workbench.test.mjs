@@ -27,7 +27,7 @@ let server, context, page, url;
 
 function copyGrammar() {
   fs.cpSync(path.join(source, 'grammars', 'en-robot'), path.join(grammar, 'grammars', 'en-robot'), { recursive: true });
-  fs.copyFileSync(path.join(source, 'grammars', 'robot.templates'), path.join(grammar, 'grammars', 'robot.templates'));
+  fs.cpSync(path.join(source, 'grammars', 'robot'), path.join(grammar, 'grammars', 'robot'), { recursive: true });
   fs.mkdirSync(path.join(grammar, 'tokens'));
   fs.copyFileSync(path.join(source, 'tokens', 'en-robot.tokens'), tokens);
 }
