@@ -9,10 +9,10 @@
 #include <sstream>
 
 #include "construe/dialog/explain.hpp"
+#include "construe/dialog/recorder.hpp"
+#include "construe/dialog/scene_svg.hpp"
 #include "construe/world/sim_world.hpp"
 #include "construe/world/world_file.hpp"
-#include "recorder.hpp"
-#include "scene_svg.hpp"
 
 using namespace construe;
 namespace pt = boost::property_tree;

@@ -10,7 +10,9 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "construe/analyzer/analysis_json.hpp"
 #include "construe/analyzer/analyzer.hpp"
+#include "construe/dialog/understand.hpp"
 #include "construe/specializer/discourse.hpp"
 #include "construe/specializer/specializer.hpp"
 #include "construe/table/table.hpp"
@@ -51,11 +53,10 @@ std::string terminal_text(std::string_view text);
 // UTF-8 (they print as U+FFFD).
 std::string json_text(const nlohmann::json& j, int indent);
 
-// The construction tree of an analysis as nested JSON.
-nlohmann::json tree_json(const Table& t, const AnalysisResult& r, const Analysis& a,
-                         std::uint32_t node);
-// One JSON record for an analysed sentence (the shape `ecg analyze` prints, docs/analyzer.md).
-nlohmann::json analysis_json(const Table& t, std::string_view input, const AnalysisResult& r);
+// The records `ecg analyze` and `ecg ntuple` print (shared with `ecg serve`).
+using construe::analysis_json;
+using construe::tree_json;
+using construe::dialog::understand;
 
 // The executable's folder (for the default table and world).
 std::string executable_dir();

@@ -6,13 +6,13 @@
 #include <sstream>
 
 #include "construe/dialog/explain.hpp"
+#include "construe/dialog/recorder.hpp"
+#include "construe/dialog/scene_svg.hpp"
 #include "construe/reply/reply.hpp"
 #include "construe/text/strings.hpp"
 #include "construe/world/sim_world.hpp"
 #include "construe/world/world_file.hpp"
 #include "html.hpp"
-#include "recorder.hpp"
-#include "scene_svg.hpp"
 
 namespace construe::dialog {
 

@@ -4,9 +4,9 @@
 #include <sstream>
 
 #include "construe/dialog/explain.hpp"
+#include "construe/dialog/scene_svg.hpp"
 #include "construe/process/process.hpp"
 #include "construe/text/markup.hpp"
-#include "scene_svg.hpp"
 
 namespace construe::dialog {
 

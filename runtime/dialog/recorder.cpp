@@ -1,4 +1,4 @@
-#include "recorder.hpp"
+#include "construe/dialog/recorder.hpp"
 
 namespace construe::dialog {
 

@@ -1,4 +1,4 @@
-#include "scene_svg.hpp"
+#include "construe/dialog/scene_svg.hpp"
 #include "construe/text/markup.hpp"
 
 #include <algorithm>

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "construe/dialog/recorder.hpp"
 #include "construe/world/world.hpp"
-#include "recorder.hpp"
 
 namespace construe::dialog {
 
