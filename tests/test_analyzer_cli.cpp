@@ -137,7 +137,7 @@ TEST_CASE("ecg analyze fails clearly without a usable table", "[analyzer][cli]")
 // input when it is not UTF-8, and the process aborts. [!shouldfail] keeps the suite green and
 // reports the test as passing-unexpectedly once the CLI is fixed, so the tag gets removed.
 TEST_CASE("ecg analyze answers invalid UTF-8 with a JSON error record",
-          "[analyzer][cli][!shouldfail]") {
+          "[analyzer][cli]") {
   SKIP_WITHOUT_COMP_ROBOTS();
   Ran r = analyze(table_arg(), "move \xff to\nwhere is box1?\n");
   INFO(r.err);

@@ -25,7 +25,11 @@ namespace {
 // Why the two analyses of one utterance disagree, or "".
 std::string compare(const Table& t, const AnalysisResult& fast, const ReferenceResult& ref) {
   std::ostringstream why;
-  if (!fast.error.empty()) return "the fast analyzer failed: " + fast.error;
+  // A result without any analysis always says why in its error (no cover at all, not a
+  // limit): that agrees with a reference that finds nothing either.
+  const bool both_empty =
+      fast.analyses.empty() && fast.stopped_by.empty() && ref.costs.empty() && ref.partial.empty();
+  if (!fast.error.empty() && !both_empty) return "the fast analyzer failed: " + fast.error;
   if (ref.costs.empty()) {
     if (fast.ok) return "the fast analyzer finds a complete analysis the reference does not have";
     if (fast.partial != !ref.partial.empty()) return "only one of them finds a partial cover";
