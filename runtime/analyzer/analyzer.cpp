@@ -193,6 +193,7 @@ AnalysisResult Analyzer::analyze(const std::vector<Token>& tokens) {
   }
   if (result.analyses.empty() && result.error.empty()) {
     // Every answer without an analysis says why.
+    result.uncovered = result.stopped_by.empty();
     result.error = !result.stopped_by.empty()
                        ? "the analysis stopped at its " + result.stopped_by + " limit"
                        : "no construction of the grammar covers any part of the input";

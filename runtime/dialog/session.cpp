@@ -63,7 +63,7 @@ solver::Phrase not_understood(const AnalysisResult& r, std::string_view input) {
     p.names = words_at(r, r.unknown_words);
     return p;
   }
-  if (!r.error.empty()) return with_detail(K::analysis_failed, r.error);
+  if (!r.error.empty() && !r.uncovered) return with_detail(K::analysis_failed, r.error);
   if (r.partial && !r.left_out.empty()) {
     solver::Phrase p = solver::phrase(K::understood_part);
     p.names = words_at(r, r.left_out);

@@ -27,7 +27,7 @@ Understood understand(Analyzer& analyzer, const Specializer& specializer, Discou
   } else {
     // What was missing: the unknown words, the analyzer's error, else a whole analysis.
     std::vector<std::string> missing = unknown_word_messages(u.analysis);
-    if (!u.analysis.error.empty()) missing.push_back(u.analysis.error);
+    if (!u.analysis.error.empty() && !u.analysis.uncovered) missing.push_back(u.analysis.error);
     if (missing.empty()) missing.emplace_back("a complete analysis of the utterance");
     u.ntuple = Specializer::not_understood(sentence, std::move(missing));
   }

@@ -76,6 +76,9 @@ struct AnalysisResult {
   std::vector<std::uint32_t> unknown_words;  // token positions
   std::vector<std::uint32_t> left_out;       // positions no multi-word root covers
   std::string error;  // why there is no analysis at all (limits, bad input), or ""
+  // No analysis because no construction covers any part of the input: the input was read
+  // and the search ran to its end (the error says so in words); not a fault of the input.
+  bool uncovered = false;
   // The limit that cut the search short ("timeout", "max-items", "max-unifications",
   // "chart-memory"), or "" when it ran to its end. Analyses may still be there (the best
   // found in time, so not surely the best there is): the record says so.
