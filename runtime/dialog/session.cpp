@@ -19,21 +19,6 @@ double micros_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// The ontology of the table by name, for the solver's subtype questions.
-solver::TypeOracle make_oracle(const Table& t) {
-  auto names = std::make_shared<std::unordered_map<std::string, TypeId>>();
-  const format::LatticeRecord& l = t.lattice(format::Lattice::Ontology);
-  for (TypeId id = l.first_type; id < l.first_type + l.count; ++id) {
-    names->emplace(std::string(t.type_name(id)), id);
-  }
-  return [&t, names](std::string_view sub, std::string_view super) {
-    if (sub == super) return true;
-    auto a = names->find(std::string(sub)), b = names->find(std::string(super));
-    if (a != names->end() && b != names->end()) return t.subtype(a->second, b->second);
-    return solver::default_isa(sub, super);
-  };
-}
-
 std::vector<std::string> words_at(const AnalysisResult& r,
                                   const std::vector<std::uint32_t>& positions) {
   std::vector<std::string> words;
@@ -73,6 +58,20 @@ solver::Phrase not_understood(const AnalysisResult& r, std::string_view input) {
 }
 
 }  // namespace
+
+solver::TypeOracle make_oracle(const Table& t) {
+  auto names = std::make_shared<std::unordered_map<std::string, TypeId>>();
+  const format::LatticeRecord& l = t.lattice(format::Lattice::Ontology);
+  for (TypeId id = l.first_type; id < l.first_type + l.count; ++id) {
+    names->emplace(std::string(t.type_name(id)), id);
+  }
+  return [&t, names](std::string_view sub, std::string_view super) {
+    if (sub == super) return true;
+    auto a = names->find(std::string(sub)), b = names->find(std::string(super));
+    if (a != names->end() && b != names->end()) return t.subtype(a->second, b->second);
+    return solver::default_isa(sub, super);
+  };
+}
 
 struct Session::State {
   State(const Table& t, std::unique_ptr<world::RobotApi> w, Options o)

@@ -27,22 +27,6 @@ double micros_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
 }
 
-// The ontology of the table by name, for the solver's reference queries (as the session
-// builds it).
-solver::TypeOracle make_oracle(const Table& t) {
-  auto names = std::make_shared<std::unordered_map<std::string, TypeId>>();
-  const format::LatticeRecord& l = t.lattice(format::Lattice::Ontology);
-  for (TypeId id = l.first_type; id < l.first_type + l.count; ++id) {
-    names->emplace(std::string(t.type_name(id)), id);
-  }
-  return [&t, names](std::string_view sub, std::string_view super) {
-    if (sub == super) return true;
-    auto a = names->find(std::string(sub)), b = names->find(std::string(super));
-    if (a != names->end() && b != names->end()) return t.subtype(a->second, b->second);
-    return solver::default_isa(sub, super);
-  };
-}
-
 // The language side only: analysis, specialization and discourse. The discourse may ask
 // the world which objects a description fits ("the small one"), so it gets the world as it
 // is at the start, which nothing moves: an item's n-tuples are those of a full run as long
@@ -54,7 +38,7 @@ struct LanguageOnly {
         specializer(std::move(s)),
         discourse(t),
         world(std::make_unique<world::SimWorld>(std::move(w))),
-        refs(solver::make_reference_query(*world, make_oracle(t))) {}
+        refs(solver::make_reference_query(*world, dialog::make_oracle(t))) {}
   Analyzer analyzer;
   Specializer specializer;
   Discourse discourse;

@@ -19,6 +19,10 @@
 
 namespace construe::dialog {
 
+// The table's ontology as the solver's subtype oracle (names looked up once), for sessions
+// and for the corpus tools' reference queries.
+solver::TypeOracle make_oracle(const Table& t);
+
 struct Options {
   std::uint64_t seed = 1;  // the solver's generator for indefinite descriptions
   AnalyzerOptions analyzer;
