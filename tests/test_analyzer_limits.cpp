@@ -129,7 +129,7 @@ TEST_CASE("1000 words with the word limit at its ceiling stay bounded", "[analyz
   SKIP_WITHOUT_COMP_ROBOTS();
   AnalyzerOptions wide;
   wide.max_words = construe::kMaxWordsCeiling;
-  wide.timeout_ms = 300;
+  wide.timeout_ms = 50;  // well under what 1000 words take on an idle machine (~250 ms)
   Analyzer a(*analyzer_test::comp_robots(), wide);
   // The chart for 1000 words is counted before it is made (kMaxChartBytes); the deadline is
   // checked in the chart, in drawing analyses and in the partial cover.
