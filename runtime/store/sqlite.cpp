@@ -61,6 +61,15 @@ Result<void, Error> Statement::run() {
   return boost::outcome_v2::success();
 }
 
+Result<void, Error> Statement::each_row(const std::function<void(const Statement&)>& row) {
+  for (;;) {
+    auto r = step();
+    if (!r) return r.error();
+    if (!r.value()) return boost::outcome_v2::success();
+    row(*this);
+  }
+}
+
 void Statement::reset() {
   sqlite3_reset(stmt_.get());
   sqlite3_clear_bindings(stmt_.get());

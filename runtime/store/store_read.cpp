@@ -58,6 +58,20 @@ StageRecord read_stage(const sql::Statement& q) {
   return r;
 }
 
+ItemRecord read_item(const sql::Statement& r) {
+  ItemRecord item;
+  item.file = r.text(1);
+  item.name = r.text(2);
+  item.line = r.integer(3);
+  item.ordinal = r.integer(4);
+  item.tags = r.text(5);
+  item.input = r.text(6);
+  item.verdict = parse_verdict(r.text(7)).value_or(Verdict::fail);
+  item.why = r.text(8);
+  item.time_us = r.real(9);
+  return item;
+}
+
 // Stage results of a run by item id, in (turn, stage order) order.
 Result<std::map<std::int64_t, std::vector<StageRecord>>, Error> load_stages(Store& s,
                                                                             std::int64_t run) {
@@ -70,12 +84,9 @@ Result<std::map<std::int64_t, std::vector<StageRecord>>, Error> load_stages(Stor
   if (!q) return q.error();
   q.value().bind(1, run);
   std::map<std::int64_t, std::vector<StageRecord>> out;
-  for (;;) {
-    auto row = q.value().step();
-    if (!row) return row.error();
-    if (!row.value()) break;
-    out[q.value().integer(0)].push_back(read_stage(q.value()));
-  }
+  auto rows = q.value().each_row(
+      [&](const sql::Statement& r) { out[r.integer(0)].push_back(read_stage(r)); });
+  if (!rows) return rows.error();
   return out;
 }
 
@@ -95,12 +106,8 @@ Result<std::vector<RunInfo>, Error> list_runs(Store& s) {
   auto q = s.db.prepare(std::string(kRunColumns) + " ORDER BY id");
   if (!q) return q.error();
   std::vector<RunInfo> out;
-  for (;;) {
-    auto row = q.value().step();
-    if (!row) return row.error();
-    if (!row.value()) break;
-    out.push_back(read_run(q.value()));
-  }
+  auto rows = q.value().each_row([&](const sql::Statement& r) { out.push_back(read_run(r)); });
+  if (!rows) return rows.error();
   return out;
 }
 
@@ -114,25 +121,13 @@ Result<std::vector<ItemRecord>, Error> load_items(Store& s, std::int64_t run) {
   if (!q) return q.error();
   q.value().bind(1, run);
   std::vector<ItemRecord> out;
-  for (;;) {
-    auto row = q.value().step();
-    if (!row) return row.error();
-    if (!row.value()) break;
-    const sql::Statement& r = q.value();
-    ItemRecord item;
-    item.file = r.text(1);
-    item.name = r.text(2);
-    item.line = r.integer(3);
-    item.ordinal = r.integer(4);
-    item.tags = r.text(5);
-    item.input = r.text(6);
-    item.verdict = parse_verdict(r.text(7)).value_or(Verdict::fail);
-    item.why = r.text(8);
-    item.time_us = r.real(9);
+  auto rows = q.value().each_row([&](const sql::Statement& r) {
+    ItemRecord item = read_item(r);
     if (auto it = stages.value().find(r.integer(0)); it != stages.value().end())
       item.stages = std::move(it->second);
     out.push_back(std::move(item));
-  }
+  });
+  if (!rows) return rows.error();
   return out;
 }
 

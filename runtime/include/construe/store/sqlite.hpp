@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -31,6 +32,8 @@ class Statement {
   Result<bool, Error> step();
   // Steps to the end (for statements that return nothing); resets for reuse.
   Result<void, Error> run();
+  // Steps through every row, handing each to `row`; stops at the first error.
+  Result<void, Error> each_row(const std::function<void(const Statement&)>& row);
   void reset();
 
   std::int64_t integer(int col) const;
