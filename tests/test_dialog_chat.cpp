@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "construe/dialog/chat.hpp"
+#include "support/files.hpp"
 
 using namespace construe;
 namespace fs = std::filesystem;
@@ -50,12 +51,7 @@ fs::path scratch(const std::string& what) {
   return p;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test_support::slurp;
 
 }  // namespace
 

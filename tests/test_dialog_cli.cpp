@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "support/files.hpp"
 #include "support/process.hpp"
 
 namespace fs = std::filesystem;
@@ -26,12 +27,7 @@ fs::path temp(const std::string& what) {
   return fs::temp_directory_path() / ("ecg_chat_test_" + std::to_string(getpid()) + "_" + what);
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test_support::slurp;
 
 fs::path source(const std::string& rel) {
   return fs::path(CONSTRUE_SOURCE_DIR) / rel;

@@ -10,6 +10,7 @@
 
 #include "ecgc/diagnostic.hpp"
 #include "ecgc/source.hpp"
+#include "support/files.hpp"
 
 namespace files_test {
 
@@ -55,35 +56,7 @@ inline std::size_t count_check(const ecgc::Diagnostics& diags, std::string_view 
   return n;
 }
 
-// A fresh folder under the system temporary folder, removed with the object.
-class TempDir {
- public:
-  TempDir() {
-    std::random_device rd;
-    path_ = std::filesystem::temp_directory_path() /
-            ("construe-files-test-" + std::to_string(rd()) + std::to_string(rd()));
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  const std::filesystem::path& path() const { return path_; }
-
-  std::string write(const std::string& relative, const std::string& text) const {
-    std::filesystem::path p = path_ / relative;
-    std::filesystem::create_directories(p.parent_path());
-    std::ofstream out(p, std::ios::binary);
-    out << text;
-    return p.string();
-  }
-
- private:
-  std::filesystem::path path_;
-};
+using test_support::TempDir;
 
 inline std::string shared_grammars() {
   return std::string(CONSTRUE_SHARED_DIR) + "/ecg-grammars";

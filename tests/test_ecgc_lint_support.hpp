@@ -13,6 +13,7 @@
 
 #include "ecgc/diagnostic.hpp"
 #include "ecgc/source.hpp"
+#include "support/files.hpp"
 #include "support/process.hpp"
 #include "test_ecgc_files_support.hpp"
 
@@ -62,12 +63,7 @@ inline std::string check_of(const std::string& summary_line) {
   return summary_line.substr(0, summary_line.find(' '));
 }
 
-inline std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test_support::slurp;
 
 struct Run {
   int status = -1;  // exit status, or -1 when the process did not exit normally

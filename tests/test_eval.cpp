@@ -91,12 +91,12 @@ TEST_CASE("ecg compare: a grammar without one construction breaks exactly its it
   TempDir dir("broken");
   // The layout en-robot.prefs expects: grammars/en-robot/, grammars/robot/ (the shared
   // ontology, meaning schemas and templates), tokens/en-robot.tokens (../../tokens/...).
-  const fs::path grammars = dir.path / "grammars";
+  const fs::path grammars = dir.path() / "grammars";
   fs::create_directories(grammars);
-  fs::create_directories(dir.path / "tokens");
+  fs::create_directories(dir.path() / "tokens");
   fs::copy(source("grammars/en-robot"), grammars / "en-robot", fs::copy_options::recursive);
   fs::copy(source("grammars/robot"), grammars / "robot", fs::copy_options::recursive);
-  fs::copy_file(source("tokens/en-robot.tokens"), dir.path / "tokens/en-robot.tokens");
+  fs::copy_file(source("tokens/en-robot.tokens"), dir.path() / "tokens/en-robot.tokens");
   // Remove BetweenPhrase ("between the red box and the blue box"): its header line and its
   // indented body.
   const fs::path grm = grammars / "en-robot/general/prepositions.grm";
@@ -189,7 +189,7 @@ TEST_CASE("ecg eval: a run killed with SIGKILL keeps whole items and --resume fi
   bool exited = false;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (std::chrono::steady_clock::now() < deadline) {
-    if (!killed.child.running()) {
+    if (!killed.running()) {
       exited = true;
       break;
     }
@@ -201,9 +201,8 @@ TEST_CASE("ecg eval: a run killed with SIGKILL keeps whole items and --resume fi
     if (seen >= threshold) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  if (!exited) kill(killed.child.id(), SIGKILL);
-  killed.child.wait();
-  const int status = killed.child.native_exit_code();
+  if (!exited) kill(killed.pid(), SIGKILL);
+  const int status = killed.wait();
   INFO("items stored when killed: " << seen);
   REQUIRE_FALSE(exited);  // the run finished before it could be killed
   REQUIRE(seen >= threshold);

@@ -24,6 +24,7 @@
 #include <thread>
 
 #include "construe/build_info.hpp"
+#include "support/files.hpp"
 #include "support/process.hpp"
 
 namespace eval_test {
@@ -37,35 +38,11 @@ inline fs::path source(const std::string& rel) {
   return fs::path(CONSTRUE_SOURCE_DIR) / rel;
 }
 
-// A fresh folder under the system's temporary directory, removed with its contents.
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& what) {
-    static int serial = 0;
-    path = fs::temp_directory_path() / ("ecg_eval_test_" + std::to_string(getpid()) + "_" +
-                                        std::to_string(++serial) + "_" + what);
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  std::string operator/(const std::string& rel) const { return (path / rel).string(); }
-};
+using test_support::TempDir;
 
-inline std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test_support::slurp;
 
-inline void write_file(const fs::path& p, const std::string& text) {
-  std::ofstream(p, std::ios::binary | std::ios::trunc) << text;
-}
+using test_support::write_file;
 
 inline std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;

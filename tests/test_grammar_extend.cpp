@@ -30,13 +30,6 @@ namespace {
 const fs::path kSource = CONSTRUE_SOURCE_DIR;
 const fs::path kBinary = CONSTRUE_BINARY_DIR;
 
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // Distinct per process and call: ctest may run the test cases in parallel.
 std::string unique_suffix() {
   static std::random_device device;

@@ -120,13 +120,6 @@ class Canonical {
   std::set<std::uint32_t> visiting_;
 };
 
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 }  // namespace
 
 TEST_CASE("English and Spanish pairs give the same meaning", "[grammars][parallel]") {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "support/files.hpp"
 #include "support/process.hpp"
 
 namespace hostile {
@@ -20,12 +21,7 @@ namespace fs = std::filesystem;
 using test_support::binary;
 using test_support::Ran;
 
-inline std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test_support::slurp;
 
 // A fresh, empty folder for one test.
 inline fs::path scratch(const std::string& name) {

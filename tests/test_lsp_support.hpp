@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "construe/process/process.hpp"
+#include "support/files.hpp"
 
 namespace lsp_test {
 
@@ -81,12 +82,7 @@ inline std::string uri_of(const fs::path& p) {
   return "file://" + fs::weakly_canonical(p).string();
 }
 
-inline std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test_support::slurp;
 
 // 0-based line and character of the first `needle` after the first `anchor` in `text`, plus
 // `shift` characters (ASCII text); line -1 when either is missing.

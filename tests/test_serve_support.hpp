@@ -21,6 +21,7 @@
 #include "construe/serve/http.hpp"
 #include "construe/serve/workbench.hpp"
 #include "construe/world/world_file.hpp"
+#include "support/files.hpp"
 #include "support/process.hpp"
 
 namespace serve_test {
@@ -52,12 +53,7 @@ struct TempFolder {
   TempFolder& operator=(const TempFolder&) = delete;
 };
 
-inline std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test_support::slurp;
 
 // The English grammar with what it shares with the Spanish one and its tokens, laid out as
 // in the repository (grammars/en-robot, grammars/robot, tokens/) under `dir`; returns the

@@ -34,10 +34,30 @@ Ran run_line(const std::filesystem::path& program, const std::string& args,
   return run(program, boost::program_options::split_unix(args), input);
 }
 
+struct Background::Child {
+  boost::process::child process;
+};
+
 Background::Background(const std::filesystem::path& program, const std::vector<std::string>& args,
                        const std::filesystem::path& out_file)
-    : child(program.string(), boost::process::args(args),
-            boost::process::std_out > out_file.string(), boost::process::std_err.close(),
-            boost::process::std_in.close()) {}
+    : child_(new Child{boost::process::child(
+          program.string(), boost::process::args(args), boost::process::std_out > out_file.string(),
+          boost::process::std_err.close(), boost::process::std_in.close())}) {}
+
+// boost::process::child ends a program still running when it is destroyed.
+Background::~Background() = default;
+
+bool Background::running() {
+  return child_->process.running();
+}
+
+int Background::pid() const {
+  return child_->process.id();
+}
+
+int Background::wait() {
+  child_->process.wait();
+  return child_->process.native_exit_code();
+}
 
 }  // namespace test_support

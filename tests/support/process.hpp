@@ -2,8 +2,8 @@
 // one way every test does it. Arguments go to the program as a vector; no shell runs.
 #pragma once
 
-#include <boost/process/child.hpp>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -30,11 +30,24 @@ Ran run_line(const std::filesystem::path& program, const std::string& args,
              const std::string& input = "");
 
 // A program left running while the test watches it (and perhaps kills it): standard output
-// to `out_file`, standard error discarded.
-struct Background {
-  boost::process::child child;
+// to `out_file`, standard error discarded. Boost.Process stays out of this header: it would
+// add seconds of compilation to every test that includes it.
+class Background {
+ public:
   Background(const std::filesystem::path& program, const std::vector<std::string>& args,
              const std::filesystem::path& out_file);
+  ~Background();
+  Background(const Background&) = delete;
+  Background& operator=(const Background&) = delete;
+
+  bool running();
+  int pid() const;
+  // Waits for the program to end; its exit status.
+  int wait();
+
+ private:
+  struct Child;
+  std::unique_ptr<Child> child_;
 };
 
 }  // namespace test_support
