@@ -119,7 +119,9 @@ std::vector<std::string> corpus_utterances(const std::string& name) {
 }
 
 // Sentences near the grammar's: each a corpus sentence with one or two words replaced,
-// deleted or inserted (words from the same sentences), from a fixed seed.
+// deleted or inserted (words from the same sentences), from a fixed seed. A mutation longer
+// than the reference analyzer takes is left out: its refusal would say nothing about
+// agreement.
 std::vector<std::string> mutations(const std::vector<std::string>& sentences, std::size_t count,
                                    unsigned seed) {
   std::vector<std::vector<std::string>> split;
@@ -149,6 +151,7 @@ std::vector<std::string> mutations(const std::vector<std::string>& sentences, st
         w.insert(w.begin() + static_cast<std::ptrdiff_t>(at), vocabulary[below(vocabulary.size())]);
       }
     }
+    if (w.size() > construe::ReferenceOptions{}.max_words) continue;
     std::string s;
     for (const std::string& x : w)
       s += (s.empty() ? "" : " ") + x;
