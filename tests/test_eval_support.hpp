@@ -326,19 +326,24 @@ inline void check_stored_run(const std::string& db_file, long run, const CorpusC
                    "run_items.item_id" +
                    in_run + " AND items.file LIKE " + "'" +
                    fs::absolute(corpus).lexically_normal().string() + "/%.corpus'") == want.items);
-  // Every expectation line of the corpus is one check of its stage; none failed.
+  // Every expectation line of the corpus is one check of its stage; none failed but those of
+  // the :expected-failure items, which the printed table counts too.
   const std::map<std::string, StageRow> printed = stage_table(out);
+  const std::string xfail_items =
+      "item_id IN (SELECT item_id FROM run_items" + in_run + " AND verdict = 'xfail')";
   for (const char* stage : {"analysis", "semspec", "ntuple", "solver", "world"}) {
     INFO("stage " << stage);
     const std::string where = in_run + " AND stage = '" + stage + "'";
     const long checks = db.integer("SELECT TOTAL(checks) FROM results" + where);
     const long expected = want.checks.count(stage) ? want.checks.at(stage) : 0;
     CHECK(checks == expected);
-    CHECK(db.integer("SELECT TOTAL(failed) FROM results" + where) == 0);
-    CHECK(db.integer("SELECT COUNT(*) FROM results" + where + " AND pass = 0") == 0);
+    CHECK(db.integer("SELECT TOTAL(failed) FROM results" + where + " AND NOT " + xfail_items) == 0);
+    CHECK(db.integer("SELECT COUNT(*) FROM results" + where + " AND pass = 0 AND NOT " +
+                     xfail_items) == 0);
     REQUIRE(printed.count(stage));
     CHECK(printed.at(stage).checks == checks);
-    CHECK(printed.at(stage).failed == 0);
+    CHECK(printed.at(stage).failed ==
+          db.integer("SELECT TOTAL(failed) FROM results" + where + " AND " + xfail_items));
     CHECK(printed.at(stage).turns == db.integer("SELECT COUNT(*) FROM results" + where));
   }
   // One analysis and one n-tuple row per utterance (world mode all: a solver row too).
