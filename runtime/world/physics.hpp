@@ -1,6 +1,6 @@
 // The planar force model of the box world, as plain arithmetic on body states: floor
 // friction, body-body and body-wall penalty contact, and the robots' drive controllers.
-// The Simbody force element (sim_world.cpp) only feeds states in and loads out, so this
+// The Simbody force element (simbody_world.cpp) only feeds states in and loads out, so this
 // compiles without Simbody and is tested on its own. (Read by the C++17 Simbody unit.)
 #pragma once
 

@@ -16,3 +16,8 @@ construe_add_test(test_solver_cli
   SOURCES test_solver_cli.cpp
   LIBS construe_solver construe_world)
 add_dependencies(test_solver_cli ecg)
+# Runs build/bin/ecg under the dynamic loader's log.
+construe_add_test(test_world_library
+  SOURCES test_world_library.cpp
+  LIBS construe_process)
+add_dependencies(test_world_library ecg grammar_en-robot grammar_es-robot)

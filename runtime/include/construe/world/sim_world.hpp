@@ -1,5 +1,7 @@
 // The simulated box world: the Robot API over a Simbody planar multibody system. This
-// header does not include Simbody; only sim_world.cpp does.
+// header does not include Simbody, and neither does the program: the Simbody unit is the
+// world library (libconstrue_world_simbody.so in the build's lib/), which create() loads on
+// first use, so that commands which never simulate never load Simbody.
 #pragma once
 
 #include <memory>
@@ -12,7 +14,8 @@ namespace construe::world {
 
 class SimWorld final : public RobotApi {
  public:
-  // Builds the simulation; the spec is checked first (check_spec).
+  // Builds the simulation; the spec is checked first (check_spec). A world library that
+  // cannot be loaded is a problem with an empty pointer.
   static Result<SimWorld, SpecProblem> create(const WorldSpec& spec);
 
   SimWorld(SimWorld&&) noexcept;
@@ -34,16 +37,17 @@ class SimWorld final : public RobotApi {
   Snapshot snapshot() const override;
   void restore(const Snapshot& snapshot) override;
 
-  struct Impl;  // opaque: defined in sim_world.cpp
+  struct Impl;  // opaque: the loaded library and its world (sim_world.cpp)
 
  private:
   explicit SimWorld(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
 
-// Whether the translation unit that includes Simbody was compiled with NDEBUG defined.
-// It must not be: Debian's Simbody is built without NDEBUG and some of its classes have
-// members only then, so such a unit disagrees with the library about layouts and crashes.
+// Whether the translation unit that includes Simbody was compiled with NDEBUG defined (also
+// true when the world library cannot be loaded: nothing vouches for it). It must not be: Debian's
+// Simbody is built without NDEBUG and some of its classes have members only then, so such a unit
+// disagrees with the library about layouts and crashes.
 bool simbody_unit_has_ndebug();
 
 }  // namespace construe::world
