@@ -22,6 +22,7 @@ Analyzer::Analyzer(const Table& table, AnalyzerOptions options)
   if (options_.multi_root_penalty == 0)
     options_.multi_root_penalty = table.parameters().multi_root_penalty;
   if (options_.multi_root_penalty > 0) options_.multi_root_penalty = -options_.multi_root_penalty;
+  options_error_ = check_options(options_);
 }
 
 Analyzer::~Analyzer() = default;
@@ -46,13 +47,17 @@ SemSpec semspec_of(const Table& t, const analysis::Graph& g, const analysis::Ato
 
 Analysis make_analysis(const Table& t, analysis::Deriver& d, std::uint32_t item,
                        const analysis::Deriver::Derivation& derivation,
-                       const analysis::AtomPool& atoms) {
+                       const analysis::AtomPool& atoms, bool with_semspec) {
   Analysis a;
   a.cost = derivation.score;
   a.roots.push_back(d.tree(item, derivation, a.tree));
-  a.semspec = semspec_of(t, d.arena().view(d.replay(item, derivation)), atoms);
+  if (with_semspec) a.semspec = semspec_of(t, d.arena().view(d.replay(item, derivation)), atoms);
   return a;
 }
+
+// The chart's inside score of an item bounds every derivation of it from above (the
+// derivations only lose what fails to unify); the slack covers sums taken in another order.
+constexpr double kBoundSlack = 1e-6;
 
 double elapsed_us(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
@@ -67,20 +72,25 @@ AnalysisResult Analyzer::analyze(std::string_view utterance) {
     r.error = tokens.error().message;
     return r;
   }
-  return analyze(tokens.value());
+  return analyze(std::move(tokens).value());
 }
 
 AnalysisResult Analyzer::analyze(const std::vector<Token>& tokens) {
+  return analyze(std::vector<Token>(tokens));
+}
+
+AnalysisResult Analyzer::analyze(std::vector<Token>&& input) {
   const auto t0 = std::chrono::steady_clock::now();
   AnalysisResult result;
-  result.tokens = tokens;
+  result.tokens = std::move(input);
+  const std::vector<Token>& tokens = result.tokens;
   const Table& t = *table_;
   if (tokens.empty()) {
     result.error = "the input has no words";
     return result;
   }
-  if (std::string bad = check_options(options_); !bad.empty()) {
-    result.error = bad;
+  if (!options_error_.empty()) {
+    result.error = options_error_;
     return result;
   }
   if (tokens.size() > static_cast<std::size_t>(options_.max_words)) {
@@ -100,14 +110,16 @@ AnalysisResult Analyzer::analyze(const std::vector<Token>& tokens) {
   if (result.error.empty()) {
     analysis::Deriver deriver(ctx, w.chart, w.atoms, w.memory);
     std::uint32_t root = analysis::find_root(w.chart, t, 0, n);
+    const auto with_semspecs = static_cast<std::uint32_t>(
+        options_.semspecs > 0 ? options_.semspecs : options_.num_analyses);
     for (std::uint32_t k = 0;
          root != kNone && k < static_cast<std::uint32_t>(options_.num_analyses); ++k) {
       const analysis::Deriver::Derivation* d = deriver.get(root, k);
       if (!d) break;
-      result.analyses.push_back(make_analysis(t, deriver, root, *d, w.atoms));
+      result.analyses.push_back(make_analysis(t, deriver, root, *d, w.atoms, k < with_semspecs));
     }
     result.ok = !result.analyses.empty();
-    result.candidates = w.chart.candidates;
+    result.candidates = std::move(w.chart.candidates);  // the chart is cleared before reuse
     result.stats.unifications += deriver.unifications();
     result.stats.failed_unifications += deriver.failures();
     if (deriver.stopped_by()) result.stopped_by = deriver.stopped_by();
@@ -146,6 +158,10 @@ AnalysisResult Analyzer::analyze(const std::vector<Token>& tokens) {
           if (best[i].score <= analysis::kImpossible) continue;
           std::uint32_t root = analysis::find_root(w.robust_chart, t, i, j);
           if (root == kNone) continue;
+          // A root that could not beat the best cover so far even at its bound is not drawn.
+          const double bound =
+              best[i].score + w.robust_chart.items[root].inside + options_.multi_root_penalty;
+          if (bound < best[j].score - kBoundSlack) continue;
           const analysis::Deriver::Derivation* d = deriver.get(root, 0);
           if (!d) continue;
           double s = best[i].score + d->score + options_.multi_root_penalty;
@@ -184,7 +200,7 @@ AnalysisResult Analyzer::analyze(const std::vector<Token>& tokens) {
         a.semspec = a.root_semspecs[widest];
         result.analyses.push_back(std::move(a));
         result.partial = true;
-        result.candidates = w.robust_chart.candidates;
+        result.candidates = std::move(w.robust_chart.candidates);
       }
       if (deriver.stopped_by()) result.stopped_by = deriver.stopped_by();
       result.stats.unifications += deriver.unifications();
@@ -210,7 +226,8 @@ std::string check_options(const AnalyzerOptions& o) {
   };
   for (std::string e : {range("--max-words", o.max_words, 1, kMaxWordsCeiling),
                         range("--timeout", o.timeout_ms, 0, kMaxTimeoutMs),
-                        range("--n", o.num_analyses, 0, kMaxNumAnalyses)}) {
+                        range("--n", o.num_analyses, 0, kMaxNumAnalyses),
+                        range("semspecs", o.semspecs, 0, kMaxNumAnalyses)}) {
     if (!e.empty()) return e;
   }
   return "";

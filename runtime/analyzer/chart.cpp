@@ -102,6 +102,10 @@ class ChartBuilder {
   std::string run() {
     const auto n = static_cast<std::uint32_t>(lex_.by_start.size());
     chart_.words = n;
+    std::size_t lexical = 0;  // the candidates move to the result: room for them at once
+    for (const auto& at : lex_.by_start)
+      lexical += at.size();
+    chart_.candidates.reserve(lexical);
     const std::uint32_t root = t_.parameters().root;
     if (root == kNone || t_.construction(root).nodes_count == 0) {
       return "the grammar has no usable ROOT construction";

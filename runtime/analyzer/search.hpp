@@ -114,7 +114,17 @@ struct SearchContext {
   const Table& table;
   const AnalyzerOptions& options;
   std::chrono::steady_clock::time_point deadline;
-  bool timed_out() const { return std::chrono::steady_clock::now() > deadline; }
+  // Reading the clock costs about as much as a cell of a small chart, so it is read at the
+  // first question and then at every kClockStride-th one; once past, the deadline stays past.
+  static constexpr std::uint32_t kClockStride = 16;
+  mutable std::uint32_t asked = 0;
+  mutable bool expired = false;
+  bool timed_out() const {
+    if (expired) return true;
+    if (asked++ % kClockStride != 0) return false;
+    expired = std::chrono::steady_clock::now() > deadline;
+    return expired;
+  }
 };
 
 // Builds the chart. `roots_everywhere` lets ROOT start at every word (for a partial cover).

@@ -9,6 +9,7 @@ namespace po = boost::program_options;
 int run_analyze(Args args) {
   TableOptions table_opts;
   AnalyzerOptions a;
+  a.semspecs = 1;  // the record and --dot show the best analysis's SemSpec only
   bool dot = false, pretty = false;
   po::options_description opts("options");
   opts.add_options()("help,h", "show this help");

@@ -27,7 +27,9 @@ int run_ntuple(Args args) {
     std::cerr << "ecg ntuple: " << specializer.error().message << '\n';
     return 2;
   }
-  Analyzer analyzer(*table);
+  AnalyzerOptions best_meaning_only;
+  best_meaning_only.semspecs = 1;  // the n-tuple is made from the best analysis
+  Analyzer analyzer(*table, best_meaning_only);
   Discourse discourse(*table);
   int failures = 0;
   for (const std::string& s : read_sentences(positional, std::cin)) {

@@ -146,6 +146,7 @@ Report measure(const Table& table, const std::vector<Input>& sentences, Analyzer
   }
   for (const format::FormRecord& f : table.forms())
     rep.forms.push_back(Use{std::string(table.str(f.form)), "form", 0, 0});
+  options.semspecs = 1;  // the tally reads the best analysis's SemSpec only
   Analyzer analyzer(table, options);
   for (const Input& in : sentences) {
     AnalysisResult r = analyzer.analyze(in.text);

@@ -73,12 +73,22 @@ solver::TypeOracle make_oracle(const Table& t) {
   };
 }
 
+namespace {
+
+// A turn reads the best analysis's SemSpec only (understand, explain, the transcript).
+AnalyzerOptions best_meaning_only(AnalyzerOptions o) {
+  o.semspecs = 1;
+  return o;
+}
+
+}  // namespace
+
 struct Session::State {
   State(const Table& t, std::unique_ptr<world::RobotApi> w, Options o)
       : table(t),
         world(std::move(w)),
         options(o),
-        analyzer(t, o.analyzer),
+        analyzer(t, best_meaning_only(o.analyzer)),
         discourse(t),
         oracle(make_oracle(t)),
         replies(reply::load_replies(t)),

@@ -80,6 +80,7 @@ void lookup_word(const Table& t, std::string_view word, std::uint32_t pos, bool 
 Lexicalized lexicalize(const Table& t, const std::vector<Token>& tokens) {
   Lexicalized lex;
   lex.by_start.resize(tokens.size());
+  std::string joined;  // `w1_w2`, one buffer for the whole sentence
   for (std::uint32_t i = 0; i < tokens.size(); ++i) {
     auto& out = lex.by_start[i];
     const Token& tok = tokens[i];
@@ -90,7 +91,8 @@ Lexicalized lexicalize(const Table& t, const std::vector<Token>& tokens) {
       if (folded != tok.text) lookup_word(t, folded, i, true, out);
     }
     if (i + 1 < tokens.size()) {  // two-word items, `w1_w2` in the dictionary
-      add_forms(t, tok.text + "_" + tokens[i + 1].text, i, i + 2, false, out);
+      joined.assign(tok.text).append("_").append(tokens[i + 1].text);
+      add_forms(t, joined, i, i + 2, false, out);
     }
     bool covered = !out.empty();
     for (std::uint32_t k = 0; k < i && !covered; ++k) {

@@ -42,6 +42,9 @@ struct AnalyzerOptions {
   bool strict_meets = false;              // `a meets b` requires adjacency (ICSI: like `before`)
   bool partial = true;            // when nothing spans the input, return the best multi-root cover
   double multi_root_penalty = 0;  // 0: the prefs file's MULTI_ROOT_PENALTY
+  // Analyses, best first, whose SemSpec is built (the rest keep an empty one): a caller that
+  // reads only the best analysis's meaning says 1 and saves replaying the others. 0: all.
+  int semspecs = 0;
 };
 
 // One node of the construction tree.
@@ -98,6 +101,7 @@ class Analyzer {
 
   AnalysisResult analyze(std::string_view utterance);
   AnalysisResult analyze(const std::vector<Token>& tokens);
+  AnalysisResult analyze(std::vector<Token>&& tokens);
   const Table& table() const { return *table_; }
   const AnalyzerOptions& options() const { return options_; }
 
@@ -105,6 +109,7 @@ class Analyzer {
   struct Workspace;
   const Table* table_;
   AnalyzerOptions options_;
+  std::string options_error_;  // check_options, once
   std::unique_ptr<Workspace> work_;
 };
 
