@@ -22,7 +22,8 @@ TEST_CASE("ecg eval: the English and Spanish corpora pass end to end and are sto
     INFO(c.folder);
     const CorpusCounts want = count_corpus(source(c.folder));
     REQUIRE(want.items > 100);
-    std::vector<std::string> args = {"eval", source(c.folder).string(), "--db", db};
+    std::vector<std::string> args = {"eval", source(c.folder).string(), "--db", db, "--world-for",
+                                     "all"};
     args.insert(args.end(), c.options.begin(), c.options.end());
     const Ran r = ecg(args, dir);
     INFO(r.both());
@@ -51,12 +52,11 @@ TEST_CASE("ecg eval: the English and Spanish corpora pass end to end and are sto
   CHECK(lines_of(list.out).size() == 3);  // the header and the two runs
   CHECK(list.out.find("incomplete") == std::string::npos);
 
-  // --world-for needed stops the items with no solver or world expectation at the n-tuple:
-  // the same verdicts and n-tuples as the full run (a discourse reused across items once
-  // read past the end of its mention stack here: failures, or a crash).
+  // --world-for needed (the default) stops the items with no solver or world expectation at
+  // the n-tuple: the same verdicts and n-tuples as the full run (a discourse reused across
+  // items once read past the end of its mention stack here: failures, or a crash).
   const CorpusCounts want = count_corpus(source("corpora/en-robot"));
-  const Ran needed =
-      ecg({"eval", source("corpora/en-robot").string(), "--db", db, "--world-for", "needed"}, dir);
+  const Ran needed = ecg({"eval", source("corpora/en-robot").string(), "--db", db}, dir);
   INFO(needed.both());
   CHECK(needed.status == 0);
   const auto totals = summary(needed.out);

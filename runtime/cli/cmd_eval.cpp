@@ -35,7 +35,7 @@ constexpr const char* kUsage =
 
 // What selects and runs the items: stored with the run, so that --resume does the same.
 struct Selection {
-  std::string table, world, world_for = "all", match;
+  std::string table, world, world_for = "needed", match;
   std::vector<std::string> corpora, tags;
   std::uint64_t seed = 1;
 };
@@ -144,9 +144,9 @@ int parse(Args args, Plan& p) {
       "resume", po::value(&p.resume),
       "finish an interrupted run (its corpora and options are stored)")(
       "jobs,j", po::value(&p.jobs)->default_value(0), "worker threads (0: every core)")(
-      "world-for", po::value(&p.sel.world_for)->default_value("all"),
-      "all: every item runs with the solver and a world; needed: only items with "
-      "status/reply/world lines")("seed", po::value(&p.sel.seed)->default_value(1),
+      "world-for", po::value(&p.sel.world_for)->default_value("needed"),
+      "needed: only items with status/reply/world lines run with the solver and a world; "
+      "all: every item does")("seed", po::value(&p.sel.seed)->default_value(1),
                                   "the solver's generator for indefinite descriptions");
   if (int rc = parse_args(args, opts, p.sel.corpora, kUsage); rc >= 0) return rc;
   p.sel.tags = split_tags(tags);
