@@ -1,10 +1,13 @@
-// bench_analyzer TABLE SENTENCES [--reps N] [--warmup N] [--each]: how fast the analyzer is.
+// bench_analyzer TABLE SENTENCES [--reps N] [--warmup N] [--semspecs N] [--each] [--figure NAME]:
+// how fast the analyzer is.
 // SENTENCES is a corpus (a .corpus file or a folder of them, docs/corpus.md: every
 // utterance), a .prefs file (its EXAMPLE_SENTENCES), or a text file with one sentence per
 // line. After `warmup` passes over the sentences it times `reps` passes, every analysis
 // on its own, and prints the median and 95th percentile time per sentence, sentences per
 // second, and the process's peak resident memory (getrusage). --each adds the median of
-// every sentence.
+// every sentence. --semspecs N builds the SemSpec of the best N analyses only, as `ecg
+// analyze` and a dialog turn do (N = 1); by default every returned analysis gets one.
+// --figure NAME adds a `figure` line (median, 10th and 90th percentile) for tools/bench.
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -73,7 +76,9 @@ double percentile(std::vector<double> v, double p) {
 }
 
 int usage() {
-  std::fprintf(stderr, "usage: bench_analyzer TABLE SENTENCES [--reps N] [--warmup N] [--each]\n");
+  std::fprintf(stderr,
+               "usage: bench_analyzer TABLE SENTENCES [--reps N] [--warmup N] [--semspecs N] "
+               "[--each] [--figure NAME]\n");
   return 2;
 }
 
@@ -83,12 +88,18 @@ int main(int argc, char** argv) {
   if (argc < 3) return usage();
   int reps = 200, warmup = 20;
   bool each = false;
+  construe::AnalyzerOptions options;
+  std::string figure;
   for (int i = 3; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--reps" && i + 1 < argc) {
       reps = std::atoi(argv[++i]);
     } else if (a == "--warmup" && i + 1 < argc) {
       warmup = std::atoi(argv[++i]);
+    } else if (a == "--semspecs" && i + 1 < argc) {
+      options.semspecs = std::atoi(argv[++i]);
+    } else if (a == "--figure" && i + 1 < argc) {
+      figure = argv[++i];
     } else if (a == "--each") {
       each = true;
     } else {
@@ -107,7 +118,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::vector<std::string>& s = sentences.value();
-  construe::Analyzer analyzer(table.value());
+  construe::Analyzer analyzer(table.value(), options);
   std::size_t complete = 0, partial = 0, failed = 0;
   for (const std::string& x : s) {
     construe::AnalysisResult r = analyzer.analyze(x);
@@ -146,6 +157,10 @@ int main(int argc, char** argv) {
   std::printf("throughput %.0f sentences per second\npeak RSS   %.1f MB\n",
               1e6 * static_cast<double>(all.size()) / total_us,
               static_cast<double>(ru.ru_maxrss) / 1024.0);
+  if (!figure.empty()) {
+    std::printf("figure\t%s\t%.4g\t%.4g\t%.4g\tus\tlower\n", figure.c_str(), percentile(all, 0.5),
+                percentile(all, 0.1), percentile(all, 0.9));
+  }
   if (each) {
     for (std::size_t i = 0; i < s.size(); ++i)
       std::printf("%10.1f us  %s\n", percentile(per[i], 0.5), s[i].c_str());
