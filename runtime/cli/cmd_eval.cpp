@@ -147,7 +147,7 @@ int parse(Args args, Plan& p) {
       "world-for", po::value(&p.sel.world_for)->default_value("needed"),
       "needed: only items with status/reply/world lines run with the solver and a world; "
       "all: every item does")("seed", po::value(&p.sel.seed)->default_value(1),
-                                  "the solver's generator for indefinite descriptions");
+                              "the solver's generator for indefinite descriptions");
   if (int rc = parse_args(args, opts, p.sel.corpora, kUsage); rc >= 0) return rc;
   p.sel.tags = split_tags(tags);
   if (p.sel.world_for != "all" && p.sel.world_for != "needed") {
