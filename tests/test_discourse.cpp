@@ -33,15 +33,15 @@ json push(json object) {
 }
 
 // A world of two red boxes, one small, and a blue one: which descriptors fit.
-std::vector<std::string> two_red_boxes(const json& d) {
+std::vector<std::string> two_red_boxes(const construe::request::ObjectDescriptor& d) {
   std::vector<std::string> out;
   struct Obj {
     const char *name, *color, *size;
   };
   for (Obj o :
        {Obj{"box3", "red", "big"}, Obj{"box4", "red", "small"}, Obj{"box1", "blue", "big"}}) {
-    if (d.contains("color") && d["color"] != o.color) continue;
-    if (d.contains("size") && d["size"] != o.size) continue;
+    if (d.color && *d.color != o.color) continue;
+    if (d.size && construe::request::name(*d.size) != o.size) continue;
     out.emplace_back(o.name);
   }
   return out;
@@ -120,7 +120,8 @@ TEST_CASE(
   json n = d.resolve(push(one), &world);
   CHECK(n["process"]["acted_upon"]["type"] == "box");
   CHECK(n["process"]["acted_upon"]["size"] == "small");
-  CHECK(world(n["process"]["acted_upon"]).size() == 1);
+  CHECK(world(construe::request::object_from_json(n["process"]["acted_upon"], "").value()).size() ==
+        1);
 
   Discourse no_world(*t);
   no_world.resolve(push(box("red")));

@@ -1,10 +1,11 @@
 // Every n-tuple the specializer emits for the robot corpora fits docs/ntuple.schema.json,
-// and none is not_understood where the analysis is complete (the templates cover the
-// grammars' meanings).
+// reads into the typed request and is written back the same, and none is not_understood
+// where the analysis is complete (the templates cover the grammars' meanings).
 #include <catch2/catch.hpp>
 
 #include "construe/analyzer/analyzer.hpp"
 #include "construe/corpus/corpus.hpp"
+#include "construe/request/request.hpp"
 #include "construe/specializer/discourse.hpp"
 #include "construe/specializer/specializer.hpp"
 #include "support/json_schema.hpp"
@@ -32,6 +33,13 @@ void check_corpus(const std::string& lang) {
       INFO(item.file << ":" << turn.line << ": " << turn.utterance << "\n" << n.dump(2));
       CHECK(construe::testing::validate(construe::testing::ntuple_schema(), n).empty());
       CHECK(n.value("predicate_type", std::string()) != "not_understood");
+      // The request it reads into writes the same n-tuple back.
+      auto request = construe::request::from_json(n);
+      REQUIRE(request.has_value());
+      nlohmann::json written = construe::request::to_json(request.value());
+      CHECK(written.at("version") == construe::request::kVersion);
+      written.erase("version");
+      CHECK(written == n);
       ++checked;
     }
   }

@@ -51,7 +51,8 @@ TEST_CASE("which red box? the small one", "[solver][dialog]") {
   CHECK(ask.status == solver::Status::clarify);
   CHECK(ask.reply == "Which red box do you mean: box3 or box4?");
   REQUIRE(ask.pending);
-  CHECK(ask.pending->ntuple == ntuple("push_red_box_south"));
+  CHECK(request::to_json(ask.pending->request) ==
+        request::to_json(request::from_json(ntuple("push_red_box_south")).value()));
   CHECK(ask.pending->pointer == "/process/acted_upon");
   CHECK(ask.pending->candidates == std::vector<std::string>{"box3", "box4"});
   CHECK(ask.actions.empty());

@@ -116,7 +116,8 @@ TEST_CASE("an ambiguous question asks back", "[solver][questions]") {
   REQUIRE(o.pending);
   CHECK(o.pending->pointer == "/query/predication/protagonist");
   CHECK(o.pending->candidates == std::vector<std::string>{"box3", "box4"});
-  CHECK(o.pending->ntuple == ntuple("where_red_box"));
+  CHECK(construe::request::to_json(o.pending->request) ==
+        construe::request::to_json(construe::request::from_json(ntuple("where_red_box")).value()));
   const solver::Outcome landmark = ask("which_boxes_near_red_box");
   CHECK(landmark.status == solver::Status::clarify);
   REQUIRE(landmark.pending);

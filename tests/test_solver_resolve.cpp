@@ -36,7 +36,7 @@ Scene default_scene() {
 }
 
 ObjectDescriptor desc(const json& j) {
-  auto d = parse_object(j, "/d");
+  auto d = construe::request::object_from_json(j, "/d");
   REQUIRE(d.has_value());
   return d.value();
 }
@@ -229,7 +229,12 @@ TEST_CASE("the reference query returns names only", "[solver][resolve]") {
                                           "corpora/worlds/default.json");
   auto sim = construe::world::SimWorld::create(spec.value());
   REQUIRE(sim.has_value());
-  const ReferenceQuery query = make_reference_query(sim.value());
+  const ReferenceQuery typed = make_reference_query(sim.value());
+  // The query of a descriptor's JSON form; an unreadable one fits nothing.
+  auto query = [&](const json& j) {
+    auto d = construe::request::object_from_json(j, "");
+    return d ? typed(d.value()) : Names{};
+  };
   CHECK(query({{"type", "box"}, {"color", "red"}}) == Names{"box3", "box4"});
   CHECK(query({{"type", "box"}, {"color", "red"}, {"size", "small"}, {"anaphoric_one", true}}) ==
         Names{"box4"});

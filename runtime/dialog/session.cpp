@@ -135,8 +135,10 @@ Turn Session::say(std::string_view utterance) {
   turn.specialization_us = u.specialization_us;
   auto t2 = std::chrono::steady_clock::now();
   world::Snapshot before = s.world->snapshot();
-  turn.outcome = solver::solve(turn.ntuple, *s.world, s.solver_session, s.oracle);
-  if (turn.ntuple.value("predicate_type", "") == "not_understood")
+  turn.outcome = u.request ? solver::solve(u.request.value(), *s.world, s.solver_session, s.oracle)
+                           : solver::refused_ntuple(u.request.error(), *s.world);
+  const auto type = u.request ? std::optional{u.request.value().type} : std::nullopt;
+  if (type == request::PredicateType::not_understood)
     turn.outcome.said = {not_understood(turn.analysis, utterance)};
   turn.outcome.reply = reply::render(s.replies, turn.outcome.said);
   if (turn.outcome.status == solver::Status::done) {
@@ -145,7 +147,7 @@ Turn Session::say(std::string_view utterance) {
   }
   // A clarification answered through the solver completes the pending request: its
   // descriptors become referents for what follows.
-  if (turn.ntuple.value("predicate_type", "") == "fragment" && turn.outcome.ntuple.is_object()) {
+  if (type == request::PredicateType::fragment && turn.outcome.ntuple.is_object()) {
     s.discourse.remember(turn.outcome.ntuple);
   }
   for (const solver::Grounding& g : turn.outcome.grounded)

@@ -31,6 +31,7 @@ Understood understand(Analyzer& analyzer, const Specializer& specializer, Discou
     if (missing.empty()) missing.emplace_back("a complete analysis of the utterance");
     u.ntuple = Specializer::not_understood(sentence, std::move(missing));
   }
+  u.request = request::from_json(u.ntuple);
   u.specialization_us = micros_since(t1);
   return u;
 }

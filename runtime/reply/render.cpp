@@ -161,7 +161,8 @@ class Renderer {
     const std::string key(solver::to_string(l.relation));
     std::string out = word("relation", key, {});
     if (goal) out = word("goal", key, {}, out);
-    if (l.relation == solver::Relation::location && l.point) return out + " " + point(*l.point);
+    if (l.relation == solver::Relation::location && l.point)
+      return out + " " + point(*solver::point_of(l));
     std::vector<std::string> marks;
     for (const ObjectDescriptor& m : l.landmarks)
       marks.push_back(noun_phrase(m, true));

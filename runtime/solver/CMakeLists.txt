@@ -17,5 +17,5 @@ add_library(construe_solver STATIC
   spatial.cpp)
 target_include_directories(construe_solver PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(construe_solver
-  PUBLIC construe_format construe_world nlohmann_json::nlohmann_json Boost::headers
+  PUBLIC construe_format construe_request construe_world nlohmann_json::nlohmann_json Boost::headers
   PRIVATE construe_warnings)

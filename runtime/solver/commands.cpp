@@ -30,10 +30,19 @@ std::optional<Verdict> take_protagonist(const Process& p, Context& ctx) {
   return std::nullopt;
 }
 
+double speed_of(const Process& p) {
+  return p.speed.value_or(th::kDefaultSpeed);
+}
+
+// The distance said, in metres, or `otherwise`.
+double metres_of(const Process& p, double otherwise) {
+  return p.distance ? p.distance->metres : otherwise;
+}
+
 Verdict run_motion(const Process& p, Context& ctx) {
-  if (p.goal) return move_to_goal(*p.goal, p.speed, ctx);
+  if (p.goal) return move_to_goal(*p.goal, speed_of(p), ctx);
   if (p.heading)
-    return move_by(*p.heading, p.distance.value_or(th::kDefaultMoveDistance), p.speed, ctx);
+    return move_by(*p.heading, metres_of(p, th::kDefaultMoveDistance), speed_of(p), ctx);
   return failed(with_detail(outcome::Kind::no_direction, p.pointer));
 }
 
@@ -62,9 +71,9 @@ Verdict run_caused_motion(const Process& p, Context& ctx) {
       no.object = named(box);
       return refused(std::move(no));
     }
-    Verdict v = p.goal ? push_to_goal(box, said_as, *p.goal, p.speed, ctx)
+    Verdict v = p.goal ? push_to_goal(box, said_as, *p.goal, speed_of(p), ctx)
                        : push_toward(box, said_as, *p.heading,
-                                     p.distance.value_or(th::kDefaultPushDistance), p.speed, ctx);
+                                     metres_of(p, th::kDefaultPushDistance), speed_of(p), ctx);
     if (v.status != Status::done) return v;
     clauses.parts.push_back(std::move(v.said));
   }

@@ -57,7 +57,7 @@ std::vector<GoalPose> goal_poses(const LocationDescriptor& g, const std::vector<
                                  const ObjectInfo& robot) {
   const double gap = robot.size / 2 + th::kApproachGap;
   const Vec2 here = robot.pose.position();
-  if (g.relation == Relation::location) return {{*g.point, std::nullopt}};
+  if (g.relation == Relation::location) return {{*point_of(g), std::nullopt}};
   if (g.relation == Relation::between) {
     return {{0.5 * (marks[0].pose.position() + marks[1].pose.position()), std::nullopt}};
   }

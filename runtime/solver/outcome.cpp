@@ -41,7 +41,9 @@ json to_json(const Action& a) {
 }
 
 json to_json(const Pending& p) {
-  return {{"ntuple", p.ntuple}, {"pointer", p.pointer}, {"candidates", p.candidates}};
+  return {{"ntuple", request::to_json(p.request)},
+          {"pointer", p.pointer},
+          {"candidates", p.candidates}};
 }
 
 json world_to_json(const std::vector<world::ObjectInfo>& objects) {

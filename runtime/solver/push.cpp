@@ -224,7 +224,7 @@ Verdict push_to_goal(const ObjectInfo& box, const Mention& mention, const Locati
   // Candidate places for the box's centre, best first.
   std::vector<Vec2> targets;
   if (goal.relation == Relation::location) {
-    targets.push_back(*goal.point);
+    targets.push_back(*point_of(goal));
   } else if (goal.relation == Relation::between) {
     targets.push_back(0.5 * (marks[0].pose.position() + marks[1].pose.position()));
   } else if (const auto axis =
@@ -256,7 +256,8 @@ Verdict push_to_goal(const ObjectInfo& box, const Mention& mention, const Locati
     return push_clause(run, to_goal(outcome::Kind::pushed_to), box.pose.position(),
                        plan->front().heading, ctx, box.name);
   }
-  if (goal.relation == Relation::location && world::wall_clearance(scene.room, *goal.point) < 0.0)
+  if (goal.relation == Relation::location &&
+      world::wall_clearance(scene.room, *point_of(goal)) < 0.0)
     return refused(to_goal(outcome::Kind::push_goal_outside));
   return refused(to_goal(outcome::Kind::push_goal_no_room));
 }

@@ -100,7 +100,7 @@ Test size_test(const Property& p, const ObjectDescriptor& protagonist, const Sce
 Test relation_test(const LocationDescriptor& loc, const std::vector<ObjectInfo>& marks,
                    const Scene& scene) {
   return [loc, marks, viewer = scene.viewer](const ObjectInfo& o, const Mention& s) {
-    const bool yes = relation_holds(loc.relation, o, marks, loc.point, viewer);
+    const bool yes = relation_holds(loc.relation, o, marks, point_of(loc), viewer);
     const bool gap_said =
         !marks.empty() && (loc.relation == Relation::near || loc.relation == Relation::next_to);
     using K = outcome::Kind;

@@ -7,29 +7,24 @@ namespace construe::solver {
 
 namespace {
 
-using nlohmann::json;
-
 // Landmarks become plural: "near the red box" fits what is near any red box, since the
 // specializer asks before anyone could say which red box.
-void widen_landmarks(json& descriptor) {
-  if (!descriptor.is_object() || !descriptor.contains("location")) return;
-  json& loc = descriptor["location"];
-  if (!loc.is_object()) return;
-  for (const char* key : {"object", "second_object"}) {
-    if (!loc.contains(key) || !loc[key].is_object()) continue;
-    loc[key]["number"] = "plural";
-    widen_landmarks(loc[key]);
+ObjectDescriptor widened(ObjectDescriptor d) {
+  if (!d.location) return d;
+  LocationDescriptor loc = *d.location;
+  for (ObjectDescriptor& l : loc.landmarks) {
+    l = widened(std::move(l));
+    l.number = Number::plural;
   }
+  d.location = std::make_shared<const LocationDescriptor>(std::move(loc));
+  return d;
 }
 
 }  // namespace
 
-std::vector<std::string> matching_objects(const json& descriptor, const world::RobotApi& world,
-                                          const TypeOracle& isa) {
-  json wide = descriptor;
-  widen_landmarks(wide);
-  auto parsed = parse_object(wide, "");
-  if (!parsed) return {};
+std::vector<std::string> matching_objects(const ObjectDescriptor& descriptor,
+                                          const world::RobotApi& world, const TypeOracle& isa) {
+  const ObjectDescriptor wide = widened(descriptor);
   Scene scene;
   scene.objects = world.objects();
   scene.room = world.room();
@@ -41,7 +36,7 @@ std::vector<std::string> matching_objects(const json& descriptor, const world::R
     }
   }
   std::mt19937_64 unused_rng(1);  // plural landmarks never draw from it
-  Found found = find_matches(parsed.value(), scene, unused_rng);
+  Found found = find_matches(wide, scene, unused_rng);
   std::vector<std::string> names;
   if (const auto* m = std::get_if<Matches>(&found)) {
     for (std::size_t i : m->objects)
@@ -51,7 +46,7 @@ std::vector<std::string> matching_objects(const json& descriptor, const world::R
 }
 
 ReferenceQuery make_reference_query(const world::RobotApi& world, TypeOracle isa) {
-  return [&world, isa = std::move(isa)](const json& descriptor) {
+  return [&world, isa = std::move(isa)](const ObjectDescriptor& descriptor) {
     return matching_objects(descriptor, world, isa);
   };
 }

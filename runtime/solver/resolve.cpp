@@ -32,13 +32,14 @@ std::optional<Found> filter_location(const LocationDescriptor& loc, const Scene&
   std::erase_if(cands, [&](std::size_t i) {
     const ObjectInfo& o = scene.objects[i];
     if (loc.relation == Relation::between) {
-      return !relation_holds(loc.relation, o, {landmark_sets[0][0], landmark_sets[1][0]}, loc.point,
-                             scene.viewer);
+      return !relation_holds(loc.relation, o, {landmark_sets[0][0], landmark_sets[1][0]},
+                             point_of(loc), scene.viewer);
     }
-    if (landmark_sets.empty()) return !relation_holds(loc.relation, o, {}, loc.point, scene.viewer);
+    if (landmark_sets.empty())
+      return !relation_holds(loc.relation, o, {}, point_of(loc), scene.viewer);
     // A plural landmark ("near the red boxes"): any of them will do.
     return std::none_of(landmark_sets[0].begin(), landmark_sets[0].end(), [&](const ObjectInfo& l) {
-      return relation_holds(loc.relation, o, {l}, loc.point, scene.viewer);
+      return relation_holds(loc.relation, o, {l}, point_of(loc), scene.viewer);
     });
   });
   return std::nullopt;

@@ -177,7 +177,7 @@ Verdict run_not_understood(const Request& r) {
   return detail::failed(std::move(p));
 }
 
-Outcome run_request(const json& ntuple, const Request& r, world::RobotApi& world, Session& session,
+Outcome run_request(const Request& r, world::RobotApi& world, Session& session,
                     const TypeOracle& isa) {
   Context ctx{world, isa, session.rng, {}, first_robot(world).value_or(""), {}};
   const world::Snapshot before = world.snapshot();
@@ -213,43 +213,42 @@ Outcome run_request(const json& ntuple, const Request& r, world::RobotApi& world
   out.said.push_back(std::move(v.said));
   out.actions = ctx.actions;
   out.answer = v.answer;
-  out.ntuple = ntuple;
   out.grounded = std::move(ctx.grounded);
   if (v.status == Status::clarify && v.ambiguous) {
-    out.pending = Pending{ntuple, v.ambiguous->pointer, v.ambiguous->candidates};
+    out.pending = Pending{r, v.ambiguous->pointer, v.ambiguous->candidates};
     session.pending = out.pending;
   }
   out.world = world.objects();
   return out;
 }
 
-Outcome plain(Status s, std::vector<Phrase> said, const json& ntuple,
-              const world::RobotApi& world) {
+Outcome plain(Status s, std::vector<Phrase> said, const world::RobotApi& world) {
   Outcome out;
   out.status = s;
   out.said = std::move(said);
-  out.ntuple = ntuple;
   out.world = world.objects();
   return out;
 }
 
 // The pending descriptor with the fragment's words added ("the small one": size small).
 // Empty when the fragment names a type that cannot be the one asked about.
-std::optional<json> merge(const json& pending, const json& fragment, const TypeOracle& isa) {
-  json merged = pending;
-  for (const auto& [key, value] : fragment.items()) {
-    if (key == "type" || key == "givenness" || key == "number" || key == "pronoun" ||
-        key == "anaphoric_one") {
-      continue;
-    }
-    merged[key] = value;
+std::optional<ObjectDescriptor> merge(const ObjectDescriptor& pending,
+                                      const ObjectDescriptor& fragment, const TypeOracle& isa) {
+  ObjectDescriptor merged = pending;
+  if (fragment.referent) merged.referent = fragment.referent;
+  if (fragment.color) merged.color = fragment.color;
+  if (fragment.size) merged.size = fragment.size;
+  if (fragment.stated.degree) {
+    merged.degree = fragment.degree;
+    merged.stated.degree = true;
   }
-  const std::string ft = fragment.value("type", "");
-  const std::string pt = pending.value("type", "");
+  if (fragment.location) merged.location = fragment.location;
+  const std::string& ft = fragment.type;
+  const std::string& pt = pending.type;
   const bool top = std::find(kTopTypes.begin(), kTopTypes.end(), ft) != kTopTypes.end();
   if (!top && ft != pt) {
     if (isa(ft, pt)) {
-      merged["type"] = ft;
+      merged.type = ft;
     } else if (!isa(pt, ft)) {
       return std::nullopt;
     }
@@ -258,52 +257,68 @@ std::optional<json> merge(const json& pending, const json& fragment, const TypeO
 }
 
 // Asks the pending question again, after `why` (none when there is nothing to add).
-Outcome ask_again(const Pending& p, std::optional<Phrase> why, const json& ntuple,
-                  world::RobotApi& world, Session& session) {
-  const json& d = p.ntuple.at(json::json_pointer(p.pointer));
-  auto desc = parse_object(d, p.pointer);
+Outcome ask_again(const Pending& p, std::optional<Phrase> why, world::RobotApi& world,
+                  Session& session) {
+  const json pending = request::to_json(p.request);
+  const json::json_pointer at(p.pointer);
   ObjectDescriptor described;
-  if (desc) {
-    described = desc.value();
-  } else {
-    described.type = d.value("type", "");
+  if (pending.contains(at)) {
+    auto desc = request::object_from_json(pending.at(at), p.pointer);
+    if (desc) described = desc.value();
   }
   std::vector<Phrase> said;
   if (why) said.push_back(std::move(*why));
   said.push_back(detail::which_question(described, p.candidates));
-  Outcome out = plain(Status::clarify, std::move(said), ntuple, world);
+  Outcome out = plain(Status::clarify, std::move(said), world);
   out.pending = p;
   session.pending = p;
   return out;
 }
 
-Outcome complete_pending(const json& ntuple, const Request& r, world::RobotApi& world,
-                         Session& session, const TypeOracle& isa) {
+// `completed` with the descriptor at `pointer` replaced, read back as a request.
+request::Parsed<Request> with_descriptor(json completed, const std::string& pointer,
+                                         const ObjectDescriptor& d) {
+  completed[json::json_pointer(pointer)] = request::to_json(d);
+  return request::from_json(completed);
+}
+
+Outcome complete_pending(const Request& r, world::RobotApi& world, Session& session,
+                         const TypeOracle& isa) {
   if (!session.pending) {
     Phrase none = phrase(outcome::Kind::no_question);
     none.description = *r.fragment;
-    return plain(Status::error, {std::move(none)}, ntuple, world);
+    return plain(Status::error, {std::move(none)}, world);
   }
   const Pending p = *session.pending;
+  const json pending = request::to_json(p.request);
   const json::json_pointer at(p.pointer);
-  const auto merged = merge(p.ntuple.at(at), ntuple.at("fragment"), isa);
-  if (!merged) return ask_again(p, phrase(outcome::Kind::not_one_of_them), ntuple, world, session);
-  auto desc = parse_object(*merged, p.pointer);
+  if (!pending.contains(at)) {
+    return plain(Status::error,
+                 {detail::with_detail(outcome::Kind::internal, "the pending request is unusable")},
+                 world);
+  }
+  auto asked = request::object_from_json(pending.at(at), p.pointer);
+  const auto merged =
+      asked ? merge(asked.value(), *r.fragment, isa) : std::optional<ObjectDescriptor>{};
+  if (!merged) return ask_again(p, phrase(outcome::Kind::not_one_of_them), world, session);
+  auto desc = request::object_from_json(request::to_json(*merged), p.pointer);
   if (!desc) {
     return plain(Status::error,
-                 {detail::with_detail(outcome::Kind::bad_answer, desc.error().message)}, ntuple,
-                 world);
+                 {detail::with_detail(outcome::Kind::bad_answer, desc.error().message)}, world);
   }
   Context ctx{world, isa, session.rng, {}, first_robot(world).value_or(""), {}};
   Found found = find_matches(desc.value(), ctx.scene(), session.rng);
-  json completed = p.ntuple;
-  completed[at] = *merged;
+  auto completed = with_descriptor(pending, p.pointer, desc.value());
+  if (!completed) {
+    return plain(Status::error,
+                 {detail::with_detail(outcome::Kind::bad_answer, completed.error().message)},
+                 world);
+  }
   if (const auto* a = std::get_if<Ambiguous>(&found)) {
-    Pending inner{completed, a->pointer, a->candidates};
-    return ask_again(inner, std::nullopt, ntuple, world, session);
+    return ask_again({completed.value(), a->pointer, a->candidates}, std::nullopt, world, session);
   }
   if (const auto* u = std::get_if<Unknown>(&found)) {
-    return ask_again(p, detail::unknown_description(u->described), ntuple, world, session);
+    return ask_again(p, detail::unknown_description(u->described), world, session);
   }
   const Scene scene = ctx.scene();
   std::vector<std::string> hits;
@@ -316,38 +331,52 @@ Outcome complete_pending(const json& ntuple, const Request& r, world::RobotApi& 
     Phrase none = phrase(outcome::Kind::none_of_them);
     none.description = desc.value();
     none.description->givenness = Givenness::definite;
-    return ask_again(p, std::move(none), ntuple, world, session);
+    return ask_again(p, std::move(none), world, session);
   }
   if (hits.size() > 1)
-    return ask_again({completed, p.pointer, hits}, std::nullopt, ntuple, world, session);
-  completed[at]["referent"] = hits.front();
+    return ask_again({completed.value(), p.pointer, hits}, std::nullopt, world, session);
+  ObjectDescriptor found_one = desc.value();
+  found_one.referent = hits.front();
   session.pending.reset();
-  auto request = parse_request(completed);
+  auto request = with_descriptor(pending, p.pointer, found_one);
   if (!request) {
     return plain(
         Status::error,
-        {detail::with_detail(outcome::Kind::internal, "the completed request is unusable")},
-        completed, world);
+        {detail::with_detail(outcome::Kind::internal, "the completed request is unusable")}, world);
   }
-  return run_request(completed, request.value(), world, session, isa);
+  Outcome out = run_request(request.value(), world, session, isa);
+  out.ntuple = request::to_json(request.value());
+  return out;
 }
 
 }  // namespace
 
-Outcome solve(const json& ntuple, world::RobotApi& world, Session& session, const TypeOracle& isa) {
-  auto request = parse_request(ntuple);
-  if (!request) {
-    const NtupleError& e = request.error();
-    return plain(Status::error,
-                 {detail::with_detail(
-                     outcome::Kind::bad_ntuple,
-                     (e.pointer.empty() ? std::string("/") : e.pointer) + ": " + e.message)},
-                 ntuple, world);
-  }
-  if (request.value().type == PredicateType::fragment)
-    return complete_pending(ntuple, request.value(), world, session, isa);
+Outcome solve(const Request& request, world::RobotApi& world, Session& session,
+              const TypeOracle& isa) {
+  if (request.type == PredicateType::fragment)
+    return complete_pending(request, world, session, isa);
   session.pending.reset();
-  return run_request(ntuple, request.value(), world, session, isa);
+  return run_request(request, world, session, isa);
+}
+
+Outcome solve(const json& ntuple, world::RobotApi& world, Session& session, const TypeOracle& isa) {
+  auto request = request::from_json(ntuple);
+  Outcome out;
+  if (request) {
+    out = solve(request.value(), world, session, isa);
+  } else {
+    out = refused_ntuple(request.error(), world);
+  }
+  if (!out.ntuple.is_object()) out.ntuple = ntuple;
+  return out;
+}
+
+Outcome refused_ntuple(const request::Error& e, const world::RobotApi& world) {
+  return plain(
+      Status::error,
+      {detail::with_detail(outcome::Kind::bad_ntuple,
+                           (e.pointer.empty() ? std::string("/") : e.pointer) + ": " + e.message)},
+      world);
 }
 
 }  // namespace construe::solver

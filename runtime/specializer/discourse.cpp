@@ -17,6 +17,13 @@ constexpr const char* kMostGeneralType = "object";
 // tried (docs/ntuple.md: the fewest that make the description unique win).
 constexpr const char* kQualifiers[] = {"color", "size", "location", "degree"};
 
+// The objects a descriptor (stripped of internal fields) fits in the world; none when it
+// does not read as a descriptor.
+std::size_t fits(const ReferenceQuery& world, const json& probe) {
+  auto d = request::object_from_json(probe, "");
+  return d ? world(d.value()).size() : 0;
+}
+
 bool number_agrees(const json& a, const json& b) {
   if (!a.contains("number") || !b.contains("number")) return true;
   return a["number"] == b["number"];
@@ -74,7 +81,7 @@ json Discourse::resolve_one(const json& one, const ReferenceQuery* world) const 
     if (world && *world) {
       json probe = bare;
       probe["type"] = (*it)["type"];
-      if ((*world)(probe).empty()) continue;
+      if (fits(*world, probe) == 0) continue;
     }
     antecedent = &*it;
   }
@@ -86,7 +93,7 @@ json Discourse::resolve_one(const json& one, const ReferenceQuery* world) const 
       json probe = out;
       strip_internal(probe);
       probe.erase("anaphoric_one");
-      if ((*world)(probe).size() == 1) break;
+      if (fits(*world, probe) == 1) break;
     }
     if (!out.contains(q) && antecedent->contains(q)) out[q] = (*antecedent)[q];
   }

@@ -4,7 +4,7 @@ construe_add_test(test_world
   LIBS construe_world
   INTERNALS world)
 construe_add_test(test_solver
-  SOURCES test_solver_ntuple.cpp test_solver_resolve.cpp test_solver_planner.cpp
+  SOURCES test_solver_resolve.cpp test_solver_planner.cpp
           test_solver_questions.cpp test_solver_commands.cpp test_solver_dialog.cpp
           test_reply.cpp
   LIBS construe_solver construe_reply construe_world

@@ -4,25 +4,26 @@
 #pragma once
 
 #include <functional>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+#include "construe/request/request.hpp"
 
 #include "construe/solver/type_oracle.hpp"
 #include "construe/world/world.hpp"
 
 namespace construe::solver {
 
-// Names of the objects an object descriptor (n-tuple JSON) fits, in world order,
-// whatever its givenness; empty when it fits none or cannot be read. Landmarks inside
-// it that are ambiguous count as fitting any of their candidates.
-using ReferenceQuery = std::function<std::vector<std::string>(const nlohmann::json& descriptor)>;
+// Names of the objects an object descriptor fits, in world order, whatever its givenness;
+// empty when it fits none. Landmarks inside it that are ambiguous count as fitting any of
+// their candidates.
+using ReferenceQuery =
+    std::function<std::vector<std::string>(const request::ObjectDescriptor& descriptor)>;
 
 // A query over the world as it is at each call. The world must outlive the query.
 ReferenceQuery make_reference_query(const world::RobotApi& world, TypeOracle isa = default_isa);
 
 // One query, directly.
-std::vector<std::string> matching_objects(const nlohmann::json& descriptor,
+std::vector<std::string> matching_objects(const request::ObjectDescriptor& descriptor,
                                           const world::RobotApi& world,
                                           const TypeOracle& isa = default_isa);
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "construe/request/request.hpp"
 #include "construe/solver/phrase.hpp"
 #include "construe/solver/type_oracle.hpp"
 #include "construe/world/world.hpp"
@@ -35,7 +36,7 @@ struct Action {
 
 // A clarification question waiting for its answer.
 struct Pending {
-  nlohmann::json ntuple;                // the request, as far as it is known
+  request::Request request;             // the request, as far as it is known
   std::string pointer;                  // JSON pointer of the ambiguous descriptor in it
   std::vector<std::string> candidates;  // the objects it could mean
 };
@@ -53,9 +54,11 @@ struct Outcome {
   std::vector<Phrase> said;
   std::string reply;
   std::vector<Action> actions;
-  nlohmann::json answer;                 // questions: {"value": true}, {"objects": [...]}, ...
-  std::optional<Pending> pending;        // status clarify
-  nlohmann::json ntuple;                 // the n-tuple acted on (completed after a clarification)
+  nlohmann::json answer;           // questions: {"value": true}, {"objects": [...]}, ...
+  std::optional<Pending> pending;  // status clarify
+  // The n-tuple acted on when it is not the one given: a request completed by a
+  // clarification's answer. Null otherwise (the n-tuple JSON overload of solve() sets it).
+  nlohmann::json ntuple;
   std::vector<world::ObjectInfo> world;  // the world after the actions
   // The singular descriptors resolved on the way, in order, so that the dialog's discourse
   // can bind later pronouns to the objects rather than to their descriptions.
@@ -70,10 +73,16 @@ struct Session {
   std::mt19937_64 rng;
 };
 
-// Handles one n-tuple. A "fragment" n-tuple answers session.pending when there is one.
+// Handles one request. A "fragment" request answers session.pending when there is one.
 // A refused or clarifying command leaves the world as it was.
+Outcome solve(const request::Request& request, world::RobotApi& world, Session& session,
+              const TypeOracle& isa = default_isa);
+// The same for an n-tuple's JSON, read with request::from_json (an n-tuple that does not
+// hold is an error outcome naming the field); the outcome's ntuple is the one acted on.
 Outcome solve(const nlohmann::json& ntuple, world::RobotApi& world, Session& session,
               const TypeOracle& isa = default_isa);
+// The error outcome of an n-tuple that does not hold.
+Outcome refused_ntuple(const request::Error& e, const world::RobotApi& world);
 
 nlohmann::json to_json(const Action& a);
 nlohmann::json to_json(const Pending& p);

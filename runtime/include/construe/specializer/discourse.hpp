@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "construe/request/request.hpp"
 #include "construe/table/table.hpp"
 
 namespace construe {
@@ -21,7 +22,8 @@ namespace construe {
 // The narrow view of the world the discourse needs for "one": the names of the objects a
 // descriptor fits. The solver provides one (solver::make_reference_query, the same type);
 // the specializer never sees the solver's internals.
-using ReferenceQuery = std::function<std::vector<std::string>(const nlohmann::json& descriptor)>;
+using ReferenceQuery =
+    std::function<std::vector<std::string>(const request::ObjectDescriptor& descriptor)>;
 
 class Discourse {
  public:

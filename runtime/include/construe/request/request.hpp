@@ -1,0 +1,219 @@
+// The request: the n-tuple (docs/ntuple.md) as a typed, versioned value. It is what crosses
+// the stages after the language front end: the dialog turns the specializer's JSON into it
+// once (from_json), and the solver, the dialog and the corpus tools read it; to_json gives
+// its JSON form back. docs/ntuple.schema.json is the contract of that form (a test checks
+// that the schema's enumerations and the names below agree).
+//
+// Category names, colours, actions and units are the grammar's words (ontology types and
+// template values), so they stay strings; what the engine itself decides on (headings,
+// relations, process kinds, return types, ...) is an enum.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "construe/result.hpp"
+
+namespace construe::request {
+
+// The version of the request's form. It goes up when a field is added, removed or changes
+// meaning; docs/ntuple.md lists the versions.
+inline constexpr std::uint32_t kVersion = 1;
+
+enum class PredicateType { command, query, assertion, conditional, fragment, not_understood };
+enum class ReturnType { error_descriptor, boolean, location, object_list, count, property, none };
+enum class Givenness { definite, indefinite, wh, unspecified };
+enum class Number { singular, plural };
+enum class SizeWord { big, small };
+enum class Degree { positive, comparative, superlative };
+enum class Heading { north, south, east, west };
+enum class ControlState { ongoing, ended };
+enum class ProcessKind { motion, caused_motion, serial, conditional, stop };
+enum class Wh { where, which, what, how_many };
+
+enum class Relation {
+  at,
+  location,
+  near,
+  next_to,
+  behind,
+  in_front_of,
+  left_of,
+  right_of,
+  between,
+  north_side,
+  south_side,
+  east_side,
+  west_side,
+  north_of,
+  south_of,
+  east_of,
+  west_of
+};
+
+// A point of the floor plan, in metres (relation "location").
+struct Point {
+  double x = 0.0;
+  double y = 0.0;
+  friend bool operator==(const Point&, const Point&) = default;
+};
+
+struct LocationDescriptor;
+
+struct ObjectDescriptor {
+  std::string pointer;  // JSON pointer of this descriptor in the n-tuple
+  std::string type;
+  Givenness givenness = Givenness::unspecified;
+  Number number = Number::singular;
+  std::optional<std::string> referent;
+  std::optional<std::string> color;
+  std::optional<SizeWord> size;
+  Degree degree = Degree::positive;
+  // Shared and immutable: the type is recursive (a location names other objects).
+  std::shared_ptr<const LocationDescriptor> location;
+  // The kind of pronoun ("personal") when the descriptor is one.
+  std::optional<std::string> pronoun;
+  bool anaphoric_one = false;
+  // Which of the fields with a default the n-tuple states: to_json writes them back, and a
+  // clarification answer overrides only what it says.
+  struct Stated {
+    bool givenness = false;
+    bool number = false;
+    bool degree = false;
+  } stated;
+};
+
+struct LocationDescriptor {
+  std::string pointer;
+  Relation relation = Relation::at;
+  std::optional<Point> point;               // relation "location"
+  std::vector<ObjectDescriptor> landmarks;  // object, then second_object (between)
+};
+
+// A distance as said: a number of units (a unit is the grammar's word, "meter", "inch").
+struct Distance {
+  double value = 0.0;
+  std::string units;
+  double metres = 0.0;  // the same distance in metres
+};
+
+struct Predication;
+
+struct Process {
+  std::string pointer;
+  ProcessKind kind = ProcessKind::motion;
+  std::string action;  // the grammar's action word ("push", "go"); empty when none is said
+  std::optional<ObjectDescriptor> protagonist;
+  // What is moved: one descriptor, or each member of a group ("box1 and box2").
+  std::vector<ObjectDescriptor> acted_upon;
+  bool acted_upon_group = false;  // written as a list
+  std::optional<Heading> heading;
+  std::optional<Distance> distance;
+  std::optional<double> speed;  // 0..1; none: the default speed
+  std::optional<LocationDescriptor> goal;
+  std::optional<ControlState> control_state;
+  std::vector<Process> steps;  // serial
+  // conditional: run `consequence` if `condition` holds (shared and immutable, as the
+  // types are recursive)
+  std::shared_ptr<const Predication> condition;
+  std::shared_ptr<const Process> consequence;
+};
+
+struct Property {
+  std::string name;  // color, size
+  std::string value;
+  std::optional<Degree> degree;
+};
+
+struct Comparison {
+  bool more = true;  // bigger (more) or smaller (less)
+  ObjectDescriptor object;
+};
+
+struct Predication {
+  std::string pointer;
+  ObjectDescriptor protagonist;
+  std::optional<Property> property;
+  std::optional<LocationDescriptor> relation;
+  std::optional<Comparison> comparison;
+  std::optional<ObjectDescriptor> category;
+};
+
+struct Query {
+  std::optional<Wh> wh;  // none: a yes/no question
+  std::optional<std::string> asked_property;
+  Predication predication;
+};
+
+struct Request {
+  std::uint32_t version = kVersion;
+  PredicateType type = PredicateType::command;
+  ReturnType return_type = ReturnType::none;
+  std::string utterance;
+  std::vector<ObjectDescriptor> addressees;  // empty: the default addressee
+  bool addressee_group = false;              // written as a list
+  std::optional<Process> process;
+  std::optional<Predication> condition;
+  std::optional<Predication> assertion;
+  std::optional<Query> query;
+  std::optional<ObjectDescriptor> fragment;
+  std::vector<std::string> missing;
+};
+
+// What is wrong with an n-tuple, and where (a JSON pointer).
+struct Error {
+  std::string pointer;
+  std::string message;
+};
+
+template <class T>
+using Parsed = construe::Result<T, Error>;
+
+// The n-tuple's JSON checked against the contract field by field; the first fault found,
+// with its JSON pointer, when it does not hold.
+Parsed<Request> from_json(const nlohmann::json& ntuple);
+// One object descriptor found at `pointer` of an n-tuple (a clarification's descriptor).
+Parsed<ObjectDescriptor> object_from_json(const nlohmann::json& j, const std::string& pointer);
+
+// The JSON form: from_json(to_json(r)) gives r back, and to_json(from_json(j)) is j with
+// "version" added (and a comparison's property and direction spelt out). A descriptor's
+// givenness, number and degree are written when stated or not at their default.
+nlohmann::json to_json(const Request& r);
+nlohmann::json to_json(const ObjectDescriptor& d);
+nlohmann::json to_json(const LocationDescriptor& l);
+
+// Each enum's names in the JSON form, in the enum's order.
+template <class E>
+struct Named {
+  std::string_view name;
+  E value;
+};
+template <class E>
+std::span<const Named<E>> names();
+
+// The name of an enum value in the JSON form.
+template <class E>
+std::string_view name(E value) {
+  for (const Named<E>& n : names<E>()) {
+    if (n.value == value) return n.name;
+  }
+  return "?";
+}
+
+// The enum value of a name, or none.
+template <class E>
+std::optional<E> parse_name(std::string_view text) {
+  for (const Named<E>& n : names<E>()) {
+    if (n.name == text) return n.value;
+  }
+  return std::nullopt;
+}
+
+}  // namespace construe::request
