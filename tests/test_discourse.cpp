@@ -11,6 +11,12 @@ using nlohmann::json;
 
 namespace {
 
+// The robot templates' discourse words (grammars/robot/robot.templates, map discourse).
+const construe::TaskWords& robot_words() {
+  static const construe::TaskWords words{"object", {"color", "size", "location", "degree"}, {}};
+  return words;
+}
+
 const construe::Table* ontology_table() {
   static std::optional<construe::Table> table = []() -> std::optional<construe::Table> {
     if (construe::testing::icsi_dir().empty()) return std::nullopt;
@@ -55,7 +61,7 @@ TEST_CASE("a pronoun resolves to the most recent agreeing referent", "[discourse
     WARN("../shared/ecg-grammars is absent: skipping the discourse tests (they use its ontology)");
     return;
   }
-  Discourse d(*t);
+  Discourse d(*t, robot_words());
   d.resolve(push(box("green")));
   d.resolve(push(box("blue")));
   json it{{"pronoun", "it"}, {"number", "singular"}};
@@ -74,7 +80,7 @@ TEST_CASE("a pronoun resolves to the most recent agreeing referent", "[discourse
 TEST_CASE("a semantically incompatible nearer referent is skipped", "[discourse]") {
   const construe::Table* t = ontology_table();
   if (!t) return;
-  Discourse d(*t);
+  Discourse d(*t, robot_words());
   d.resolve(push(box("blue")));
   json robot{{"type", "robot"}, {"referent", "robot2"}, {"number", "singular"}};
   d.resolve(
@@ -91,7 +97,7 @@ TEST_CASE("a semantically incompatible nearer referent is skipped", "[discourse]
 TEST_CASE("a landmark is mentioned before the description it is part of", "[discourse]") {
   const construe::Table* t = ontology_table();
   if (!t) return;
-  Discourse d(*t);
+  Discourse d(*t, robot_words());
   json near_green = box("red");
   near_green.erase("color");
   near_green["location"] = {{"relation", "near"}, {"object", box("green")}};
@@ -114,7 +120,7 @@ TEST_CASE(
   const construe::Table* t = ontology_table();
   if (!t) return;
   construe::ReferenceQuery world = two_red_boxes;
-  Discourse d(*t);
+  Discourse d(*t, robot_words());
   d.resolve(push(box("red")));
   json one{{"anaphoric_one", true}, {"size", "small"}, {"givenness", "definite"}};
   json n = d.resolve(push(one), &world);
@@ -123,7 +129,7 @@ TEST_CASE(
   CHECK(world(construe::request::object_from_json(n["process"]["acted_upon"], "").value()).size() ==
         1);
 
-  Discourse no_world(*t);
+  Discourse no_world(*t, robot_words());
   no_world.resolve(push(box("red")));
   json m = no_world.resolve(push(one));
   CHECK(m["process"]["acted_upon"]["color"] == "red");  // without a world: every qualifier
@@ -133,7 +139,7 @@ TEST_CASE("a clarification fragment passes through for the solver; remember() re
           "[discourse]") {
   const construe::Table* t = ontology_table();
   if (!t) return;
-  Discourse d(*t);
+  Discourse d(*t, robot_words());
   d.resolve(push(box("green")));
   json answer{{"predicate_type", "fragment"},
               {"return_type", "none"},
@@ -152,7 +158,7 @@ TEST_CASE("a clarification fragment passes through for the solver; remember() re
 TEST_CASE("the robot spoken to is no referent for 'it'", "[discourse]") {
   const construe::Table* t = ontology_table();
   if (!t) return;
-  Discourse d(*t);
+  Discourse d(*t, robot_words());
   const json robot1{{"type", "robot"}, {"referent", "robot1"}, {"number", "singular"}};
   json command = push(box("blue"));
   command["addressee"] = robot1;
@@ -187,7 +193,7 @@ TEST_CASE("'them' after a which-question means what the question said of its pro
           "[discourse]") {
   const construe::Table* t = ontology_table();
   if (!t) return;
-  Discourse d(*t);
+  Discourse d(*t, robot_words());
   const json boxes{{"type", "box"}, {"givenness", "wh"}, {"number", "plural"}};
   d.resolve(
       json{{"predicate_type", "query"},
@@ -216,7 +222,7 @@ TEST_CASE("a grounded antecedent makes the pronoun name the object found, not wh
           "[discourse]") {
   const construe::Table* t = ontology_table();
   if (!t) return;
-  Discourse d(*t);
+  Discourse d(*t, robot_words());
   json near_green{
       {"type", "box"}, {"givenness", "definite"}, {"number", "singular"}, {"color", "red"}};
   near_green["location"] = {{"relation", "near"}, {"object", box("green")}};
@@ -238,7 +244,7 @@ TEST_CASE("a grounded antecedent makes the pronoun name the object found, not wh
 TEST_CASE("'one' takes the category of a named antecedent but not its name", "[discourse]") {
   const construe::Table* t = ontology_table();
   if (!t) return;
-  Discourse d(*t);
+  Discourse d(*t, robot_words());
   d.resolve(push(json{
       {"type", "box"}, {"givenness", "definite"}, {"number", "singular"}, {"referent", "box1"}}));
   json one{{"type", "object"}, {"anaphoric_one", true}, {"size", "big"}, {"number", "singular"}};
@@ -250,7 +256,7 @@ TEST_CASE("'one' takes the category of a named antecedent but not its name", "[d
 TEST_CASE("clear() forgets every referent, and grounding after it is harmless", "[discourse]") {
   const construe::Table* t = ontology_table();
   if (!t) return;
-  Discourse d(*t);
+  Discourse d(*t, robot_words());
   d.resolve(push(box("blue")));
   d.ground("/process/acted_upon", "box1");
   d.clear();
@@ -266,7 +272,7 @@ TEST_CASE("clear() forgets every referent, and grounding after it is harmless", 
 TEST_CASE("'them' after a group is its members, as they were grounded", "[discourse]") {
   const construe::Table* t = ontology_table();
   if (!t) return;
-  Discourse d(*t);
+  Discourse d(*t, robot_words());
   const json box1{
       {"type", "box"}, {"givenness", "definite"}, {"number", "singular"}, {"referent", "box1"}};
   json group = push(json::array({box1, box("red", "small")}));

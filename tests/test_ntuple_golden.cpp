@@ -43,7 +43,7 @@ json ntuple(const std::string& lang, const std::string& sentence) {
   auto r = l.analyzer->analyze(sentence);
   INFO(lang << ": " << sentence);
   REQUIRE(r.ok);
-  construe::Discourse discourse(*l.table);
+  construe::Discourse discourse(*l.table, l.specializer->task());
   json n = discourse.resolve(l.specializer->specialize(r.analyses.front().semspec, sentence));
   n.erase("utterance");
   return n;

@@ -24,7 +24,7 @@ void check_corpus(const std::string& lang) {
   construe::Analyzer analyzer(table.value());
   std::size_t checked = 0;
   for (const auto& item : corpus.value().items) {
-    construe::Discourse discourse(table.value());
+    construe::Discourse discourse(table.value(), specializer.value().task());
     for (const auto& turn : item.turns) {
       auto r = analyzer.analyze(turn.utterance);
       if (!r.ok) continue;
@@ -34,7 +34,7 @@ void check_corpus(const std::string& lang) {
       CHECK(construe::testing::validate(construe::testing::ntuple_schema(), n).empty());
       CHECK(n.value("predicate_type", std::string()) != "not_understood");
       // The request it reads into writes the same n-tuple back.
-      auto request = construe::request::from_json(n);
+      auto request = construe::request::from_json(n, specializer.value().task().units);
       REQUIRE(request.has_value());
       nlohmann::json written = construe::request::to_json(request.value());
       CHECK(written.at("version") == construe::request::kVersion);
@@ -53,4 +53,22 @@ TEST_CASE("the English corpus gives schema-valid n-tuples", "[ntuple][schema]") 
 }
 TEST_CASE("the Spanish corpus gives schema-valid n-tuples", "[ntuple][schema]") {
   check_corpus("es");
+}
+
+TEST_CASE("the robot templates give the task's words the engine reads", "[ntuple][specializer]") {
+  auto table = construe::Table::open(std::string(CONSTRUE_BINARY_DIR) + "/share/en-robot.ecgt");
+  REQUIRE(table);
+  auto specializer = construe::Specializer::create(table.value());
+  REQUIRE(specializer);
+  const construe::TaskWords& words = specializer.value().task();
+  CHECK(words.general_type == "object");
+  CHECK(words.one_takes == std::vector<std::string>{"color", "size", "location", "degree"});
+  std::vector<std::pair<std::string, double>> units;
+  for (const construe::request::Unit& u : words.units)
+    units.emplace_back(u.name, u.metres);
+  CHECK(units == std::vector<std::pair<std::string, double>>{{"meter", 1.0},
+                                                             {"centimeter", 0.01},
+                                                             {"square", 1.0},
+                                                             {"inch", 0.0254},
+                                                             {"foot", 0.3048}});
 }

@@ -7,6 +7,7 @@
 
 #include "construe/reply/reply.hpp"
 #include "construe/solver/solver.hpp"
+#include "construe/specializer/specializer.hpp"
 #include "construe/table/table.hpp"
 
 namespace construe::testing {
@@ -25,6 +26,19 @@ inline const reply::Replies& english() {
 inline const reply::Replies& spanish() {
   static const reply::Replies r = replies_of("es-robot");
   return r;
+}
+
+// The robot task's units of distance, from the English grammar's templates.
+inline const request::Units& robot_units() {
+  static const request::Units units = [] {
+    static const auto table =
+        Table::open(std::string(CONSTRUE_BINARY_DIR) + "/share/en-robot.ecgt");
+    REQUIRE(table.has_value());
+    auto specializer = Specializer::create(table.value());
+    REQUIRE(specializer.has_value());
+    return specializer.value().task().units;
+  }();
+  return units;
 }
 
 // The outcome with its reply worded (in English unless told otherwise).

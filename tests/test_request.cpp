@@ -11,6 +11,14 @@
 using namespace construe::request;
 using nlohmann::json;
 
+namespace {
+
+// The units of a task (the robot templates give these).
+const Units kUnits{
+    {"meter", 1.0}, {"centimeter", 0.01}, {"square", 1.0}, {"inch", 0.0254}, {"foot", 0.3048}};
+
+}  // namespace
+
 TEST_CASE("a command n-tuple reads into typed parts", "[request]") {
   const json j = json::parse(R"({"predicate_type": "command", "return_type": "error_descriptor",
     "addressee": {"type": "robot", "referent": "robot1", "givenness": "definite"},
@@ -18,7 +26,7 @@ TEST_CASE("a command n-tuple reads into typed parts", "[request]") {
                 "acted_upon": {"type": "box", "givenness": "definite", "color": "red", "size": "small",
                                "location": {"relation": "near", "object": {"type": "box", "color": "green"}}},
                 "heading": "south", "distance": {"value": 50, "units": "centimeter"}, "speed": 0.8}})");
-  auto r = from_json(j);
+  auto r = from_json(j, kUnits);
   REQUIRE(r.has_value());
   const Request& req = r.value();
   CHECK(req.type == PredicateType::command);
@@ -40,7 +48,7 @@ TEST_CASE("a command n-tuple reads into typed parts", "[request]") {
   CHECK(p.acted_upon[0].location->landmarks.at(0).pointer == "/process/acted_upon/location/object");
 }
 
-TEST_CASE("distances convert to metres", "[request]") {
+TEST_CASE("distances convert to metres with the task's units", "[request]") {
   const std::pair<const char*, double> cases[] = {
       {"meter", 2.0}, {"centimeter", 0.02}, {"square", 2.0}, {"inch", 0.0508}, {"foot", 0.6096}};
   for (const auto& [units, metres] : cases) {
@@ -50,10 +58,18 @@ TEST_CASE("distances convert to metres", "[request]") {
                {{"kind", "motion"},
                 {"heading", "north"},
                 {"distance", {{"value", 2}, {"units", units}}}}}};
-    auto r = from_json(j);
+    auto r = from_json(j, kUnits);
     REQUIRE(r.has_value());
     CHECK(r.value().process->distance->metres == Approx(metres));
   }
+  // A unit the task does not name is refused where it is said.
+  const json furlong = {
+      {"predicate_type", "command"},
+      {"return_type", "error_descriptor"},
+      {"process", {{"kind", "motion"}, {"distance", {{"value", 2}, {"units", "meter"}}}}}};
+  auto none = from_json(furlong, Units{{"furlong", 201.168}});
+  REQUIRE_FALSE(none.has_value());
+  CHECK(none.error().pointer == "/process/distance/units");
 }
 
 TEST_CASE("several addressees are a list", "[request]") {
@@ -185,12 +201,12 @@ TEST_CASE("a request written and read again is the same request", "[request]") {
         "object": {"type": "box", "color": "red", "size": "small", "degree": "superlative"},
         "second_object": {"type": "box", "givenness": "wh", "number": "plural"}}},
       {"kind": "motion", "goal": {"relation": "location", "x": 1.5, "y": -2}, "control_state": "ended"}]}})");
-  auto r = from_json(j);
+  auto r = from_json(j, kUnits);
   REQUIRE(r.has_value());
   json expected = j;
   expected["version"] = kVersion;
   CHECK(to_json(r.value()) == expected);
-  auto again = from_json(to_json(r.value()));
+  auto again = from_json(to_json(r.value()), kUnits);
   REQUIRE(again.has_value());
   CHECK(to_json(again.value()) == expected);
   const Process& push = again.value().process->steps.at(0);

@@ -41,7 +41,7 @@ Ran run(const std::string& name, std::uint64_t seed = 1) {
   solver::Session session(seed);
   Ran r;
   r.before = w.objects();
-  r.outcome = testing::worded(solver::solve(ntuple(name), w, session));
+  r.outcome = testing::worded(solver::solve(ntuple(name), testing::robot_units(), w, session));
   r.after = w.objects();
   CHECK(r.outcome.world.size() == r.after.size());
   return r;
@@ -89,7 +89,7 @@ void pushed_straight(const Ran& r, const std::string& box, world::Vec2 dir, doub
   CHECK(std::abs(get(r.after, box).pose.yaw) < world::radians(10.0));
 }
 
-int count_actions(const solver::Outcome& o, const std::string& kind) {
+int count_actions(const solver::Outcome& o, solver::ActionKind kind) {
   int n = 0;
   for (const solver::Action& a : o.actions)
     n += a.action == kind ? 1 : 0;
@@ -104,9 +104,9 @@ TEST_CASE("push the small red box 1 m south", "[solver][commands]") {
   CHECK(r.outcome.reply == "OK, I pushed the small red box 1.0 m south.");
   pushed_straight(r, "box4", {0, -1}, 1.0);
   others_stayed(r, {"box4", "robot1"});
-  REQUIRE(count_actions(r.outcome, "push") == 1);
+  REQUIRE(count_actions(r.outcome, solver::ActionKind::push) == 1);
   CHECK(r.outcome.actions.back().object == "box4");
-  CHECK(r.outcome.actions.back().heading == "south");
+  CHECK(r.outcome.actions.back().heading == solver::Heading::south);
 }
 
 TEST_CASE("push the blue box east (the default distance)", "[solver][commands]") {
@@ -124,7 +124,7 @@ TEST_CASE("a push blocked by another box goes around it", "[solver][commands]") 
   CHECK(box4.pose.x == Approx(-3.0).margin(0.15));
   CHECK(box4.pose.y == Approx(4.2).margin(0.15));
   CHECK(std::abs(box4.pose.yaw) < world::radians(10.0));
-  CHECK(count_actions(r.outcome, "push") >= 3);
+  CHECK(count_actions(r.outcome, solver::ActionKind::push) >= 3);
   others_stayed(r, {"box4", "robot1"});
 }
 
@@ -135,8 +135,8 @@ TEST_CASE("a push into a wall stops at the wall and says so", "[solver][commands
   const ObjectInfo& box4 = get(r.after, "box4");
   CHECK(box4.pose.x - 0.25 == Approx(-6.0).margin(0.03));  // its west face at the wall
   CHECK(std::abs(box4.pose.y - 1.2) < 0.1);
-  REQUIRE(count_actions(r.outcome, "push") == 1);
-  CHECK(r.outcome.actions.back().result == "stopped_at_wall");
+  REQUIRE(count_actions(r.outcome, solver::ActionKind::push) == 1);
+  CHECK(r.outcome.actions.back().result == solver::ActionResult::stopped_at_wall);
   CHECK(r.outcome.actions.back().moved == Approx(2.75).margin(0.05));
   others_stayed(r, {"box4", "robot1"});
 }
@@ -181,7 +181,7 @@ TEST_CASE("an indefinite box is picked with the session's seed", "[solver][comma
   const Ran a = run("push_a_red_box_north", 5);
   const Ran b = run("push_a_red_box_north", 5);
   REQUIRE(a.outcome.status == solver::Status::done);
-  REQUIRE(count_actions(a.outcome, "push") == 1);
+  REQUIRE(count_actions(a.outcome, solver::ActionKind::push) == 1);
   const std::string chosen = a.outcome.actions.back().object;
   CHECK((chosen == "box3" || chosen == "box4"));
   CHECK(b.outcome.actions.back().object == chosen);
@@ -319,21 +319,24 @@ TEST_CASE("a conditional step of a sequence acts only when its condition holds",
   };
   world::SimWorld red_world = default_world();
   solver::Session s1;
-  const solver::Outcome red = testing::worded(solver::solve(with_box("box3"), red_world, s1));
+  const solver::Outcome red =
+      testing::worded(solver::solve(with_box("box3"), testing::robot_units(), red_world, s1));
   CHECK(red.status == solver::Status::done);
   CHECK(red.reply == "OK, I moved to box3, then pushed box3 1.0 m north, since box3 is red.");
   CHECK(red_world.object("box3")->pose.y == Approx(-2.0).margin(0.1));
   world::SimWorld blue_world = default_world();
   solver::Session s2;
-  const solver::Outcome blue = testing::worded(solver::solve(with_box("box1"), blue_world, s2));
+  const solver::Outcome blue =
+      testing::worded(solver::solve(with_box("box1"), testing::robot_units(), blue_world, s2));
   CHECK(blue.status == solver::Status::done);
   CHECK(blue.reply ==
         "OK, I moved to box1, then did nothing more, because box1 is not red (it is blue).");
   CHECK(blue_world.object("box1")->pose.y == Approx(2.0).margin(0.01));
   json no_condition = with_box("box1");
   no_condition["process"]["processes"][1].erase("condition");
-  CHECK(testing::worded(solver::solve(no_condition, blue_world, s2)).status ==
-        solver::Status::error);
+  CHECK(
+      testing::worded(solver::solve(no_condition, testing::robot_units(), blue_world, s2)).status ==
+      solver::Status::error);
 }
 
 TEST_CASE("the outcome names the objects singular descriptors were found to be",
@@ -359,9 +362,10 @@ TEST_CASE("a group of objects is pushed member by member", "[solver][commands]")
   world::SimWorld w = default_world();
   solver::Session s;
   const std::vector<ObjectInfo> before = w.objects();
-  const solver::Outcome o = testing::worded(solver::solve(bad, w, s));
+  const solver::Outcome o = testing::worded(solver::solve(bad, testing::robot_units(), w, s));
   CHECK(o.status == solver::Status::refused);
   CHECK(get(w.objects(), "box1").pose.y == get(before, "box1").pose.y);
   bad["process"]["acted_upon"] = json::array();
-  CHECK(testing::worded(solver::solve(bad, w, s)).status == solver::Status::error);
+  CHECK(testing::worded(solver::solve(bad, testing::robot_units(), w, s)).status ==
+        solver::Status::error);
 }

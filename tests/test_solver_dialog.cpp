@@ -38,7 +38,7 @@ struct Dialog {
   world::SimWorld world = default_world();
   solver::Session session;
   solver::Outcome say(const std::string& name) {
-    return testing::worded(solver::solve(ntuple(name), world, session));
+    return testing::worded(solver::solve(ntuple(name), testing::robot_units(), world, session));
   }
 };
 
@@ -126,8 +126,8 @@ TEST_CASE("the run loop carries the clarification from one n-tuple to the next",
   solver::Session session;
   std::vector<json> records;
   solver::run_ntuples(
-      {ntuple("push_red_box_south"), ntuple("fragment_the_small_one")}, w, session,
-      [&](solver::Outcome o) { records.push_back(solver::to_json(testing::worded(o))); });
+      {ntuple("push_red_box_south"), ntuple("fragment_the_small_one")}, testing::robot_units(), w,
+      session, [&](solver::Outcome o) { records.push_back(solver::to_json(testing::worded(o))); });
   REQUIRE(records.size() == 2);
   CHECK(records[0]["status"] == "clarify");
   CHECK(records[0]["pending"]["pointer"] == "/process/acted_upon");

@@ -33,7 +33,8 @@ solver::Outcome ask(const std::string& name) {
   world::SimWorld w = default_world();
   solver::Session session;
   const double t0 = w.time();
-  solver::Outcome o = testing::worded(solver::solve(ntuple(name), w, session));
+  solver::Outcome o =
+      testing::worded(solver::solve(ntuple(name), testing::robot_units(), w, session));
   CHECK(o.actions.empty());
   CHECK(w.time() == t0);
   return o;
@@ -157,14 +158,14 @@ TEST_CASE("which-questions compare sizes among what the question is about", "[so
   world::SimWorld w = world::SimWorld::create(spec.value()).value();
   solver::Session session;
   // The biggest blue box is b1, though the red one is bigger still.
-  const solver::Outcome biggest =
-      testing::worded(solver::solve(ntuple("which_blue_box_biggest"), w, session));
+  const solver::Outcome biggest = testing::worded(
+      solver::solve(ntuple("which_blue_box_biggest"), testing::robot_units(), w, session));
   CHECK(biggest.reply == "b1.");
   json small = ntuple("which_blue_box_biggest");
   small["query"]["predication"]["property"] = {{"name", "size"}, {"value", "small"}};
   // Among the blue boxes (0.8 and 0.6 m) the 0.6 m one is small; among all it is too.
-  CHECK(testing::worded(solver::solve(small, w, session)).reply == "b2.");
+  CHECK(testing::worded(solver::solve(small, testing::robot_units(), w, session)).reply == "b2.");
   small["query"]["predication"]["property"]["value"] = "big";
   // b1 (0.8 m) is big among the blue boxes, though not among all boxes (midpoint 0.9 m).
-  CHECK(testing::worded(solver::solve(small, w, session)).reply == "b1.");
+  CHECK(testing::worded(solver::solve(small, testing::robot_units(), w, session)).reply == "b1.");
 }

@@ -28,8 +28,14 @@ std::vector<ObjectInfo> default_objects() {
   return out;
 }
 
+// The robot ontology's general types, as an oracle: every type is an object and an entity.
+bool robot_isa(std::string_view sub, std::string_view super) {
+  return sub == super || super == "object" || super == "entity";
+}
+
 Scene default_scene() {
   Scene s;
+  s.isa = robot_isa;
   s.objects = default_objects();
   s.viewer = {0.0, 0.0};  // robot1
   return s;
@@ -219,8 +225,10 @@ TEST_CASE("an injected type oracle supplies subtypes", "[solver][resolve]") {
   CHECK(resolve_names({{"type", "box"}, {"number", "plural"}, {"color", "red"}}, s) ==
         Names{"box3", "box4", "crate1"});
   CHECK(resolve_names({{"type", "crate"}, {"number", "plural"}}, s) == Names{"crate1"});
+  // Without an ontology a type is only itself: no type name is general to the solver.
   CHECK(default_isa("box", "box"));
-  CHECK(default_isa("box", "object"));
+  CHECK(default_isa("box", "BOX"));
+  CHECK_FALSE(default_isa("box", "object"));
   CHECK_FALSE(default_isa("box", "robot"));
 }
 
@@ -229,7 +237,7 @@ TEST_CASE("the reference query returns names only", "[solver][resolve]") {
                                           "corpora/worlds/default.json");
   auto sim = construe::world::SimWorld::create(spec.value());
   REQUIRE(sim.has_value());
-  const ReferenceQuery typed = make_reference_query(sim.value());
+  const ReferenceQuery typed = make_reference_query(sim.value(), robot_isa);
   // The query of a descriptor's JSON form; an unreadable one fits nothing.
   auto query = [&](const json& j) {
     auto d = construe::request::object_from_json(j, "");

@@ -121,3 +121,33 @@ TEST_CASE("template files are checked against the grammar", "[specializer][lint]
     CHECK(diags.find("[" + c.check + "]") != std::string::npos);
   }
 }
+
+TEST_CASE("the task's words in the templates are checked when they are loaded", "[specializer]") {
+  if (construe::testing::icsi_dir().empty()) return;
+  std::ifstream in(std::string(CONSTRUE_SOURCE_DIR) + "/tests/data/templates/compRobots.templates");
+  const std::string base((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::pair<const char*, const char*> cases[] = {
+      {"map discourse\n  \"general_type\" = 3\n", "unusable entry general_type"},
+      {"map discourse\n  \"colour_first\" = true\n", "unusable entry colour_first"},
+      {"map units\n  \"yard\" = 0.9144\n", "gives \"yard\" no length"},
+  };
+  for (const auto& [extra, message] : cases) {
+    const std::string path =
+        (std::filesystem::temp_directory_path() /
+         ("construe-task-" + std::to_string(std::hash<std::string>{}(extra)) + ".templates"))
+            .string();
+    std::ofstream(path) << base << "\n" << extra;
+    auto t = construe::testing::compile_table(
+        construe::testing::comp_robots_prefs_with("TEMPLATE_PATH = " + path));
+    REQUIRE(t);
+    auto s = Specializer::create(*t);
+    INFO(extra);
+    REQUIRE_FALSE(s);
+    CHECK(s.error().message.find(message) != std::string::npos);
+  }
+  // Without the maps the templates still load, with no words.
+  auto plain = Specializer::create(*comp_robots_with_templates());
+  REQUIRE(plain);
+  CHECK(plain.value().task().general_type.empty());
+  CHECK(plain.value().task().units.empty());
+}

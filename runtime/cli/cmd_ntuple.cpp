@@ -28,7 +28,7 @@ int run_ntuple(Args args) {
     return 2;
   }
   Analyzer analyzer(*table);
-  Discourse discourse(*table);
+  Discourse discourse(*table, specializer.value().task());
   int failures = 0;
   for (const std::string& s : read_sentences(positional, std::cin)) {
     const nlohmann::json n = dialog::understand(analyzer, specializer.value(), discourse, s).ntuple;

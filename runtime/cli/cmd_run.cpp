@@ -18,6 +18,7 @@
 #include "construe/dialog/session.hpp"
 #include "construe/reply/reply.hpp"
 #include "construe/solver/run_loop.hpp"
+#include "construe/specializer/specializer.hpp"
 #include "construe/world/located_json.hpp"
 #include "construe/world/sim_world.hpp"
 #include "construe/world/world_file.hpp"
@@ -155,13 +156,23 @@ int run_run(Args args) {
   auto table = open_table(table_opts, "run");
   if (!table) return 2;
   const reply::Replies replies = reply::load_replies(*table);
+  // The units the n-tuples may name are the grammar's (its templates).
+  auto specializer = Specializer::create(*table);
+  if (!specializer) {
+    std::cerr << "ecg run: " << specializer.error().message << '\n';
+    return 2;
+  }
   solver::Session session(seed);
   bool any_error = false;
-  solver::run_ntuples(ntuples.value(), *sim, session, [&](solver::Outcome o) {
-    any_error = any_error || o.status == solver::Status::error;
-    o.reply = reply::render(replies, o.said);
-    std::cout << json_text(solver::to_json(o), indent) << '\n' << std::flush;
-  });
+  const request::Units& units = specializer.value().task().units;
+  solver::run_ntuples(
+      ntuples.value(), units, *sim, session,
+      [&](solver::Outcome o) {
+        any_error = any_error || o.status == solver::Status::error;
+        o.reply = reply::render(replies, o.said);
+        std::cout << json_text(solver::to_json(o), indent) << '\n' << std::flush;
+      },
+      dialog::make_oracle(*table));
   return any_error ? 1 : 0;
 }
 

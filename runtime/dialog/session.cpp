@@ -69,17 +69,18 @@ solver::TypeOracle make_oracle(const Table& t) {
     if (sub == super) return true;
     auto a = names->find(std::string(sub)), b = names->find(std::string(super));
     if (a != names->end() && b != names->end()) return t.subtype(a->second, b->second);
-    return solver::default_isa(sub, super);
+    return false;  // a name the ontology lacks is only itself
   };
 }
 
 struct Session::State {
-  State(const Table& t, std::unique_ptr<world::RobotApi> w, Options o)
+  State(const Table& t, std::unique_ptr<world::RobotApi> w, Options o, Specializer s)
       : table(t),
         world(std::move(w)),
         options(o),
         analyzer(t, o.analyzer),
-        discourse(t),
+        specializer(std::move(s)),
+        discourse(t, specializer.task()),
         oracle(make_oracle(t)),
         replies(reply::load_replies(t)),
         solver_session(o.seed) {}
@@ -87,7 +88,7 @@ struct Session::State {
   std::unique_ptr<world::RobotApi> world;
   Options options;
   Analyzer analyzer;
-  std::optional<Specializer> specializer;
+  Specializer specializer;
   Discourse discourse;
   solver::TypeOracle oracle;
   reply::Replies replies;
@@ -105,8 +106,8 @@ Result<Session, Error> Session::create(const Table& table, std::unique_ptr<world
   if (!world) return Error{"a dialog needs a world"};
   auto specializer = Specializer::create(table);
   if (!specializer) return specializer.error();
-  auto state = std::make_unique<State>(table, std::move(world), options);
-  state->specializer = std::move(specializer).value();
+  auto state =
+      std::make_unique<State>(table, std::move(world), options, std::move(specializer).value());
   return Session(std::move(state));
 }
 
@@ -128,7 +129,7 @@ Turn Session::say(std::string_view utterance) {
   Turn turn;
   turn.input = std::string(utterance);
   const ReferenceQuery refs = solver::make_reference_query(*s.world, s.oracle);
-  Understood u = understand(s.analyzer, *s.specializer, s.discourse, utterance, &refs);
+  Understood u = understand(s.analyzer, s.specializer, s.discourse, utterance, &refs);
   turn.analysis = std::move(u.analysis);
   turn.ntuple = std::move(u.ntuple);
   turn.analysis_us = u.analysis_us;
@@ -137,8 +138,10 @@ Turn Session::say(std::string_view utterance) {
   world::Snapshot before = s.world->snapshot();
   turn.outcome = u.request ? solver::solve(u.request.value(), *s.world, s.solver_session, s.oracle)
                            : solver::refused_ntuple(u.request.error(), *s.world);
-  const auto type = u.request ? std::optional{u.request.value().type} : std::nullopt;
-  if (type == request::PredicateType::not_understood)
+  const auto is = [&u](request::PredicateType t) {
+    return u.request && u.request.value().type == t;
+  };
+  if (is(request::PredicateType::not_understood))
     turn.outcome.said = {not_understood(turn.analysis, utterance)};
   turn.outcome.reply = reply::render(s.replies, turn.outcome.said);
   if (turn.outcome.status == solver::Status::done) {
@@ -147,7 +150,7 @@ Turn Session::say(std::string_view utterance) {
   }
   // A clarification answered through the solver completes the pending request: its
   // descriptors become referents for what follows.
-  if (type == request::PredicateType::fragment && turn.outcome.ntuple.is_object()) {
+  if (is(request::PredicateType::fragment) && turn.outcome.ntuple.is_object()) {
     s.discourse.remember(turn.outcome.ntuple);
   }
   for (const solver::Grounding& g : turn.outcome.grounded)

@@ -31,7 +31,7 @@ Understood understand(Analyzer& analyzer, const Specializer& specializer, Discou
     if (missing.empty()) missing.emplace_back("a complete analysis of the utterance");
     u.ntuple = Specializer::not_understood(sentence, std::move(missing));
   }
-  u.request = request::from_json(u.ntuple);
+  u.request = request::from_json(u.ntuple, specializer.task().units);
   u.specialization_us = micros_since(t1);
   return u;
 }

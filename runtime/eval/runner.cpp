@@ -36,7 +36,7 @@ struct LanguageOnly {
   LanguageOnly(const Table& t, Specializer s, world::SimWorld w)
       : analyzer(t),
         specializer(std::move(s)),
-        discourse(t),
+        discourse(t, specializer.task()),
         world(std::make_unique<world::SimWorld>(std::move(w))),
         refs(solver::make_reference_query(*world, dialog::make_oracle(t))) {}
   Analyzer analyzer;

@@ -13,10 +13,6 @@ namespace {
 using construe::failure;
 using nlohmann::json;
 
-// Metres per unit of distance.
-const std::vector<std::pair<std::string_view, double>> kUnits{
-    {"meter", 1.0}, {"centimeter", 0.01}, {"square", 1.0}, {"inch", 0.0254}, {"foot", 0.3048}};
-
 Error error_at(const std::string& pointer, std::string message) {
   return {pointer, std::move(message)};
 }
@@ -97,7 +93,7 @@ Parsed<LocationDescriptor> parse_location(const json& j, const std::string& at) 
   return loc;
 }
 
-Parsed<Distance> parse_distance(const json& j, const std::string& at) {
+Parsed<Distance> parse_distance(const json& j, const std::string& at, const Units& units) {
   if (auto e = only_known(j, at, {"value", "units"})) return failure(*e);
   if (!j.contains("value") || !j.contains("units"))
     return failure(error_at(at, "a distance needs value and units"));
@@ -105,15 +101,15 @@ Parsed<Distance> parse_distance(const json& j, const std::string& at) {
   if (!v) return failure(v.error());
   auto u = string_field(j, at, "units");
   if (!u) return failure(u.error());
-  for (const auto& [name, metres] : kUnits) {
-    if (name == u.value()) return Distance{v.value(), u.value(), v.value() * metres};
+  for (const Unit& unit : units) {
+    if (unit.name == u.value()) return Distance{v.value(), u.value(), v.value() * unit.metres};
   }
   return failure(error_at(at + "/units", "'" + u.value() + "' is not a known unit"));
 }
 
 Parsed<Predication> parse_predication(const json& j, const std::string& at);
 
-Parsed<Process> parse_process(const json& j, const std::string& at) {
+Parsed<Process> parse_process(const json& j, const std::string& at, const Units& units) {
   if (too_deep(at)) return failure(error_at(at, "nested too deeply"));
   if (auto e =
           only_known(j, at,
@@ -156,7 +152,7 @@ Parsed<Process> parse_process(const json& j, const std::string& at) {
     p.heading = h.value();
   }
   if (j.contains("distance")) {
-    auto d = parse_distance(j.at("distance"), at + "/distance");
+    auto d = parse_distance(j.at("distance"), at + "/distance", units);
     if (!d) return failure(d.error());
     if (d.value().value < 0.0)
       return failure(error_at(at + "/distance", "a distance is not negative"));
@@ -186,7 +182,7 @@ Parsed<Process> parse_process(const json& j, const std::string& at) {
     if (!steps.is_array() || steps.empty())
       return failure(error_at(at + "/processes", "must be a non-empty array"));
     for (std::size_t i = 0; i < steps.size(); ++i) {
-      auto s = parse_process(steps.at(i), at + "/processes/" + std::to_string(i));
+      auto s = parse_process(steps.at(i), at + "/processes/" + std::to_string(i), units);
       if (!s) return failure(s.error());
       p.steps.push_back(s.value());
     }
@@ -205,7 +201,7 @@ Parsed<Process> parse_process(const json& j, const std::string& at) {
     p.condition = std::make_shared<const Predication>(c.value());
   }
   if (j.contains("process")) {
-    auto then = parse_process(j.at("process"), at + "/process");
+    auto then = parse_process(j.at("process"), at + "/process", units);
     if (!then) return failure(then.error());
     p.consequence = std::make_shared<const Process>(then.value());
   }
@@ -431,7 +427,7 @@ Parsed<ObjectDescriptor> object_from_json(const json& j, const std::string& at) 
   return d;
 }
 
-Parsed<Request> from_json(const json& j) {
+Parsed<Request> from_json(const json& j, const Units& units) {
   if (auto e = only_known(j, "",
                           {"version", "predicate_type", "return_type", "utterance", "addressee",
                            "process", "condition", "query", "assertion", "fragment", "missing"})) {
@@ -468,7 +464,10 @@ Parsed<Request> from_json(const json& j) {
     r.addressees = a.value();
     r.addressee_group = j.at("addressee").is_array();
   }
-  if (auto e = optional_member(j, "process", parse_process, r.process)) return failure(*e);
+  const auto process = [&units](const json& p, const std::string& at) {
+    return parse_process(p, at, units);
+  };
+  if (auto e = optional_member(j, "process", process, r.process)) return failure(*e);
   if (auto e = optional_member(j, "condition", parse_predication, r.condition)) return failure(*e);
   if (auto e = optional_member(j, "assertion", parse_predication, r.assertion)) return failure(*e);
   if (auto e = optional_member(j, "query", parse_query, r.query)) return failure(*e);

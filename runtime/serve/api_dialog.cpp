@@ -46,7 +46,7 @@ Response ntuple(State& w, const Request& r) {
   auto specializer = Specializer::create(table);
   if (!specializer) return json_error(500, specializer.error().message);
   Analyzer analyzer(table, w.config().analyzer);
-  Discourse discourse(table);
+  Discourse discourse(table, specializer.value().task());
   return json_response(
       dialog::understand(analyzer, specializer.value(), discourse, s.sentence).ntuple);
 }

@@ -94,9 +94,10 @@ void back_off_if_needed(Context& ctx, const std::vector<Footprint>& obs) {
     const world::MotionResult r = ctx.world.drive(ctx.robot, -d, travel_speed(th::kDefaultSpeed));
     Action a;
     a.robot = ctx.robot;
-    a.action = "back_off";
+    a.action = ActionKind::back_off;
     a.distance = -r.travelled;
-    a.result = r.status == world::MotionStatus::reached ? "reached" : "blocked";
+    a.result =
+        r.status == world::MotionStatus::reached ? ActionResult::reached : ActionResult::blocked;
     ctx.actions.push_back(a);
     return;
   }
@@ -158,7 +159,7 @@ Verdict travel(Context& ctx, Vec2 goal, std::optional<double> yaw, double speed)
   }
   Action a;
   a.robot = ctx.robot;
-  a.action = "move_to";
+  a.action = ActionKind::move_to;
   a.path = wp;
   ctx.actions.push_back(a);
   return {};

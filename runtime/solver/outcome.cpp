@@ -21,22 +21,51 @@ std::string_view to_string(Status s) {
   return "error";
 }
 
+std::string_view to_string(ActionKind k) {
+  switch (k) {
+    case ActionKind::move_to:
+      return "move_to";
+    case ActionKind::back_off:
+      return "back_off";
+    case ActionKind::push:
+      return "push";
+  }
+  return "?";
+}
+
+std::string_view to_string(ActionResult r) {
+  switch (r) {
+    case ActionResult::reached:
+      return "reached";
+    case ActionResult::blocked:
+      return "blocked";
+    case ActionResult::stopped_at_wall:
+      return "stopped_at_wall";
+  }
+  return "?";
+}
+
 json to_json(const Action& a) {
-  json j{{"robot", a.robot}, {"action", a.action}};
-  if (a.action == "move_to") {
-    json path = json::array();
-    for (const world::Vec2 p : a.path)
-      path.push_back({p.x, p.y});
-    j["path"] = path;
+  json j{{"robot", a.robot}, {"action", to_string(a.action)}};
+  switch (a.action) {
+    case ActionKind::move_to: {
+      json path = json::array();
+      for (const world::Vec2 p : a.path)
+        path.push_back({p.x, p.y});
+      j["path"] = path;
+      break;
+    }
+    case ActionKind::push:
+      j["object"] = a.object;
+      j["heading"] = a.heading ? request::name(*a.heading) : "";
+      j["distance"] = a.distance;
+      j["moved"] = a.moved;
+      break;
+    case ActionKind::back_off:
+      j["distance"] = a.distance;
+      break;
   }
-  if (a.action == "push") {
-    j["object"] = a.object;
-    j["heading"] = a.heading;
-    j["distance"] = a.distance;
-    j["moved"] = a.moved;
-  }
-  if (a.action == "back_off") j["distance"] = a.distance;
-  j["result"] = a.result;
+  j["result"] = to_string(a.result);
   return j;
 }
 

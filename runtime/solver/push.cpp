@@ -85,9 +85,9 @@ PushRun push_legs(const std::string& box_name, const std::vector<PushLeg>& legs,
     const ObjectInfo after = *ctx.world.object(box_name);
     Action a;
     a.robot = ctx.robot;
-    a.action = "push";
+    a.action = ActionKind::push;
     a.object = box_name;
-    a.heading = std::string(to_string(leg.heading));
+    a.heading = leg.heading;
     a.distance = along;
     a.moved = world::dot(after.pose.position() - box.pose.position(), dir);
     const bool short_of_goal = a.moved < along - th::kShortfall;
@@ -95,7 +95,7 @@ PushRun push_legs(const std::string& box_name, const std::vector<PushLeg>& legs,
       run.finished = false;
       run.wall = touching_wall(ctx.world.room(), after.footprint());
       if (!run.wall) run.stuck_against = nearest_other(ctx.scene(), after, ctx.robot);
-      a.result = run.wall ? "stopped_at_wall" : "blocked";
+      a.result = run.wall ? ActionResult::stopped_at_wall : ActionResult::blocked;
       ctx.actions.push_back(a);
       return run;
     }

@@ -126,9 +126,7 @@ Found resolve(const ObjectDescriptor& d, const Scene& scene, std::mt19937_64& rn
 }
 
 bool default_isa(std::string_view sub, std::string_view super) {
-  if (same_word(sub, super)) return true;
-  return std::any_of(kTopTypes.begin(), kTopTypes.end(),
-                     [&](std::string_view top) { return same_word(top, super); });
+  return same_word(sub, super);
 }
 
 }  // namespace construe::solver

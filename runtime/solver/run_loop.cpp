@@ -8,10 +8,11 @@ namespace construe::solver {
 
 using nlohmann::json;
 
-void run_ntuples(const std::vector<json>& ntuples, world::RobotApi& world, Session& session,
-                 const std::function<void(Outcome)>& emit, const TypeOracle& isa) {
+void run_ntuples(const std::vector<json>& ntuples, const request::Units& units,
+                 world::RobotApi& world, Session& session, const std::function<void(Outcome)>& emit,
+                 const TypeOracle& isa) {
   for (const json& n : ntuples)
-    emit(solve(n, world, session, isa));
+    emit(solve(n, units, world, session, isa));
 }
 
 namespace {

@@ -243,10 +243,11 @@ std::optional<ObjectDescriptor> merge(const ObjectDescriptor& pending,
     merged.stated.degree = true;
   }
   if (fragment.location) merged.location = fragment.location;
+  // A more specific category narrows the question; a more general one ("the small one",
+  // of the task's general type) leaves it.
   const std::string& ft = fragment.type;
   const std::string& pt = pending.type;
-  const bool top = std::find(kTopTypes.begin(), kTopTypes.end(), ft) != kTopTypes.end();
-  if (!top && ft != pt) {
+  if (ft != pt) {
     if (isa(ft, pt)) {
       merged.type = ft;
     } else if (!isa(pt, ft)) {
@@ -359,8 +360,9 @@ Outcome solve(const Request& request, world::RobotApi& world, Session& session,
   return run_request(request, world, session, isa);
 }
 
-Outcome solve(const json& ntuple, world::RobotApi& world, Session& session, const TypeOracle& isa) {
-  auto request = request::from_json(ntuple);
+Outcome solve(const json& ntuple, const request::Units& units, world::RobotApi& world,
+              Session& session, const TypeOracle& isa) {
+  auto request = request::from_json(ntuple, units);
   Outcome out;
   if (request) {
     out = solve(request.value(), world, session, isa);

@@ -11,11 +11,6 @@ using nlohmann::json;
 namespace {
 
 constexpr std::size_t kMaxReferents = 64;
-constexpr const char* kMostGeneralType = "object";
-
-// The qualifiers an anaphoric "one" may take over from its antecedent, in the order they are
-// tried (docs/ntuple.md: the fewest that make the description unique win).
-constexpr const char* kQualifiers[] = {"color", "size", "location", "degree"};
 
 // The objects a descriptor (stripped of internal fields) fits in the world; none when it
 // does not read as a descriptor.
@@ -76,7 +71,7 @@ json Discourse::resolve_one(const json& one, const ReferenceQuery* world) const 
   bare.erase("anaphoric_one");
   const json* antecedent = nullptr;
   for (auto it = stack_.rbegin(); it != stack_.rend() && !antecedent; ++it) {
-    if (!it->contains("type") || it->contains("pronoun") || (*it)["type"] == kMostGeneralType)
+    if (!it->contains("type") || it->contains("pronoun") || (*it)["type"] == words_->general_type)
       continue;
     if (world && *world) {
       json probe = bare;
@@ -87,8 +82,10 @@ json Discourse::resolve_one(const json& one, const ReferenceQuery* world) const 
   }
   json out = one;
   if (!antecedent) return out;
-  if (!out.contains("type") || out["type"] == kMostGeneralType) out["type"] = (*antecedent)["type"];
-  for (const char* q : kQualifiers) {
+  if (!out.contains("type") || out["type"] == words_->general_type)
+    out["type"] = (*antecedent)["type"];
+  // The fewest qualifiers that make the description unique win (docs/ntuple.md).
+  for (const std::string& q : words_->one_takes) {
     if (world && *world) {
       json probe = out;
       strip_internal(probe);
@@ -188,8 +185,8 @@ void Discourse::push_group(const json& list, const std::string& path) {
     const auto serial = serial_at(path + "/" + std::to_string(i));
     if (!serial) return;
     serials.push_back(*serial);
-    const std::string t = list[i].value("type", kMostGeneralType);
-    type = i == 0 || t == type ? t : kMostGeneralType;
+    const std::string t = list[i].value("type", words_->general_type);
+    type = i == 0 || t == type ? t : words_->general_type;
   }
   push(json{{"type", type}, {"number", "plural"}, {"_members", std::move(serials)}}, path);
 }
@@ -248,25 +245,29 @@ void Discourse::walk(json& j, const std::string& path, bool hearer, const Refere
   if (!hearer) push(j, path);
 }
 
+namespace {
+
 // A descriptor still without a category after resolution (a pronoun with no antecedent, a
-// fragment "the small one") is of the most general type, as the n-tuple requires one.
-void give_every_descriptor_a_type(json& j) {
+// fragment "the small one") is of the task's most general type, as the n-tuple requires one.
+void give_every_descriptor_a_type(json& j, const std::string& general) {
   if (j.is_array()) {
     for (json& e : j)
-      give_every_descriptor_a_type(e);
+      give_every_descriptor_a_type(e, general);
     return;
   }
   if (!j.is_object()) return;
   for (auto& [key, value] : j.items())
-    give_every_descriptor_a_type(value);
-  if (is_descriptor(j) && !j.contains("type")) j["type"] = kMostGeneralType;
+    give_every_descriptor_a_type(value, general);
+  if (is_descriptor(j) && !j.contains("type")) j["type"] = general;
 }
+
+}  // namespace
 
 json Discourse::resolve(json ntuple, const ReferenceQuery* world) {
   last_.clear();
   if (ntuple.value("predicate_type", "") != "fragment") walk(ntuple, "", false, world, true);
   strip_internal(ntuple);
-  give_every_descriptor_a_type(ntuple);
+  if (!words_->general_type.empty()) give_every_descriptor_a_type(ntuple, words_->general_type);
   return ntuple;
 }
 

@@ -47,6 +47,7 @@ struct Specializer::Program {
   };
 
   const Table* table = nullptr;
+  TaskWords task;
   std::string root_path;
   std::size_t root_group = 0;
   std::vector<Group> groups;
@@ -64,9 +65,46 @@ std::optional<TypeId> find_named_type(const Table& t, std::string_view name) {
   return t.find_type(format::Lattice::Construction, name);
 }
 
+// A map's string key as written in the templates ("\"general_type\"") without its quotes.
+std::string unquoted(const std::string& key) {
+  return key.size() >= 2 && key.front() == '"' ? key.substr(1, key.size() - 2) : key;
+}
+
+// The maps `discourse` (general_type, one_takes) and `units` (@unit = metres).
+Result<TaskWords, Error> task_words(const json& maps) {
+  TaskWords w;
+  if (maps.contains("discourse")) {
+    for (const json& e : maps.at("discourse").at("entries")) {
+      const std::string key = unquoted(e.at("key").get<std::string>());
+      const json& v = e.at("value");
+      if (key == "general_type" && v.is_string()) {
+        w.general_type = v.get<std::string>();
+      } else if (key == "one_takes" && v.is_array()) {
+        for (const json& q : v)
+          w.one_takes.push_back(q.get<std::string>());
+      } else {
+        return Error{"the templates' map discourse has an unusable entry " + key};
+      }
+    }
+  }
+  if (maps.contains("units")) {
+    for (const json& e : maps.at("units").at("entries")) {
+      const std::string key = e.at("key").get<std::string>();
+      const json& v = e.at("value");
+      if (key.empty() || key.front() != '@' || !v.is_number() || v.get<double>() <= 0.0)
+        return Error{"the templates' map units gives " + key + " no length in metres"};
+      w.units.push_back({key.substr(1), v.get<double>()});
+    }
+  }
+  return w;
+}
+
 Result<std::unique_ptr<Program>, Error> compile(const Table& t, const json& j) {
   auto p = std::make_unique<Program>();
   p->table = &t;
+  auto words = task_words(j.at("maps"));
+  if (!words) return words.error();
+  p->task = std::move(words).value();
   std::unordered_map<std::string, std::size_t> group_index, map_index;
   for (const auto& [name, _] : j.at("groups").items()) {
     group_index.emplace(name, p->groups.size());
@@ -335,6 +373,10 @@ Result<Specializer, Error> Specializer::create(const Table& table) {
   } catch (const json::exception& e) {
     return Error{std::string("the table's template section is malformed: ") + e.what()};
   }
+}
+
+const TaskWords& Specializer::task() const {
+  return program_->task;
 }
 
 json Specializer::not_understood(std::string_view utterance, std::vector<std::string> missing) {

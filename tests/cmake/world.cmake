@@ -7,7 +7,7 @@ construe_add_test(test_solver
   SOURCES test_solver_resolve.cpp test_solver_planner.cpp
           test_solver_questions.cpp test_solver_commands.cpp test_solver_dialog.cpp
           test_reply.cpp
-  LIBS construe_solver construe_reply construe_world
+  LIBS construe_solver construe_reply construe_world construe_specializer
   INTERNALS solver)
 # The replies are worded by the compiled grammars' reply files.
 add_dependencies(test_solver grammar_en-robot grammar_es-robot)

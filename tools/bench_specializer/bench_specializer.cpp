@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
   for (std::size_t i = 0; i < semspecs.size(); ++i) {
     std::vector<double> times;
     for (int r = 0; r < repeats; ++r) {
-      construe::Discourse discourse(table.value());
+      construe::Discourse discourse(table.value(), specializer.value().task());
       auto t0 = Clock::now();
       nlohmann::json n = discourse.resolve(specializer.value().specialize(semspecs[i], inputs[i]));
       times.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());

@@ -69,7 +69,7 @@ double run_solver_once(const construe::world::WorldSpec& spec) {
                 "heading": "south", "distance": {"value": 1, "units": "meter"}}})");
   construe::solver::Session session;
   const auto t0 = std::chrono::steady_clock::now();
-  construe::solver::solve(ntuple, w, session);
+  construe::solver::solve(ntuple, {{"meter", 1.0}}, w, session);
   return w.time() / seconds_since(t0);
 }
 

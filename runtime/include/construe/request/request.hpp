@@ -167,6 +167,14 @@ struct Request {
   std::vector<std::string> missing;
 };
 
+// A unit of distance the grammar names ("meter") and its length. The task's units come
+// from its templates (map `units`, docs/templates.md), not from code.
+struct Unit {
+  std::string name;
+  double metres = 0.0;
+};
+using Units = std::vector<Unit>;
+
 // What is wrong with an n-tuple, and where (a JSON pointer).
 struct Error {
   std::string pointer;
@@ -178,7 +186,8 @@ using Parsed = construe::Result<T, Error>;
 
 // The n-tuple's JSON checked against the contract field by field; the first fault found,
 // with its JSON pointer, when it does not hold.
-Parsed<Request> from_json(const nlohmann::json& ntuple);
+// A distance is in one of `units` (none: no distance is readable).
+Parsed<Request> from_json(const nlohmann::json& ntuple, const Units& units = {});
 // One object descriptor found at `pointer` of an n-tuple (a clarification's descriptor).
 Parsed<ObjectDescriptor> object_from_json(const nlohmann::json& j, const std::string& pointer);
 

@@ -16,8 +16,9 @@ namespace construe::solver {
 
 // Runs every n-tuple in order and hands each outcome to `emit` as soon as it is ready (to
 // be worded and printed as to_json(Outcome): {"reply", "status", "ntuple", ...}).
-void run_ntuples(const std::vector<nlohmann::json>& ntuples, world::RobotApi& world,
-                 Session& session, const std::function<void(Outcome)>& emit,
+// `units`: the task's units of distance (construe::TaskWords).
+void run_ntuples(const std::vector<nlohmann::json>& ntuples, const request::Units& units,
+                 world::RobotApi& world, Session& session, const std::function<void(Outcome)>& emit,
                  const TypeOracle& isa = default_isa);
 
 struct NtupleTextError {

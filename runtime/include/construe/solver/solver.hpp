@@ -22,16 +22,21 @@ namespace construe::solver {
 enum class Status { done, answered, clarify, refused, error };
 std::string_view to_string(Status s);
 
-// One thing a robot did.
+// One thing a robot did, and how it ended.
+enum class ActionKind { move_to, back_off, push };
+enum class ActionResult { reached, blocked, stopped_at_wall };
+std::string_view to_string(ActionKind k);
+std::string_view to_string(ActionResult r);
+
 struct Action {
   std::string robot;
-  std::string action;              // move_to, back_off, push
+  ActionKind action = ActionKind::move_to;
   std::vector<world::Vec2> path;   // move_to: the planned waypoints, start first
   std::string object;              // push: the box
-  std::string heading;             // push: north, south, east, west
+  std::optional<Heading> heading;  // push
   double distance = 0.0;           // push: asked (m); back_off: driven backwards (m)
   double moved = 0.0;              // push: how far the box actually went that way (m)
-  std::string result = "reached";  // reached, blocked, stopped_at_wall, ...
+  ActionResult result = ActionResult::reached;
 };
 
 // A clarification question waiting for its answer.
@@ -77,10 +82,11 @@ struct Session {
 // A refused or clarifying command leaves the world as it was.
 Outcome solve(const request::Request& request, world::RobotApi& world, Session& session,
               const TypeOracle& isa = default_isa);
-// The same for an n-tuple's JSON, read with request::from_json (an n-tuple that does not
-// hold is an error outcome naming the field); the outcome's ntuple is the one acted on.
-Outcome solve(const nlohmann::json& ntuple, world::RobotApi& world, Session& session,
-              const TypeOracle& isa = default_isa);
+// The same for an n-tuple's JSON, read with request::from_json and the task's units (an
+// n-tuple that does not hold is an error outcome naming the field); the outcome's ntuple is
+// the one acted on.
+Outcome solve(const nlohmann::json& ntuple, const request::Units& units, world::RobotApi& world,
+              Session& session, const TypeOracle& isa = default_isa);
 // The error outcome of an n-tuple that does not hold.
 Outcome refused_ntuple(const request::Error& e, const world::RobotApi& world);
 

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "construe/request/request.hpp"
+#include "construe/specializer/specializer.hpp"
 #include "construe/table/table.hpp"
 
 namespace construe {
@@ -27,8 +28,10 @@ using ReferenceQuery =
 
 class Discourse {
  public:
-  // `table` gives the ontology for the semantic check of pronoun antecedents.
-  explicit Discourse(const Table& table) : table_(&table) {}
+  // `table` gives the ontology for the semantic check of pronoun antecedents, `words` the
+  // task's general type and what "one" takes over (Specializer::task()); both must outlive
+  // the discourse.
+  Discourse(const Table& table, const TaskWords& words) : table_(&table), words_(&words) {}
 
   // Resolves the n-tuple's pronouns and anaphoric "one"s, records its descriptors as
   // referents and strips internal fields. A fragment is only stripped.
@@ -67,6 +70,7 @@ class Discourse {
   void take_in_answer(const nlohmann::json& predication, const std::string& path);
 
   const Table* table_;
+  const TaskWords* words_;
   std::vector<nlohmann::json> stack_;
   std::vector<std::uint64_t> serials_;  // parallel to stack_: the order of mention
   std::uint64_t next_serial_ = 0;

@@ -8,11 +8,23 @@
 #include <string>
 #include <string_view>
 
+#include "construe/request/request.hpp"
 #include "construe/result.hpp"
 #include "construe/semspec/semspec.hpp"
 #include "construe/table/table.hpp"
 
 namespace construe {
+
+// What the templates tell the engine about the task beyond building n-tuples
+// (docs/templates.md, "The task's words"): the maps `discourse` and `units`.
+struct TaskWords {
+  // The category of a descriptor that names none ("it" with no antecedent, "the small
+  // one"); empty: such a descriptor keeps no type.
+  std::string general_type;
+  // The qualifiers an anaphoric "one" may take over from its antecedent, in the order tried.
+  std::vector<std::string> one_takes;
+  request::Units units;  // the units of distance the n-tuples name
+};
 
 class Specializer {
  public:
@@ -32,6 +44,8 @@ class Specializer {
   // An n-tuple for an utterance with no analysis at all.
   static nlohmann::json not_understood(std::string_view utterance,
                                        std::vector<std::string> missing);
+
+  const TaskWords& task() const;
 
   struct Program;  // the compiled templates (defined in specializer.cpp)
 
