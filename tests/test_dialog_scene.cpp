@@ -13,6 +13,7 @@
 #include "construe/dialog/scene_svg.hpp"
 #include "construe/world/sim_world.hpp"
 #include "construe/world/world_file.hpp"
+#include "test_reply_support.hpp"
 
 using namespace construe;
 namespace pt = boost::property_tree;
@@ -170,11 +171,13 @@ TEST_CASE("recorder: tracks of what moved, restores undo what they undo", "[dial
 
 TEST_CASE("world table and headings", "[dialog]") {
   auto w = small_world();
-  const std::string table = dialog::world_table(w->objects());
+  const std::string table = dialog::world_table(w->objects(), testing::english());
   CHECK(table.find("box2      box     yellow  0.40   1.50    3.00    30° (northeast)") !=
         std::string::npos);
   CHECK(table.find("robot1    robot   grey    0.50   0.00    1.00    90° (north)") !=
         std::string::npos);
-  CHECK(dialog::heading_text(world::radians(-90)) == "270° (south)");
-  CHECK(dialog::heading_text(world::radians(181)) == "181° (west)");
+  CHECK(dialog::heading_text(world::radians(-90), testing::english()) == "270° (south)");
+  CHECK(dialog::heading_text(world::radians(181), testing::english()) == "181° (west)");
+  CHECK(dialog::heading_text(world::radians(40), testing::spanish()) == "40° (noreste)");
+  CHECK(dialog::heading_text(world::radians(40), reply::Replies{}) == "40°");
 }

@@ -245,7 +245,7 @@ ChatEvent command(State& s, const std::string& line) {
   if (name == ":why") {
     ev.text = s.last ? why_text(*s.last_table, *s.last) : said(s, K::chat_nothing_said);
   } else if (name == ":world") {
-    ev.text = world_table(s.session->world().objects());
+    ev.text = world_table(s.session->world().objects(), s.session->replies());
   } else if (name == ":undo") {
     if (s.session->undo()) {
       ev.text = said(s, K::chat_undone);
@@ -363,7 +363,7 @@ std::string Chat::banner() const {
     o << "  " << obj.name << ": ";
     if (obj.body == world::BodyKind::robot) {
       o << "robot at " << pos_text(obj.pose.x, obj.pose.y) << ", facing "
-        << heading_text(obj.pose.yaw) << '\n';
+        << heading_text(obj.pose.yaw, s.session->replies()) << '\n';
     } else {
       char size[16];
       std::snprintf(size, sizeof size, "%.1f", obj.size);

@@ -160,23 +160,23 @@ std::string json_text(const nlohmann::json& j, int indent) {
   return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
-std::string heading_text(double yaw) {
-  static const char* kPoints[] = {"east", "northeast", "north", "northwest",
-                                  "west", "southwest", "south", "southeast"};
+std::string heading_text(double yaw, const reply::Replies& replies) {
   double deg = std::fmod(world::degrees(yaw), 360.0);
   if (deg < 0) deg += 360.0;
   const int point = static_cast<int>(std::lround(deg / 45.0)) % 8;
-  return fixed(deg, 0) + "° (" + kPoints[point] + ")";
+  const std::string name = reply::word(replies, "heading", std::to_string(point * 45));
+  return fixed(deg, 0) + "°" + (name.empty() ? "" : " (" + name + ")");
 }
 
-std::string world_table(const std::vector<world::ObjectInfo>& objects) {
+std::string world_table(const std::vector<world::ObjectInfo>& objects,
+                        const reply::Replies& replies) {
   std::ostringstream o;
   o << pad("name", 10) << pad("type", 8) << pad("colour", 8) << pad("size", 7) << pad("x", 8)
     << pad("y", 8) << "heading\n";
   for (const world::ObjectInfo& obj : objects) {
     o << pad(obj.name, 10) << pad(obj.type, 8) << pad(obj.color.empty() ? "-" : obj.color, 8)
       << pad(fixed(obj.size, 2), 7) << pad(fixed(obj.pose.x, 2), 8) << pad(fixed(obj.pose.y, 2), 8)
-      << heading_text(obj.pose.yaw) << '\n';
+      << heading_text(obj.pose.yaw, replies) << '\n';
   }
   return o.str();
 }

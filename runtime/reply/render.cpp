@@ -331,6 +331,15 @@ std::string render(const Replies& replies, const std::vector<Phrase>& said) {
   return out;
 }
 
+std::string word(const Replies& replies, std::string_view entry_class, std::string_view key) {
+  const std::size_t c = class_of(entry_class);
+  if (c >= replies.words.size()) return "";
+  const auto it = replies.words[c].find(key);
+  if (it == replies.words[c].end()) return "";
+  const Variant* v = pick(it->second, {});
+  return v ? v->text : "";
+}
+
 std::string describe(const Replies& replies, const ObjectDescriptor& d) {
   return Renderer(replies).describe(d);
 }

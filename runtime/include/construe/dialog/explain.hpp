@@ -18,12 +18,16 @@ std::string tree_text(const Table& table, const AnalysisResult& r);
 std::string semspec_text(const SemSpec& s);
 // What `:why` prints: the tree, the SemSpec and the n-tuple, or why there is no analysis.
 std::string why_text(const Table& table, const Turn& turn);
-// One row per object: name, type, colour, size, x, y, heading.
-std::string world_table(const std::vector<world::ObjectInfo>& objects);
+// One row per object: name, type, colour, size, x, y, heading (its compass point in the
+// words of `replies`).
+std::string world_table(const std::vector<world::ObjectInfo>& objects,
+                        const reply::Replies& replies);
 // JSON text that never throws: bytes that are not UTF-8 (a user can type anything) become
 // U+FFFD.
 std::string json_text(const nlohmann::json& j, int indent = -1);
-// A heading as degrees and the nearest compass point, e.g. "63° (northeast)".
-std::string heading_text(double yaw);
+// A heading as degrees and the nearest compass point, e.g. "63° (northeast)": the point is
+// the reply file's `heading` entry for its angle (0, 45, ... 315, counter-clockwise from
+// east); just the degrees when the file has none.
+std::string heading_text(double yaw, const reply::Replies& replies);
 
 }  // namespace construe::dialog

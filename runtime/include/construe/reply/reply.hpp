@@ -40,6 +40,10 @@ Replies load_replies(const Table& table);
 // Without replies, each phrase is its kind's name ("clarify").
 std::string render(const Replies& replies, const std::vector<solver::Phrase>& said);
 
+// The plain entry (no features) of `entry_class` for `key`: `word(r, "heading", "north")`;
+// empty when the file has none.
+std::string word(const Replies& replies, std::string_view entry_class, std::string_view key);
+
 // The words a description picks out, without an article: "small red box near the green box"
 // ("caja roja pequeña cerca de la caja verde"); a referent is its name.
 std::string describe(const Replies& replies, const solver::ObjectDescriptor& d);
