@@ -66,6 +66,12 @@ TEST_CASE("the robot templates give the task's words the engine reads", "[ntuple
   std::vector<std::pair<std::string, double>> units;
   for (const construe::request::Unit& u : words.units)
     units.emplace_back(u.name, u.metres);
+  // The schema's unit names are the robot task's.
+  std::vector<std::string> names;
+  for (const construe::request::Unit& u : words.units)
+    names.push_back(u.name);
+  CHECK(construe::testing::ntuple_schema().at(
+            "/definitions/distance/properties/units/enum"_json_pointer) == nlohmann::json(names));
   CHECK(units == std::vector<std::pair<std::string, double>>{{"meter", 1.0},
                                                              {"centimeter", 0.01},
                                                              {"square", 1.0},
