@@ -1,10 +1,11 @@
 // Every n-tuple the specializer emits for the robot corpora fits docs/ntuple.schema.json,
-// and none is not_understood where the analysis is complete (the templates cover the
-// grammars' meanings).
+// reads into the typed request and is written back the same, and none is not_understood
+// where the analysis is complete (the templates cover the grammars' meanings).
 #include <catch2/catch.hpp>
 
 #include "construe/analyzer/analyzer.hpp"
 #include "construe/corpus/corpus.hpp"
+#include "construe/request/request.hpp"
 #include "construe/specializer/discourse.hpp"
 #include "construe/specializer/specializer.hpp"
 #include "support/json_schema.hpp"
@@ -23,7 +24,7 @@ void check_corpus(const std::string& lang) {
   construe::Analyzer analyzer(table.value());
   std::size_t checked = 0;
   for (const auto& item : corpus.value().items) {
-    construe::Discourse discourse(table.value());
+    construe::Discourse discourse(table.value(), specializer.value().task());
     for (const auto& turn : item.turns) {
       auto r = analyzer.analyze(turn.utterance);
       if (!r.ok) continue;
@@ -32,6 +33,13 @@ void check_corpus(const std::string& lang) {
       INFO(item.file << ":" << turn.line << ": " << turn.utterance << "\n" << n.dump(2));
       CHECK(construe::testing::validate(construe::testing::ntuple_schema(), n).empty());
       CHECK(n.value("predicate_type", std::string()) != "not_understood");
+      // The request it reads into writes the same n-tuple back.
+      auto request = construe::request::from_json(n, specializer.value().task().units);
+      REQUIRE(request.has_value());
+      nlohmann::json written = construe::request::to_json(request.value());
+      CHECK(written.at("version") == construe::request::kVersion);
+      written.erase("version");
+      CHECK(written == n);
       ++checked;
     }
   }
@@ -45,4 +53,28 @@ TEST_CASE("the English corpus gives schema-valid n-tuples", "[ntuple][schema]") 
 }
 TEST_CASE("the Spanish corpus gives schema-valid n-tuples", "[ntuple][schema]") {
   check_corpus("es");
+}
+
+TEST_CASE("the robot templates give the task's words the engine reads", "[ntuple][specializer]") {
+  auto table = construe::Table::open(std::string(CONSTRUE_BINARY_DIR) + "/share/en-robot.ecgt");
+  REQUIRE(table);
+  auto specializer = construe::Specializer::create(table.value());
+  REQUIRE(specializer);
+  const construe::TaskWords& words = specializer.value().task();
+  CHECK(words.general_type == "object");
+  CHECK(words.one_takes == std::vector<std::string>{"color", "size", "location", "degree"});
+  std::vector<std::pair<std::string, double>> units;
+  for (const construe::request::Unit& u : words.units)
+    units.emplace_back(u.name, u.metres);
+  // The schema's unit names are the robot task's.
+  std::vector<std::string> names;
+  for (const construe::request::Unit& u : words.units)
+    names.push_back(u.name);
+  CHECK(construe::testing::ntuple_schema().at(
+            "/definitions/distance/properties/units/enum"_json_pointer) == nlohmann::json(names));
+  CHECK(units == std::vector<std::pair<std::string, double>>{{"meter", 1.0},
+                                                             {"centimeter", 0.01},
+                                                             {"square", 1.0},
+                                                             {"inch", 0.0254},
+                                                             {"foot", 0.3048}});
 }

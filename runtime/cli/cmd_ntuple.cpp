@@ -30,7 +30,7 @@ int run_ntuple(Args args) {
   AnalyzerOptions best_meaning_only;
   best_meaning_only.semspecs = 1;  // the n-tuple is made from the best analysis
   Analyzer analyzer(*table, best_meaning_only);
-  Discourse discourse(*table);
+  Discourse discourse(*table, specializer.value().task());
   int failures = 0;
   for (const std::string& s : read_sentences(positional, std::cin)) {
     const nlohmann::json n = dialog::understand(analyzer, specializer.value(), discourse, s).ntuple;

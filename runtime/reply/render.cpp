@@ -161,7 +161,8 @@ class Renderer {
     const std::string key(solver::to_string(l.relation));
     std::string out = word("relation", key, {});
     if (goal) out = word("goal", key, {}, out);
-    if (l.relation == solver::Relation::location && l.point) return out + " " + point(*l.point);
+    if (l.relation == solver::Relation::location && l.point)
+      return out + " " + point(*solver::point_of(l));
     std::vector<std::string> marks;
     for (const ObjectDescriptor& m : l.landmarks)
       marks.push_back(noun_phrase(m, true));
@@ -328,6 +329,15 @@ std::string render(const Replies& replies, const std::vector<Phrase>& said) {
     out += (out.empty() ? "" : " ") + s;
   }
   return out;
+}
+
+std::string word(const Replies& replies, std::string_view entry_class, std::string_view key) {
+  const std::size_t c = class_of(entry_class);
+  if (c >= replies.words.size()) return "";
+  const auto it = replies.words[c].find(key);
+  if (it == replies.words[c].end()) return "";
+  const Variant* v = pick(it->second, {});
+  return v ? v->text : "";
 }
 
 std::string describe(const Replies& replies, const ObjectDescriptor& d) {

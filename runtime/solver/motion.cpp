@@ -57,7 +57,7 @@ std::vector<GoalPose> goal_poses(const LocationDescriptor& g, const std::vector<
                                  const ObjectInfo& robot) {
   const double gap = robot.size / 2 + th::kApproachGap;
   const Vec2 here = robot.pose.position();
-  if (g.relation == Relation::location) return {{*g.point, std::nullopt}};
+  if (g.relation == Relation::location) return {{*point_of(g), std::nullopt}};
   if (g.relation == Relation::between) {
     return {{0.5 * (marks[0].pose.position() + marks[1].pose.position()), std::nullopt}};
   }
@@ -94,9 +94,10 @@ void back_off_if_needed(Context& ctx, const std::vector<Footprint>& obs) {
     const world::MotionResult r = ctx.world.drive(ctx.robot, -d, travel_speed(th::kDefaultSpeed));
     Action a;
     a.robot = ctx.robot;
-    a.action = "back_off";
+    a.action = ActionKind::back_off;
     a.distance = -r.travelled;
-    a.result = r.status == world::MotionStatus::reached ? "reached" : "blocked";
+    a.result =
+        r.status == world::MotionStatus::reached ? ActionResult::reached : ActionResult::blocked;
     ctx.actions.push_back(a);
     return;
   }
@@ -158,7 +159,7 @@ Verdict travel(Context& ctx, Vec2 goal, std::optional<double> yaw, double speed)
   }
   Action a;
   a.robot = ctx.robot;
-  a.action = "move_to";
+  a.action = ActionKind::move_to;
   a.path = wp;
   ctx.actions.push_back(a);
   return {};

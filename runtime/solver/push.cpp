@@ -85,9 +85,9 @@ PushRun push_legs(const std::string& box_name, const std::vector<PushLeg>& legs,
     const ObjectInfo after = *ctx.world.object(box_name);
     Action a;
     a.robot = ctx.robot;
-    a.action = "push";
+    a.action = ActionKind::push;
     a.object = box_name;
-    a.heading = std::string(to_string(leg.heading));
+    a.heading = leg.heading;
     a.distance = along;
     a.moved = world::dot(after.pose.position() - box.pose.position(), dir);
     const bool short_of_goal = a.moved < along - th::kShortfall;
@@ -95,7 +95,7 @@ PushRun push_legs(const std::string& box_name, const std::vector<PushLeg>& legs,
       run.finished = false;
       run.wall = touching_wall(ctx.world.room(), after.footprint());
       if (!run.wall) run.stuck_against = nearest_other(ctx.scene(), after, ctx.robot);
-      a.result = run.wall ? "stopped_at_wall" : "blocked";
+      a.result = run.wall ? ActionResult::stopped_at_wall : ActionResult::blocked;
       ctx.actions.push_back(a);
       return run;
     }
@@ -224,7 +224,7 @@ Verdict push_to_goal(const ObjectInfo& box, const Mention& mention, const Locati
   // Candidate places for the box's centre, best first.
   std::vector<Vec2> targets;
   if (goal.relation == Relation::location) {
-    targets.push_back(*goal.point);
+    targets.push_back(*point_of(goal));
   } else if (goal.relation == Relation::between) {
     targets.push_back(0.5 * (marks[0].pose.position() + marks[1].pose.position()));
   } else if (const auto axis =
@@ -256,7 +256,8 @@ Verdict push_to_goal(const ObjectInfo& box, const Mention& mention, const Locati
     return push_clause(run, to_goal(outcome::Kind::pushed_to), box.pose.position(),
                        plan->front().heading, ctx, box.name);
   }
-  if (goal.relation == Relation::location && world::wall_clearance(scene.room, *goal.point) < 0.0)
+  if (goal.relation == Relation::location &&
+      world::wall_clearance(scene.room, *point_of(goal)) < 0.0)
     return refused(to_goal(outcome::Kind::push_goal_outside));
   return refused(to_goal(outcome::Kind::push_goal_no_room));
 }

@@ -32,13 +32,14 @@ std::optional<Found> filter_location(const LocationDescriptor& loc, const Scene&
   std::erase_if(cands, [&](std::size_t i) {
     const ObjectInfo& o = scene.objects[i];
     if (loc.relation == Relation::between) {
-      return !relation_holds(loc.relation, o, {landmark_sets[0][0], landmark_sets[1][0]}, loc.point,
-                             scene.viewer);
+      return !relation_holds(loc.relation, o, {landmark_sets[0][0], landmark_sets[1][0]},
+                             point_of(loc), scene.viewer);
     }
-    if (landmark_sets.empty()) return !relation_holds(loc.relation, o, {}, loc.point, scene.viewer);
+    if (landmark_sets.empty())
+      return !relation_holds(loc.relation, o, {}, point_of(loc), scene.viewer);
     // A plural landmark ("near the red boxes"): any of them will do.
     return std::none_of(landmark_sets[0].begin(), landmark_sets[0].end(), [&](const ObjectInfo& l) {
-      return relation_holds(loc.relation, o, {l}, loc.point, scene.viewer);
+      return relation_holds(loc.relation, o, {l}, point_of(loc), scene.viewer);
     });
   });
   return std::nullopt;
@@ -125,9 +126,7 @@ Found resolve(const ObjectDescriptor& d, const Scene& scene, std::mt19937_64& rn
 }
 
 bool default_isa(std::string_view sub, std::string_view super) {
-  if (same_word(sub, super)) return true;
-  return std::any_of(kTopTypes.begin(), kTopTypes.end(),
-                     [&](std::string_view top) { return same_word(top, super); });
+  return same_word(sub, super);
 }
 
 }  // namespace construe::solver

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "construe/request/request.hpp"
 #include "construe/solver/phrase.hpp"
 #include "construe/solver/type_oracle.hpp"
 #include "construe/world/world.hpp"
@@ -21,21 +22,26 @@ namespace construe::solver {
 enum class Status { done, answered, clarify, refused, error };
 std::string_view to_string(Status s);
 
-// One thing a robot did.
+// One thing a robot did, and how it ended.
+enum class ActionKind { move_to, back_off, push };
+enum class ActionResult { reached, blocked, stopped_at_wall };
+std::string_view to_string(ActionKind k);
+std::string_view to_string(ActionResult r);
+
 struct Action {
   std::string robot;
-  std::string action;              // move_to, back_off, push
+  ActionKind action = ActionKind::move_to;
   std::vector<world::Vec2> path;   // move_to: the planned waypoints, start first
   std::string object;              // push: the box
-  std::string heading;             // push: north, south, east, west
+  std::optional<Heading> heading;  // push
   double distance = 0.0;           // push: asked (m); back_off: driven backwards (m)
   double moved = 0.0;              // push: how far the box actually went that way (m)
-  std::string result = "reached";  // reached, blocked, stopped_at_wall, ...
+  ActionResult result = ActionResult::reached;
 };
 
 // A clarification question waiting for its answer.
 struct Pending {
-  nlohmann::json ntuple;                // the request, as far as it is known
+  request::Request request;             // the request, as far as it is known
   std::string pointer;                  // JSON pointer of the ambiguous descriptor in it
   std::vector<std::string> candidates;  // the objects it could mean
 };
@@ -53,9 +59,11 @@ struct Outcome {
   std::vector<Phrase> said;
   std::string reply;
   std::vector<Action> actions;
-  nlohmann::json answer;                 // questions: {"value": true}, {"objects": [...]}, ...
-  std::optional<Pending> pending;        // status clarify
-  nlohmann::json ntuple;                 // the n-tuple acted on (completed after a clarification)
+  nlohmann::json answer;           // questions: {"value": true}, {"objects": [...]}, ...
+  std::optional<Pending> pending;  // status clarify
+  // The n-tuple acted on when it is not the one given: a request completed by a
+  // clarification's answer. Null otherwise (the n-tuple JSON overload of solve() sets it).
+  nlohmann::json ntuple;
   std::vector<world::ObjectInfo> world;  // the world after the actions
   // The singular descriptors resolved on the way, in order, so that the dialog's discourse
   // can bind later pronouns to the objects rather than to their descriptions.
@@ -70,10 +78,17 @@ struct Session {
   std::mt19937_64 rng;
 };
 
-// Handles one n-tuple. A "fragment" n-tuple answers session.pending when there is one.
+// Handles one request. A "fragment" request answers session.pending when there is one.
 // A refused or clarifying command leaves the world as it was.
-Outcome solve(const nlohmann::json& ntuple, world::RobotApi& world, Session& session,
+Outcome solve(const request::Request& request, world::RobotApi& world, Session& session,
               const TypeOracle& isa = default_isa);
+// The same for an n-tuple's JSON, read with request::from_json and the task's units (an
+// n-tuple that does not hold is an error outcome naming the field); the outcome's ntuple is
+// the one acted on.
+Outcome solve(const nlohmann::json& ntuple, const request::Units& units, world::RobotApi& world,
+              Session& session, const TypeOracle& isa = default_isa);
+// The error outcome of an n-tuple that does not hold.
+Outcome refused_ntuple(const request::Error& e, const world::RobotApi& world);
 
 nlohmann::json to_json(const Action& a);
 nlohmann::json to_json(const Pending& p);

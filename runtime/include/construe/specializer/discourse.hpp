@@ -14,6 +14,8 @@
 #include <string_view>
 #include <vector>
 
+#include "construe/request/request.hpp"
+#include "construe/specializer/specializer.hpp"
 #include "construe/table/table.hpp"
 
 namespace construe {
@@ -21,12 +23,15 @@ namespace construe {
 // The narrow view of the world the discourse needs for "one": the names of the objects a
 // descriptor fits. The solver provides one (solver::make_reference_query, the same type);
 // the specializer never sees the solver's internals.
-using ReferenceQuery = std::function<std::vector<std::string>(const nlohmann::json& descriptor)>;
+using ReferenceQuery =
+    std::function<std::vector<std::string>(const request::ObjectDescriptor& descriptor)>;
 
 class Discourse {
  public:
-  // `table` gives the ontology for the semantic check of pronoun antecedents.
-  explicit Discourse(const Table& table) : table_(&table) {}
+  // `table` gives the ontology for the semantic check of pronoun antecedents, `words` the
+  // task's general type and what "one" takes over (Specializer::task()); both must outlive
+  // the discourse.
+  Discourse(const Table& table, const TaskWords& words) : table_(&table), words_(&words) {}
 
   // Resolves the n-tuple's pronouns and anaphoric "one"s, records its descriptors as
   // referents and strips internal fields. A fragment is only stripped.
@@ -65,6 +70,7 @@ class Discourse {
   void take_in_answer(const nlohmann::json& predication, const std::string& path);
 
   const Table* table_;
+  const TaskWords* words_;
   std::vector<nlohmann::json> stack_;
   std::vector<std::uint64_t> serials_;  // parallel to stack_: the order of mention
   std::uint64_t next_serial_ = 0;
