@@ -1,6 +1,7 @@
 // The .ecgmorph dictionary, the .morph inflection table and the .mappings readers.
 #include <catch2/catch.hpp>
 
+#include "ecgc/checks.hpp"
 #include "ecgc/parse.hpp"
 #include "test_ecgc_files_support.hpp"
 
@@ -82,6 +83,28 @@ TEST_CASE("ecgmorph: malformed lines are reported and skipped", "[files][ecgmorp
   CHECK(dict.forms[0].form == "cups");
   CHECK(where(p, p.diags.items()[1].span).column == 17);  // the dangling lemma
   CHECK(where(p, p.diags.items()[3].span).column == 10);  // the bad inflection name
+}
+
+TEST_CASE("ecgmorph: bytes that are not UTF-8 are read as U+FFFD, as the ICSI reader does",
+          "[files][ecgmorph]") {
+  Parsed p;
+  auto dict = dictionary(p,
+                         "corri\xf3\tcorrer PastTense/Singular\n"  // 1: Latin-1 form
+                         "caf\xe9s caf\xe9 Plural\n"               // 2: form and lemma
+                         "mugs mug Plu\xe9ral\n"                   // 3: in an inflection name
+                         "cups cup Plural\n");
+  CHECK(summary(p) == Strings{"morph-invalid-utf8 1", "morph-invalid-utf8 2", "morph-bad-format 3",
+                              "morph-invalid-utf8 3"});
+  REQUIRE(dict.forms.size() == 3);
+  CHECK(dict.forms[0].form == "corri\xEF\xBF\xBD");
+  CHECK(dict.forms[0].analyses[0].lemma == "correr");
+  CHECK(dict.forms[1].form == "caf\xEF\xBF\xBDs");
+  CHECK(dict.forms[1].analyses[0].lemma == "caf\xEF\xBF\xBD");
+  CHECK(dict.forms[2].form == "cups");
+  CHECK(where(p, p.diags.items()[0].span).column == 6);
+  const ecgc::CheckInfo* info = ecgc::find_check("morph-invalid-utf8");
+  REQUIRE(info != nullptr);
+  CHECK(info->severity == ecgc::Severity::Warning);
 }
 
 // ---- .morph --------------------------------------------------------------------------------

@@ -69,6 +69,8 @@ constexpr std::array kChecks{
     CheckInfo{"missing-token", E, "an expected token is missing (colon, name, type, ...)"},
     CheckInfo{"missing-unknown-word", E, "no lexical construction with orth \"UNKNOWN-ITEM\""},
     CheckInfo{"morph-bad-format", E, "a malformed .ecgmorph line"},
+    CheckInfo{"morph-invalid-utf8", W,
+              "bytes that are not UTF-8 in a .ecgmorph line (read as U+FFFD)", true},
     CheckInfo{"nested-comment", W, "`/*` inside a block comment (comments do not nest)"},
     CheckInfo{"non-order-in-phrasal-form", E, "a phrasal form block holds other than before/meets"},
     CheckInfo{"ontology-line-dropped", W, "text lost with a DEFS:/INSTS: line (several files)"},

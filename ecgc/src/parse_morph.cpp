@@ -24,7 +24,7 @@ class MorphDictionaryReader {
   void read_line(const text_files::Line& raw, std::vector<ast::MorphForm>& forms) {
     std::string_view line = text_files::trim(raw.text);
     if (line.empty() || line.front() == '#') return;
-    if (!out_.check_utf8(line)) return;
+    bool repair = report_invalid_utf8(line);
     text_files::split_words(line, words_);
     if (words_.size() < 3) {
       out_.report("morph-bad-format", line,
@@ -37,20 +37,34 @@ class MorphDictionaryReader {
       return;
     }
     ast::MorphForm form;
-    form.form = std::string(words_[0]);
+    form.form = repair ? text_files::replace_invalid_utf8(words_[0]) : std::string(words_[0]);
     form.line = raw.number;
     form.span = out_.span(line);
     form.analyses.reserve((words_.size() - 1) / 2);
     for (std::size_t i = 1; i + 1 < words_.size(); i += 2) {
       ast::MorphAnalysis analysis;
       if (!read_inflections(words_[i + 1], analysis.inflections)) return;
-      analysis.lemma = std::string(words_[i]);
+      analysis.lemma =
+          repair ? text_files::replace_invalid_utf8(words_[i]) : std::string(words_[i]);
       form.analyses.push_back(std::move(analysis));
     }
     forms.push_back(std::move(form));
   }
 
  private:
+  // The ICSI reader decodes bytes that are not UTF-8 as U+FFFD and keeps the line; so does
+  // ecgc, with a warning: such a form matches no typed word, such a lemma no token. In an
+  // inflection name they are a malformed name, as any character that is not a letter.
+  bool report_invalid_utf8(std::string_view line) {
+    std::size_t bad = text_files::find_invalid_utf8(line);
+    if (bad == std::string_view::npos) return false;
+    out_.report("morph-invalid-utf8", line.substr(bad, text_files::invalid_utf8_run(line, bad)),
+                "bytes that are not valid UTF-8 in a word-form line; the ICSI reader reads "
+                "them as U+FFFD and keeps the line, and so does ecgc, so no typed word "
+                "matches this form: save the file as UTF-8");
+    return true;
+  }
+
   // `Singular/PresentTense/ThirdPerson` (or with ','): a set, stored sorted.
   bool read_inflections(std::string_view field, std::vector<std::string>& out) {
     out.reserve(1 + static_cast<std::size_t>(std::count_if(

@@ -126,6 +126,26 @@ inline std::size_t invalid_utf8_run(std::string_view s, std::size_t pos) {
   return end > pos ? end - pos : 1;
 }
 
+// `s` with every byte of an invalid UTF-8 sequence replaced by U+FFFD, which is what Java's
+// UTF-8 reader (and so every ICSI reader) makes of such bytes.
+inline std::string replace_invalid_utf8(std::string_view s) {
+  std::string out;
+  out.reserve(s.size() + 8);
+  std::size_t i = 0;
+  while (i < s.size()) {
+    char32_t cp = 0;
+    std::size_t n = static_cast<unsigned char>(s[i]) < 0x80 ? 1 : decode_utf8(s, i, cp);
+    if (n == 0) {
+      out += "\xEF\xBF\xBD";
+      ++i;
+      continue;
+    }
+    out.append(s.substr(i, n));
+    i += n;
+  }
+  return out;
+}
+
 // Reports for one file: spans from views into its text, and at most `limit` diagnostics so
 // that a binary or garbage file yields a readable report instead of one line per byte.
 class FileReporter {
