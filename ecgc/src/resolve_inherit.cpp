@@ -144,6 +144,7 @@ void merge_role(ResolveContext& ctx, std::vector<RoleInfo>& mine, NameIndex& ind
     *it = inherited;
     return;
   }
+  if (mt.lattice == pt.lattice && incomplete(ctx, mt)) return;  // see merge_constituent
   std::string problem = mt.lattice != pt.lattice ? "types from different lattices"
                         : g.subtype(pt, mt)      ? "a wider type than the inherited one"
                                                  : "incompatible types";
@@ -353,6 +354,9 @@ void merge_constituent(ResolveContext& ctx, std::vector<ConstituentInfo>& mine, 
     *it = inherited;
     return;
   }
+  // A type with an undefined ancestor may be below the inherited one through the missing
+  // parent: that parent's undefined-type error says it all.
+  if (incomplete(ctx, mt)) return;
   bool is_local = local.contains(it->name);
   auto& d = ctx.report("incompatible-role-override", is_local ? it->span : site.owner_span,
                        "constituent '" + it->name + "' of '" + std::string(site.owner) +
