@@ -1,6 +1,7 @@
 // Slot chains and constraint checks (ecg-language.md sections 4.3, 4.4, 4.7; checks K1-K6,
 // A9-A12). Each constraint is checked once, in the definition whose text holds it.
 #include <algorithm>
+#include <bit>
 
 #include "resolve_internal.hpp"
 
@@ -157,16 +158,43 @@ struct Site {
   std::string owner;
 };
 
+// Whether construction `c` or one above it declares, for the pole or feature block `step`
+// enters, a type that did not resolve: an inherited type then stands in for the missing one.
+bool pole_type_missing(const ResolveContext& ctx, Type c, const Step& step, std::string_view name) {
+  bool pole = step.kind == RoleInfo::Kind::Pole || step.kind == RoleInfo::Kind::Feature;
+  if (!pole || c.lattice != Lattice::Construction || !incomplete(ctx, c)) return false;
+  const Grammar& g = ctx.grammar;
+  auto missing = [&](std::uint32_t i) {
+    const ast::Definition& d = *g.constructions[i].def;
+    const ast::Block& b = step.kind == RoleInfo::Kind::Feature ? d.constructional
+                          : name == "f"                        ? d.form
+                                                               : d.meaning;
+    return b.type && !b.type->ontology && !g.find(Lattice::Schema, b.type->name);
+  };
+  const auto& ancestors = g.ancestors[static_cast<int>(Lattice::Construction)];
+  if (c.index >= ancestors.size()) return missing(c.index);
+  const TypeSet& up = ancestors[c.index];
+  for (std::size_t w = 0; w < up.bits.size(); ++w) {
+    for (std::uint64_t bits = up.bits[w]; bits != 0; bits &= bits - 1) {
+      auto i = static_cast<std::uint32_t>(w * 64 + static_cast<unsigned>(std::countr_zero(bits)));
+      if (missing(i)) return true;
+    }
+  }
+  return false;
+}
+
 // Whether a chain that failed at `failed_step` failed because of a name that did not resolve
 // (reported already): the type searched has an unresolved name (a missing parent may have
 // brought the role), or the previous step is untyped inside such a type (its declared type
-// may be the missing one).
+// may be the missing one), or the chain went through a pole or feature block whose declared
+// type did not resolve.
 bool walks_incomplete(const ResolveContext& ctx, Type context,
                       const std::vector<std::string>& parts, std::size_t failed_step) {
   std::optional<Type> before, current = context;
   for (std::size_t i = 0; i < failed_step && current && current->valid(); ++i) {
     std::optional<Step> step = find_step(ctx.grammar, *current, parts[i]);
     if (!step) return false;
+    if (pole_type_missing(ctx, *current, *step, parts[i])) return true;
     before = current;
     current = step->type;
   }
