@@ -2,11 +2,13 @@
 // then aborted the runtime), a construction over the table's 64 constituents (build refused
 // it, lint did not), a prefs file reaching outside its folder (allowed, and listed by
 // `lint --summary`), a symbolic link loop and a FIFO among the grammar files (errors with the
-// path, not hangs), and a build killed while writing (no temporary file left).
+// path, not hangs), a build killed while writing (no temporary file left), and a line longer
+// than kMaxLineBytes in each file kind (refused at its line and column).
 #include <catch2/catch.hpp>
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <fstream>
 
 #include "test_hostile_support.hpp"
@@ -128,5 +130,45 @@ TEST_CASE("a build killed while writing its table leaves no temporary file", "[e
                                        "build", prefs.string(), "-o", (dir / "en.ecgt").string()});
   CHECK(r.status == -1);  // ended by the signal
   CHECK(hostile::fs::is_empty(dir));
+  hostile::fs::remove_all(dir);
+}
+
+TEST_CASE("a line over 16384 bytes is refused in every file kind, at its line and column",
+          "[ecgc][hostile]") {
+  // The comment syntax of each kind, so that only the length is wrong.
+  const std::vector<std::pair<std::string, std::string>> kinds{
+      {"tiny.prefs", "// "},   {"tiny.grm", "// "},  {"tiny.ont", "// "},     {"tiny.tokens", "# "},
+      {"tiny.ecgmorph", "# "}, {"tiny.morph", "# "}, {"tiny.mappings", "// "}};
+  for (const auto& [file, comment] : kinds) {
+    INFO(file);
+    const path dir = hostile::scratch("long_line");
+    const path prefs = tiny_copy(dir);
+    std::string text = hostile::slurp(dir / file);
+    if (!text.empty() && text.back() != '\n') text += '\n';
+    const auto line = std::count(text.begin(), text.end(), '\n') + 1;
+    std::ofstream(dir / file, std::ios::binary | std::ios::trunc)
+        << text << comment << std::string(20000, 'x') << "\n";
+    const std::string where = (dir / file).lexically_normal().string() + ":" +
+                              std::to_string(line) + ":16385: error: this line is " +
+                              std::to_string(20000 + comment.size()) +
+                              " bytes long; a line is at most 16384 bytes (kMaxLineBytes), so "
+                              "nothing of this file is read [line-too-long]";
+    const hostile::Ran lint = ecgc({"lint", prefs.string()});
+    CHECK(lint.status == 1);
+    CHECK(lint.err.find(where) != std::string::npos);
+    const hostile::Ran build = ecgc({"build", prefs.string(), "-o", (dir / "t.ecgt").string()});
+    CHECK(build.status == 1);
+    CHECK_FALSE(hostile::fs::exists(dir / "t.ecgt"));
+    hostile::fs::remove_all(dir);
+  }
+}
+
+TEST_CASE("a line of exactly 16384 bytes is read", "[ecgc][hostile]") {
+  const path dir = hostile::scratch("long_line_ok");
+  const path prefs = tiny_copy(dir);
+  append(dir / "tiny.grm", "\n// " + std::string(16384 - 3, 'x') + "\n");
+  const hostile::Ran lint = ecgc({"lint", prefs.string()});
+  CHECK(lint.status == 0);
+  CHECK(lint.err.find("line-too-long") == std::string::npos);
   hostile::fs::remove_all(dir);
 }

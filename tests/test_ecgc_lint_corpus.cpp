@@ -105,6 +105,10 @@ TEST_CASE("lint corpus: generated inputs give exactly their golden diagnostics",
   fs::path grm = tmp.write("too-many-definitions.grm", text);
   CHECK(check_single_file(grm) ==
         read_expected(kLintDir / "generated/too-many-definitions.expected"));
+  // A comment line one byte over kMaxLineBytes after a definition: the file is not read.
+  fs::path wide = tmp.write("line-too-long.grm",
+                            "package lint\nschema Thing\n// " + std::string(16384 - 2, 'x') + "\n");
+  CHECK(check_single_file(wide) == read_expected(kLintDir / "generated/line-too-long.expected"));
 }
 
 TEST_CASE("every catalogue id has a golden file and an entry in docs/lint.md", "[lint][golden]") {
@@ -184,6 +188,5 @@ TEST_CASE("ignore keeps an identical inherited constraint out, as in the ICSI re
   std::string without = grammar;
   without.erase(without.find("      ignore self.m <--> v.m\n"), 29);
   tmp.write("grammar/case.grm", without);
-  CHECK(check_project(tmp.path(), true) ==
-        Strings{"constraints-do-not-unify grammar/case.grm:26"});
+  CHECK(check_project(tmp.path(), true) == Strings{"constraints-do-not-unify grammar/case.grm:26"});
 }

@@ -59,6 +59,7 @@ constexpr std::array kChecks{
     CheckInfo{"keyword-as-identifier", E, "a reserved keyword used as a name"},
     CheckInfo{"lexical-without-orth", E,
               "a concrete construction with no constituents and no orth"},
+    CheckInfo{"line-too-long", E, "a line longer than ecgc reads (16384 bytes)"},
     CheckInfo{"map-or-situation-dropped", W, "a map or situation definition (dropped by loading)"},
     CheckInfo{"mapping-bad-format", E, "a .mappings line without ` :: `"},
     CheckInfo{"mapping-repeated", W, "an ontology type mapped twice in .mappings"},

@@ -279,7 +279,9 @@ class ProjectLoader {
       diags_.report("missing-file", f.named_by, "cannot read " + f.path.string() + ": " + why);
       return std::nullopt;
     }
-    return p_.sources.add(f.path.string(), std::move(text));
+    FileId id = p_.sources.add(f.path.string(), std::move(text));
+    if (!text_files::check_line_lengths(id, p_.sources, diags_)) return std::nullopt;
+    return id;
   }
 
   std::vector<std::string> suffixes(std::string_view key,
@@ -448,6 +450,8 @@ std::optional<Project> load_project(const std::string& prefs_path, Diagnostics& 
   // sorted by path, and `a/../b.prefs` would sort apart from the files beside it.
   FileId file =
       project->sources.add(fs::path(prefs_path).lexically_normal().string(), std::move(text));
+  // A prefs file that is not read leaves an empty project: the one error says why.
+  if (!text_files::check_line_lengths(file, project->sources, diags)) return project;
   project->prefs = parse_prefs(file, project->sources, diags);
   ProjectLoader(*project, diags).run();
   return project;
@@ -460,6 +464,7 @@ std::optional<Project> load_single_file(const std::string& grm_path, Diagnostics
   fs::path dir = fs::path(grm_path).parent_path();
   project->base_dir = dir.empty() ? std::string(".") : dir.string();
   FileId file = project->sources.add(grm_path, std::move(text));
+  if (!text_files::check_line_lengths(file, project->sources, diags)) return project;
   ImportGroup group;
   group.path = grm_path;
   std::string package = "global";

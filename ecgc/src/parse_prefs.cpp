@@ -180,6 +180,7 @@ class PrefsReader {
     }
     FileId included = sources_.add(resolved.string(), std::move(text));
     prefs_.included_files.push_back(included);
+    if (!text_files::check_line_lengths(included, sources_, diags_)) return;
     read_prefs_file(included, depth + 1);
   }
 

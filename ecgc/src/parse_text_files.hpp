@@ -4,6 +4,7 @@
 // that token and inflection-table entries share. Private to ecgc.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -225,6 +226,21 @@ class FileReporter {
   std::size_t limit_;
   std::size_t count_ = 0;
 };
+
+// Refuses a file with a line longer than kMaxLineBytes: one error at the first such line, and
+// the caller reads nothing of the file. True when every line is within the bound.
+inline bool check_line_lengths(FileId file, const SourceManager& sources, Diagnostics& diags) {
+  std::string_view text = sources.text(file);
+  std::size_t start = find_overlong_line(text);
+  if (start == std::string_view::npos) return true;
+  std::size_t end = std::min(text.find_first_of("\r\n", start), text.size());
+  auto at = static_cast<std::uint32_t>(start + kMaxLineBytes);
+  diags.report("line-too-long", Span{file, at, at + 1},
+               "this line is " + std::to_string(end - start) + " bytes long; a line is at most " +
+                   std::to_string(kMaxLineBytes) +
+                   " bytes (kMaxLineBytes), so nothing of this file is read");
+  return false;
+}
 
 // is_identifier() with a fast path for plain ASCII names, which is what the large word-form
 // dictionaries hold (one call per inflection name, 150,000 calls for the CELEX one).

@@ -138,4 +138,15 @@ bool read_file(const std::string& path, std::string& out, std::string& why) {
   return true;
 }
 
+std::size_t find_overlong_line(std::string_view text) {
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find_first_of("\r\n", start);
+    if (end == std::string_view::npos) end = text.size();
+    if (end - start > kMaxLineBytes) return start;
+    start = end + 1;
+  }
+  return std::string_view::npos;
+}
+
 }  // namespace ecgc

@@ -62,6 +62,14 @@ class SourceManager {
 // later stage holds the whole text and its tokens in memory.
 inline constexpr std::uint64_t kMaxSourceFileBytes = std::uint64_t{64} << 20;
 
+// Lines longer than this are refused in every file kind ecgc reads (the longest line of the
+// ICSI grammars has 369 bytes): the readers, the diagnostics and the editor work line by line.
+inline constexpr std::size_t kMaxLineBytes = 16384;
+
+// The byte offset where the first line longer than kMaxLineBytes starts (LF, CR and CR LF end
+// lines), or std::string_view::npos.
+std::size_t find_overlong_line(std::string_view text);
+
 // Reads a whole file; returns false (and leaves `out` empty) when it cannot be read: it is
 // missing, a folder, a FIFO or device, a symbolic link loop, unreadable, or over
 // kMaxSourceFileBytes. The second form says which in `why`.
