@@ -1,6 +1,7 @@
 // Hostile use of the corpus tools: `ecg compare --list` on a store that does not exist says
 // so and creates nothing; `ecg compare` reads a store it cannot write; a corpus path that is
-// not UTF-8 is refused by name instead of aborting.
+// not UTF-8 is refused by name instead of aborting; a corpus file over its size or line bound
+// is refused before it is read whole.
 #include <catch2/catch.hpp>
 
 #include <sys/stat.h>
@@ -8,6 +9,7 @@
 
 #include <fstream>
 
+#include "construe/corpus/corpus.hpp"
 #include "test_hostile_support.hpp"
 
 using hostile::fs::path;
@@ -80,5 +82,38 @@ TEST_CASE("ecg eval refuses a corpus path that is not UTF-8 by name", "[eval][ho
   CHECK(r.status == 2);
   CHECK(r.err.find("ecg eval: the corpus path '") == 0);
   CHECK(r.err.find("caf\\xe9.corpus' is not valid UTF-8 (byte ") != std::string::npos);
+  hostile::fs::remove_all(dir);
+}
+
+TEST_CASE("a corpus line or file over its bound is refused with the bound", "[eval][hostile]") {
+  namespace corpus = construe::corpus;
+  const path dir = hostile::scratch("corpus_bounds");
+  const path wide = dir / "wide.corpus";
+  std::ofstream(wide, std::ios::binary)
+      << "=== one\n> move north\n# " << std::string(corpus::kMaxCorpusLineBytes, 'x') << "\n";
+  auto r = corpus::read_corpus_file(wide.string());
+  REQUIRE(r.has_error());
+  CHECK(r.error().message == wide.string() + ":3: the line is " +
+                                 std::to_string(corpus::kMaxCorpusLineBytes + 2) +
+                                 " bytes; a corpus line is at most " +
+                                 std::to_string(corpus::kMaxCorpusLineBytes) + " bytes");
+  const path big = dir / "big.corpus";
+  {
+    std::ofstream out(big, std::ios::binary);
+    out << "=== one\n> move north\n";
+    const std::string comment = "# " + std::string(1000, 'x') + "\n";
+    for (std::uintmax_t n = 0; n * comment.size() <= corpus::kMaxCorpusBytes; ++n)
+      out << comment;
+  }
+  r = corpus::read_corpus_file(big.string());
+  REQUIRE(r.has_error());
+  CHECK(r.error().message.find(": the file is ") != std::string::npos);
+  CHECK(r.error().message.find("; a corpus file is at most 16777216 bytes") != std::string::npos);
+  // A FIFO is refused at once instead of blocking the reader.
+  const path fifo = dir / "pipe.corpus";
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  r = corpus::read_corpus_file(fifo.string());
+  REQUIRE(r.has_error());
+  CHECK(r.error().message == "cannot read corpus file " + fifo.string());
   hostile::fs::remove_all(dir);
 }

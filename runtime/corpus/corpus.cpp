@@ -34,7 +34,23 @@ bool Item::has_tag(std::string_view t) const {
   return std::find(tags.begin(), tags.end(), t) != tags.end();
 }
 
+// Refuses what is not a regular file (a FIFO would block) or is over kMaxCorpusBytes, before
+// anything is read.
+std::optional<Error> check_corpus_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return Error{"cannot read corpus file " + path};
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) return Error{"cannot read corpus file " + path};
+  if (size > kMaxCorpusBytes) {
+    return Error{path + ": the file is " + std::to_string(size) +
+                 " bytes; a corpus file is at most " + std::to_string(kMaxCorpusBytes) + " bytes"};
+  }
+  return std::nullopt;
+}
+
 Result<std::vector<Item>, Error> read_corpus_file(const std::string& path) {
+  if (auto refused = check_corpus_file(path)) return *refused;
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{"cannot read corpus file " + path};
   std::vector<Item> items;
@@ -46,6 +62,11 @@ Result<std::vector<Item>, Error> read_corpus_file(const std::string& path) {
   };
   while (std::getline(in, raw)) {
     ++line;
+    if (raw.size() > kMaxCorpusLineBytes) {
+      return fail("the line is " + std::to_string(raw.size()) +
+                  " bytes; a corpus line is at most " + std::to_string(kMaxCorpusLineBytes) +
+                  " bytes");
+    }
     std::string_view s = trim(raw);
     if (s.empty() || s.front() == '#') continue;
     if (s.substr(0, 4) == "=== ") {

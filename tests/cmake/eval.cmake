@@ -10,5 +10,5 @@ add_dependencies(test_eval ecg ecgc grammar_en-robot grammar_es-robot)
 # Hostile use of the corpus tools: a missing or read-only store, a corpus path not in UTF-8.
 construe_add_test(test_eval_hostile
   SOURCES test_eval_hostile.cpp
-  LIBS nlohmann_json::nlohmann_json)
+  LIBS construe_corpus nlohmann_json::nlohmann_json)
 add_dependencies(test_eval_hostile ecg grammar_en-robot)

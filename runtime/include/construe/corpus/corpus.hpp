@@ -1,6 +1,8 @@
 // Reading corpus files (docs/corpus.md) and checking SemSpec facts against an analysis.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -50,6 +52,11 @@ struct Corpus {
   std::vector<std::string> files;
   std::vector<Item> items;
 };
+
+// Bounds on a corpus file (docs/limits.md): its size, checked before anything is read, and
+// the length of a line, which may hold an inline n-tuple of up to 4 MiB of JSON.
+inline constexpr std::uintmax_t kMaxCorpusBytes = std::uintmax_t{16} << 20;
+inline constexpr std::size_t kMaxCorpusLineBytes = (std::size_t{4} << 20) + 4096;
 
 // One file; errors name the file and line.
 Result<std::vector<Item>, Error> read_corpus_file(const std::string& path);
