@@ -19,6 +19,8 @@
 #include "construe/corpus/corpus.hpp"
 #include "test_analyzer_support.hpp"
 
+using analyzer_test::best_constructions;
+using analyzer_test::joined;
 using construe::AnalysisResult;
 using construe::Table;
 namespace corpus = construe::corpus;
@@ -92,24 +94,6 @@ std::vector<std::string> words(const std::string& s) {
   return out;
 }
 
-std::vector<std::string> tree_constructions(const Table& t, const AnalysisResult& r) {
-  std::vector<std::string> out;
-  if (r.analyses.empty()) return out;
-  for (const construe::ConstructNode& n : r.analyses.front().tree) {
-    out.push_back(std::string(t.construction_name(n.construction)) + " " + std::to_string(n.begin) +
-                  " " + std::to_string(n.end));
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-std::string joined(const std::vector<std::string>& v, const char* sep = ", ") {
-  std::string out;
-  for (const std::string& s : v)
-    out += (out.empty() ? "" : sep) + s;
-  return out;
-}
-
 std::string kind_of(const AnalysisResult& r) {
   if (r.ok) return "complete";
   return r.partial ? "partial" : "none";
@@ -146,8 +130,8 @@ void check_item(const Table& t, const corpus::Item& item, const IcsiRecord* icsi
     }
   }
   std::sort(want_cxns.begin(), want_cxns.end());
-  if (!want_cxns.empty() && want_cxns != tree_constructions(t, r)) {
-    fail(turn.line, "constructions are " + joined(tree_constructions(t, r)));
+  if (!want_cxns.empty() && want_cxns != best_constructions(t, r)) {
+    fail(turn.line, "constructions are " + joined(best_constructions(t, r)));
   }
   if (!icsi) return fail(item.line, "no such sentence in the ICSI file");
   if (icsi->sentence != turn.utterance)

@@ -55,25 +55,6 @@ std::vector<IcsiAnalysis> read_base_old_analyses() {
   return out;
 }
 
-std::vector<std::string> our_constructions(const construe::Table& t,
-                                           const construe::AnalysisResult& r) {
-  std::vector<std::string> out;
-  if (r.analyses.empty()) return out;
-  for (const construe::ConstructNode& n : r.analyses.front().tree) {
-    out.push_back(std::string(t.construction_name(n.construction)) + " " + std::to_string(n.begin) +
-                  " " + std::to_string(n.end));
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-std::string joined(const std::vector<std::string>& v) {
-  std::string s;
-  for (const std::string& x : v)
-    s += (s.empty() ? "" : ", ") + x;
-  return s;
-}
-
 }  // namespace
 
 TEST_CASE("base_old: every sentence ICSI analyses gets ICSI's constructions and spans",
@@ -93,6 +74,7 @@ TEST_CASE("base_old: every sentence ICSI analyses gets ICSI's constructions and 
     construe::Analyzer analyzer(*t);
     construe::AnalysisResult r = analyzer.analyze(a.sentence);
     CHECK(r.ok);
-    CHECK(joined(our_constructions(*t, r)) == joined(a.constructions));
+    CHECK(analyzer_test::joined(analyzer_test::best_constructions(*t, r)) ==
+          analyzer_test::joined(a.constructions));
   }
 }

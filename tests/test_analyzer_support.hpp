@@ -1,8 +1,10 @@
 // Shared by the analyzer tests (tests/test_analyzer*.cpp): the tables they run on, the
 // compRobots sentences of the ICSI reference file, and a printable form of a construction
-// tree so that trees of the fast and the reference analyzer compare as strings.
+// tree so that trees of the fast and the reference analyzer compare as strings, and the
+// construction list of a best analysis as the ICSI comparisons read it.
 #pragma once
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -83,6 +85,27 @@ inline std::string tree_text(const construe::Table& t, const construe::Analysis&
     if (!out.empty()) out += " ";
     tree_text(t, a.tree, candidates, r, out);
   }
+  return out;
+}
+
+// The constructions of the best analysis as "NAME FROM TO" (token spans), sorted: the form
+// the ICSI analyzer's "Constructions Used" lists are compared in. Empty without an analysis.
+inline std::vector<std::string> best_constructions(const construe::Table& t,
+                                                   const construe::AnalysisResult& r) {
+  std::vector<std::string> out;
+  if (r.analyses.empty()) return out;
+  for (const construe::ConstructNode& n : r.analyses.front().tree) {
+    out.push_back(std::string(t.construction_name(n.construction)) + " " + std::to_string(n.begin) +
+                  " " + std::to_string(n.end));
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+inline std::string joined(const std::vector<std::string>& v, const char* sep = ", ") {
+  std::string out;
+  for (const std::string& s : v)
+    out += (out.empty() ? "" : sep) + s;
   return out;
 }
 

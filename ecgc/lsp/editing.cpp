@@ -5,6 +5,7 @@
 #include <regex>
 
 #include "ecgc/checks.hpp"
+#include "ecgc/suggest.hpp"
 #include "ecgc/suppress.hpp"
 #include "session.hpp"
 
@@ -111,38 +112,6 @@ void chain_completions(Completions& c, const Place& place, std::string_view chai
 
 // ---- code actions ----------------------------------------------------------------------
 
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j)
-    row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
-// The nearest of `names` to `wrong`, close enough to be a misspelling (a third of its
-// length, at least one edit); "" when none is.
-std::string nearest(std::string_view wrong, const std::vector<std::string_view>& names) {
-  std::string best;
-  std::size_t best_distance = std::max<std::size_t>(1, wrong.size() / 3) + 1;
-  for (std::string_view n : names) {
-    if (n == wrong) continue;
-    std::size_t d = edit_distance(wrong, n);
-    if (d < best_distance) {
-      best_distance = d;
-      best = n;
-    }
-  }
-  return best;
-}
-
 std::vector<std::string_view> names_of(const Grammar& g, std::initializer_list<Lattice> lattices) {
   std::vector<std::string_view> out;
   for (Lattice l : lattices) {
@@ -194,10 +163,10 @@ std::optional<json> fix_for(const Session& s, const LoadedProject& p, FileId fil
     std::smatch m;
     if (std::regex_search(message, m, kMeant)) replacement = m[1].str();
   } else if (code == "unknown-ontology-type") {
-    replacement = nearest(wrong, names_of(g, {Lattice::Ontology}));
+    replacement = nearest_name(wrong, names_of(g, {Lattice::Ontology}));
   } else {
-    replacement = nearest(wrong, names_of(g, {Lattice::Construction, Lattice::Schema, Lattice::Map,
-                                              Lattice::Situation}));
+    replacement = nearest_name(wrong, names_of(g, {Lattice::Construction, Lattice::Schema,
+                                                   Lattice::Map, Lattice::Situation}));
   }
   if (replacement.empty() || wrong.find_first_of(" \t\n") != std::string::npos) return std::nullopt;
   return quick_fix("Change '" + wrong + "' to '" + replacement + "'", uri,

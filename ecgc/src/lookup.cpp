@@ -41,20 +41,6 @@ Span declaration_of(const Grammar& g, Type t) {
 
 namespace {
 
-Lattice lattice_of(ast::DefinitionKind k) {
-  switch (k) {
-    case ast::DefinitionKind::Schema:
-      return Lattice::Schema;
-    case ast::DefinitionKind::Construction:
-      return Lattice::Construction;
-    case ast::DefinitionKind::Map:
-      return Lattice::Map;
-    case ast::DefinitionKind::Situation:
-      return Lattice::Situation;
-  }
-  return Lattice::Schema;
-}
-
 // Where a chain step leads: the declaration of the role, evoked element or constituent it
 // names, and that one's type. Poles (m, f) and DS lead on without a declaration to show.
 struct StepTarget {

@@ -23,6 +23,20 @@ std::string_view lattice_name(Lattice l) {
   return "?";
 }
 
+Lattice lattice_of(ast::DefinitionKind k) {
+  switch (k) {
+    case ast::DefinitionKind::Schema:
+      return Lattice::Schema;
+    case ast::DefinitionKind::Construction:
+      return Lattice::Construction;
+    case ast::DefinitionKind::Map:
+      return Lattice::Map;
+    case ast::DefinitionKind::Situation:
+      return Lattice::Situation;
+  }
+  return Lattice::Schema;
+}
+
 bool ConstraintInfo::overridable() const {
   if (source == nullptr) return true;
   return source->op == ast::ConstraintOp::Assign || source->op == ast::ConstraintOp::Negate ||

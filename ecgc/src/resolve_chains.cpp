@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 
+#include "ecgc/suggest.hpp"
 #include "resolve_internal.hpp"
 
 namespace ecgc {
@@ -105,32 +106,8 @@ ChainResolution resolve_chain(const Grammar& g, Type context,
 namespace detail {
 namespace {
 
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j)
-    row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
 std::string suggestion(const std::vector<std::string>& names, std::string_view wrong) {
-  std::string best;
-  std::size_t best_d = std::max<std::size_t>(2, wrong.size() / 3) + 1;
-  for (const std::string& n : names) {
-    std::size_t d = edit_distance(n, wrong);
-    if (d < best_d) {
-      best_d = d;
-      best = n;
-    }
-  }
+  std::string best = nearest_name(wrong, std::span<const std::string>(names));
   return best.empty() ? "" : "; did you mean '" + best + "'?";
 }
 

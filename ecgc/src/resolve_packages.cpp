@@ -168,20 +168,6 @@ void report_unreached(ResolveContext& ctx, const PackageIndex& ix,
   }
 }
 
-Lattice lattice_of(ast::DefinitionKind k) {
-  switch (k) {
-    case ast::DefinitionKind::Schema:
-      return Lattice::Schema;
-    case ast::DefinitionKind::Construction:
-      return Lattice::Construction;
-    case ast::DefinitionKind::Map:
-      return Lattice::Map;
-    case ast::DefinitionKind::Situation:
-      return Lattice::Situation;
-  }
-  return Lattice::Schema;
-}
-
 void add_definition(ResolveContext& ctx, const ast::Definition& d) {
   Grammar& g = ctx.grammar;
   Lattice l = lattice_of(d.kind);

@@ -21,6 +21,8 @@ inline constexpr std::uint32_t kNoIndex = 0xffffffffu;
 enum class Lattice : std::uint8_t { Schema, Construction, Map, Situation, Ontology };
 
 std::string_view lattice_name(Lattice l);  // "schema", "construction", ...
+// The lattice a definition of kind `k` belongs to.
+Lattice lattice_of(ast::DefinitionKind k);
 
 // A type in one of the lattices.
 struct Type {
