@@ -346,7 +346,7 @@ TEST_CASE("garbage: every reader returns with diagnostics, never more than a cap
       CHECK(p.diags.items().size() <= 101);
       if (std::string_view(name) == "binary" || std::string_view(name) == "NUL in the middle") {
         REQUIRE_FALSE(p.diags.items().empty());
-        CHECK(p.diags.items().front().check == "unknown-character");
+        CHECK(p.diags.items().front().check == ecgc::CheckId::UnknownCharacter);
       }
     }
   }

@@ -116,9 +116,10 @@ Loaded load(const std::string& prefs) {
   REQUIRE(l.project);
   l.diags.sort_and_dedupe(l.project->sources);
   for (const ecgc::Diagnostic& d : l.diags.items()) {
-    if (kReaderChecks.count(d.check) == 0) continue;
+    const std::string check(ecgc::check_name(d.check));
+    if (kReaderChecks.count(check) == 0) continue;
     std::string path(l.project->sources.path(d.span.file));
-    l.reader_diagnostics.push_back(d.check + " " + fs::path(path).filename().string() + ":" +
+    l.reader_diagnostics.push_back(check + " " + fs::path(path).filename().string() + ":" +
                                    std::to_string(l.project->sources.line_col(d.span).line));
   }
   return l;
@@ -150,7 +151,8 @@ TEST_CASE("icsi: compRobots.prefs", "[files][icsi]") {
                 "mapping-repeated robot.mappings:24", "inflection-repeated-key core.morph:12",
                 "inflection-repeated-key core.morph:30"});
   for (const auto& d : l.diags.items()) {
-    if (kReaderChecks.count(d.check)) CHECK(d.severity == ecgc::Severity::Warning);
+    if (kReaderChecks.count(std::string(ecgc::check_name(d.check))))
+      CHECK(d.severity == ecgc::Severity::Warning);
   }
 
   REQUIRE(p.groups.size() == 3);

@@ -199,7 +199,8 @@ TEST_CASE("load: missing files are reported at the prefs line naming them", "[fi
   CHECK(project->groups.empty());
   const auto& items = diags.items();
   auto commented = std::find_if(items.begin(), items.end(), [](const ecgc::Diagnostic& d) {
-    return d.check == "missing-file" && d.message.find("no comments") != std::string::npos;
+    return d.check == ecgc::CheckId::MissingFile &&
+           d.message.find("no comments") != std::string::npos;
   });
   CHECK(commented != items.end());
   CHECK(project->sources.line_col(items.back().span).column == 16);  // MAPPING_PATH's value

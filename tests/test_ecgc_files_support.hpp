@@ -39,7 +39,7 @@ inline std::vector<std::string> summary(ecgc::Diagnostics& diags,
       where = std::filesystem::path(std::string(sources.path(d.span.file))).filename().string() +
               ":" + where;
     }
-    out.push_back(d.check + " " + where);
+    out.push_back(std::string(ecgc::check_name(d.check)) + " " + where);
   }
   return out;
 }
@@ -48,10 +48,10 @@ inline std::vector<std::string> summary(Parsed& p) {
   return summary(p.diags, p.sources, p.file);
 }
 
-inline std::size_t count_check(const ecgc::Diagnostics& diags, std::string_view check) {
+inline std::size_t count_check(const ecgc::Diagnostics& diags, ecgc::CheckRef check) {
   std::size_t n = 0;
   for (const ecgc::Diagnostic& d : diags.items())
-    n += d.check == check ? 1 : 0;
+    n += d.check == check.check() ? 1 : 0;
   return n;
 }
 

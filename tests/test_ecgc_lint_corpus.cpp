@@ -6,6 +6,7 @@
 #include <map>
 #include <regex>
 #include <set>
+#include <stdexcept>
 
 #include "ecgc/checks.hpp"
 #include "ecgc/grammar.hpp"
@@ -154,6 +155,43 @@ TEST_CASE("docs/lint.md gives each check the catalogue's severity", "[lint][docs
     std::string entry = doc.substr(at, next == std::string::npos ? next : next - at);
     std::string severity = c.severity == ecgc::Severity::Error ? "error" : "warning";
     CHECK(entry.find("Severity: " + severity) != std::string::npos);
+  }
+}
+
+// An id written at a report is looked up when ecgc is compiled: one missing from the table
+// does not compile. These hold at compile time too.
+static_assert(ecgc::CheckRef("undefined-type").check() == ecgc::CheckId::UndefinedType);
+static_assert(ecgc::check_name(ecgc::CheckId::LineTooLong) == "line-too-long");
+static_assert(!ecgc::find_check_id("undefined-types"));
+
+TEST_CASE("each check's id, enum value and table entry agree", "[lint][catalogue]") {
+  std::size_t i = 0;
+  for (const ecgc::CheckInfo& c : ecgc::check_catalogue()) {
+    INFO(c.id);
+    CHECK(static_cast<std::size_t>(c.check) == i++);
+    CHECK(ecgc::find_check_id(c.id) == c.check);
+    CHECK(ecgc::check_name(c.check) == c.id);
+    CHECK(ecgc::CheckRef(std::string_view(c.id)).check() == c.check);
+  }
+  CHECK_THROWS_AS(ecgc::CheckRef(std::string_view("no-such-check")), std::invalid_argument);
+}
+
+TEST_CASE("no check id is compared as text outside the catalogue", "[lint][catalogue]") {
+  // Ids are compared as CheckId; the catalogue's lookup is the one place they are text.
+  std::set<std::string> ids;
+  for (const ecgc::CheckInfo& c : ecgc::check_catalogue())
+    ids.insert(std::string(c.id));
+  const std::regex compared(R"re((==|!=)\s*"([a-z0-9-]+)"|"([a-z0-9-]+)"\s*(==|!=))re");
+  for (const auto& e : fs::recursive_directory_iterator(fs::path(CONSTRUE_SOURCE_DIR) / "ecgc")) {
+    const std::string ext = e.path().extension().string();
+    if (!e.is_regular_file() || (ext != ".cpp" && ext != ".hpp")) continue;
+    const std::string text = slurp(e.path());
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), compared);
+         it != std::sregex_iterator(); ++it) {
+      const std::string id = (*it)[2].matched ? (*it)[2].str() : (*it)[3].str();
+      INFO(e.path().string() << ": " << it->str());
+      CHECK(ids.count(id) == 0);
+    }
   }
 }
 

@@ -53,7 +53,8 @@ inline Strings summary(ecgc::Diagnostics& diags, const ecgc::SourceManager& sour
     std::string file = d.span.file.valid()
                            ? relative_to(std::string(sources.path(d.span.file)), base)
                            : std::string("-");
-    out.push_back(d.check + " " + file + ":" + std::to_string(sources.line_col(d.span).line));
+    out.push_back(std::string(ecgc::check_name(d.check)) + " " + file + ":" +
+                  std::to_string(sources.line_col(d.span).line));
   }
   return out;
 }

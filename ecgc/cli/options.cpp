@@ -62,13 +62,17 @@ namespace {
 
 // A warning that --strict makes an error is reported whatever -w says.
 bool promoted(const Diagnostic& d, const OutputOptions& out) {
-  const CheckInfo* check = find_check(d.check);
-  return out.strict && check && check->icsi_tolerates;
+  return out.strict && check_info(d.check).icsi_tolerates;
 }
 
 }  // namespace
 
 void apply_severity_options(Diagnostics& diags, const OutputOptions& out) {
+  // parse_command has refused ids the catalogue lacks.
+  std::vector<CheckId> disabled;
+  for (const std::string& id : out.disabled) {
+    if (std::optional<CheckId> c = find_check_id(id)) disabled.push_back(*c);
+  }
   auto& items = diags.items();
   items.erase(std::remove_if(items.begin(), items.end(),
                              [&](const Diagnostic& d) {
@@ -76,8 +80,8 @@ void apply_severity_options(Diagnostics& diags, const OutputOptions& out) {
                                  return false;
                                }
                                if (out.no_warnings) return true;
-                               return std::find(out.disabled.begin(), out.disabled.end(),
-                                                d.check) != out.disabled.end();
+                               return std::find(disabled.begin(), disabled.end(), d.check) !=
+                                      disabled.end();
                              }),
               items.end());
   for (Diagnostic& d : items) {

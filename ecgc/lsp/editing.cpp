@@ -133,11 +133,13 @@ json quick_fix(const std::string& title, const std::string& uri, const json& ran
 
 std::optional<json> fix_for(const Session& s, const LoadedProject& p, FileId file,
                             const std::string& uri, const json& d) {
-  std::string code =
-      d.contains("code") && d["code"].is_string() ? d["code"].get<std::string>() : "";
+  // The code the client sends back is the check's id: read through the catalogue.
+  std::optional<CheckId> code;
+  if (d.contains("code") && d["code"].is_string())
+    code = find_check_id(d["code"].get<std::string>());
   std::string message = d.value("message", std::string());
   const Grammar& g = p.grammar;
-  if (code == "file-without-package") {
+  if (code == CheckId::FileWithoutPackage) {
     // The fix keeps the meaning: the package the file inherits, written out.
     static const std::regex kInherited(R"(previous file \('([^']+)'\))");
     std::smatch m;
@@ -146,7 +148,8 @@ std::optional<json> fix_for(const Session& s, const LoadedProject& p, FileId fil
     return quick_fix("Add 'package " + m[1].str() + "'", uri, {{"start", start}, {"end", start}},
                      "package " + m[1].str() + "\n", d);
   }
-  if (code != "undefined-type" && code != "unknown-ontology-type" && code != "unknown-role") {
+  if (code != CheckId::UndefinedType && code != CheckId::UnknownOntologyType &&
+      code != CheckId::UnknownRole) {
     return std::nullopt;
   }
   std::optional<Position> b = position_from_json(d.at("range").at("start"));
@@ -158,11 +161,11 @@ std::optional<json> fix_for(const Session& s, const LoadedProject& p, FileId fil
   std::string wrong(text.substr(from, to - from));
   if (!wrong.empty() && wrong.front() == '@') wrong.erase(0, 1), ++from;
   std::string replacement;
-  if (code == "unknown-role") {
+  if (code == CheckId::UnknownRole) {
     static const std::regex kMeant(R"(did you mean '([^']+)')");
     std::smatch m;
     if (std::regex_search(message, m, kMeant)) replacement = m[1].str();
-  } else if (code == "unknown-ontology-type") {
+  } else if (code == CheckId::UnknownOntologyType) {
     replacement = nearest_name(wrong, names_of(g, {Lattice::Ontology}));
   } else {
     replacement = nearest_name(wrong, names_of(g, {Lattice::Construction, Lattice::Schema,

@@ -42,7 +42,7 @@ json diagnostic_json(const Session& s, const LoadedProject& p, const LineMap& ma
                      const Diagnostic& d) {
   json j = {{"range", range_json(map, d.span.begin, d.span.end)},
             {"severity", d.severity == Severity::Error ? 1 : 2},
-            {"code", d.check},
+            {"code", check_name(d.check)},
             {"source", "ecgc"},
             {"message", d.message}};
   if (!d.notes.empty()) {

@@ -8,11 +8,10 @@
 
 namespace ecgc {
 
-Diagnostic& Diagnostics::report(std::string_view check, Span span, std::string message) {
-  const CheckInfo* info = find_check(check);
+Diagnostic& Diagnostics::report(CheckRef check, Span span, std::string message) {
   Diagnostic d;
-  d.severity = info ? info->severity : Severity::Error;
-  d.check = std::string(check);
+  d.check = check.check();
+  d.severity = check_info(d.check).severity;
   d.span = span;
   d.message = std::move(message);
   items_.push_back(std::move(d));
@@ -36,8 +35,8 @@ std::size_t Diagnostics::warning_count() const {
 void Diagnostics::sort_and_dedupe(const SourceManager& sources) {
   // Keys computed once: a line and column cost a scan of the line, and a comparison sort
   // asks for each key many times (slow with many diagnostics on one very long line).
-  using Key = std::tuple<std::string_view, std::uint32_t, std::uint32_t, std::string_view,
-                         std::string_view>;
+  // CheckId order is the order of the ids (the catalogue is sorted).
+  using Key = std::tuple<std::string_view, std::uint32_t, std::uint32_t, CheckId, std::string_view>;
   std::vector<Key> keys;
   keys.reserve(items_.size());
   for (const Diagnostic& d : items_) {
@@ -110,7 +109,7 @@ void print_excerpt(std::ostream& out, const SourceManager& sources, const Span& 
 void print_text(std::ostream& out, const Diagnostics& diags, const SourceManager& sources) {
   for (const Diagnostic& d : diags.items()) {
     print_location(out, sources, d.span);
-    out << severity_name(d.severity) << ": " << d.message << " [" << d.check << "]\n";
+    out << severity_name(d.severity) << ": " << d.message << " [" << check_name(d.check) << "]\n";
     print_excerpt(out, sources, d.span);
     for (const Note& n : d.notes) {
       if (n.span.file.valid()) print_location(out, sources, n.span);
@@ -134,7 +133,7 @@ void print_json(std::ostream& out, const Diagnostics& diags, const SourceManager
   for (const Diagnostic& d : diags.items()) {
     nlohmann::json j = location(d.span);
     j["severity"] = severity_name(d.severity);
-    j["check"] = d.check;
+    j["check"] = check_name(d.check);
     j["message"] = d.message;
     nlohmann::json notes = nlohmann::json::array();
     for (const Note& n : d.notes) {

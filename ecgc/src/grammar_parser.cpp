@@ -99,7 +99,7 @@ class GrammarParser {
 
   // Reports a syntax error, up to a limit per file: a file of garbage (binary, a truncated
   // dump) would otherwise bury the output under one error per definition attempt.
-  void report(std::string_view check, Span span, std::string message) {
+  void report(CheckRef check, Span span, std::string message) {
     if (++errors_ > kMaxSyntaxErrorsPerFile) {
       if (errors_ == kMaxSyntaxErrorsPerFile + 1) {
         diags_.report(check, span,
@@ -110,7 +110,7 @@ class GrammarParser {
     diags_.report(check, span, std::move(message));
   }
 
-  bool fail(std::string_view check, const Token& at, std::string message) {
+  bool fail(CheckRef check, const Token& at, std::string message) {
     report(check, at.span, std::move(message));
     if (current_) current_->damaged = true;
     return false;

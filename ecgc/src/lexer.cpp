@@ -108,7 +108,7 @@ class Lexer {
     return Span{file_, static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(e)};
   }
 
-  void error(std::string_view check, std::size_t b, std::size_t e, std::string message) {
+  void error(CheckRef check, std::size_t b, std::size_t e, std::string message) {
     if (++errors_ > kMaxLexErrorsPerFile) {
       if (errors_ == kMaxLexErrorsPerFile + 1) {
         diags_.report(check, span(b, e), "too many lexical errors in this file; stopping here");

@@ -178,7 +178,7 @@ class FileReporter {
   bool full() const { return count_ > limit_; }
 
   // Returns nullptr once the cap is reached (the caller must then not add notes).
-  Diagnostic* report(std::string_view check, Span where, std::string message) {
+  Diagnostic* report(CheckRef check, Span where, std::string message) {
     if (count_ == limit_) {
       ++count_;
       return &diags_.report(check, where,
@@ -188,7 +188,7 @@ class FileReporter {
     ++count_;
     return &diags_.report(check, where, std::move(message));
   }
-  Diagnostic* report(std::string_view check, std::string_view part, std::string message) {
+  Diagnostic* report(CheckRef check, std::string_view part, std::string message) {
     return report(check, span(part), std::move(message));
   }
 

@@ -126,7 +126,7 @@ class ReplyReader {
   }
 
  private:
-  void error(std::string_view check, std::string message) {
+  void error(CheckRef check, std::string message) {
     ++errors_;
     diags_.report(check, span_, std::move(message));
   }

@@ -48,7 +48,7 @@ struct ResolveContext {
   std::optional<Type> resolving;
   bool over_limit[5] = {};  // too-many-definitions reported for that lattice
 
-  Diagnostic& report(std::string_view check, Span span, std::string message) {
+  Diagnostic& report(CheckRef check, Span span, std::string message) {
     return diags.report(check, span, std::move(message));
   }
 };
@@ -108,7 +108,7 @@ std::optional<Type> resolve_type_name(ResolveContext& ctx, const ast::TypeRef& r
 void add_where_defined_note(ResolveContext& ctx, Diagnostic& d, std::string_view name);
 // Reports a use of the undefined `name`: an error with a where-defined note the first time,
 // a note on that error for the next few uses, a count for the rest.
-void report_missing(ResolveContext& ctx, std::string_view check, Span span, std::string message,
+void report_missing(ResolveContext& ctx, CheckRef check, Span span, std::string message,
                     const std::string& name);
 // Adds the "N more uses" notes, and to each unknown-package error the names the grammar
 // uses but lacks; called once at the end of resolution.

@@ -314,7 +314,7 @@ void add_where_defined_note(ResolveContext& ctx, Diagnostic& d, std::string_view
   }
 }
 
-void report_missing(ResolveContext& ctx, std::string_view check, Span span, std::string message,
+void report_missing(ResolveContext& ctx, CheckRef check, Span span, std::string message,
                     const std::string& name) {
   constexpr std::size_t kListedUses = 3;
   auto it = ctx.missing_names.find(name);

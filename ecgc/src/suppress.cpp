@@ -20,8 +20,8 @@ bool comment_only(std::string_view line) {
   return at != std::string_view::npos && blank(line.substr(0, comment));
 }
 
-bool names(std::string_view line, std::string_view check) {
-  std::vector<std::string> ids = ignored_checks(line);
+bool names(std::string_view line, CheckId check) {
+  std::vector<CheckId> ids = ignored_check_ids(line);
   return std::find(ids.begin(), ids.end(), check) != ids.end();
 }
 
@@ -55,6 +55,14 @@ std::vector<std::string> ignored_checks(std::string_view line) {
     ids.emplace_back(line.substr(start, i - start));
   }
   return ids;
+}
+
+std::vector<CheckId> ignored_check_ids(std::string_view line) {
+  std::vector<CheckId> out;
+  for (const std::string& id : ignored_checks(line)) {
+    if (std::optional<CheckId> c = find_check_id(id)) out.push_back(*c);
+  }
+  return out;
 }
 
 void apply_suppressions(Diagnostics& diags, const SourceManager& sources) {

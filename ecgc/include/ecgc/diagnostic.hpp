@@ -6,11 +6,10 @@
 #include <string_view>
 #include <vector>
 
+#include "ecgc/checks.hpp"
 #include "ecgc/source.hpp"
 
 namespace ecgc {
-
-enum class Severity { Warning, Error };
 
 struct Note {
   Span span;
@@ -19,7 +18,7 @@ struct Note {
 
 struct Diagnostic {
   Severity severity = Severity::Error;
-  std::string check;  // stable id from the lint catalogue, e.g. "undefined-type"
+  CheckId check{};  // its name, check_name(check), is the stable id, e.g. "undefined-type"
   Span span;
   std::string message;
   std::vector<Note> notes;
@@ -29,7 +28,7 @@ struct Diagnostic {
 class Diagnostics {
  public:
   // Reports `check` at `span` with the catalogue's severity for that check.
-  Diagnostic& report(std::string_view check, Span span, std::string message);
+  Diagnostic& report(CheckRef check, Span span, std::string message);
   void add(Diagnostic d) { items_.push_back(std::move(d)); }
   bool has_errors() const;
   std::size_t error_count() const;

@@ -16,8 +16,10 @@ inline constexpr std::string_view kIgnoreMarker = "ecgc-ignore";
 // Where the marker starts inside a comment on `line`, or npos.
 std::size_t ignore_marker_at(std::string_view line);
 
-// The check ids a line's suppression comment names (none without one).
+// The check ids a line's suppression comment names, as written (none without one).
 std::vector<std::string> ignored_checks(std::string_view line);
+// The checks a line's suppression comment names; ids the catalogue lacks are left out.
+std::vector<CheckId> ignored_check_ids(std::string_view line);
 
 // Drops the diagnostics a suppression comment silences.
 void apply_suppressions(Diagnostics& diags, const SourceManager& sources);
