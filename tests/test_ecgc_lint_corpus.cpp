@@ -6,6 +6,7 @@
 #include <map>
 #include <regex>
 #include <set>
+#include <stdexcept>
 
 #include "ecgc/checks.hpp"
 #include "ecgc/grammar.hpp"
@@ -105,6 +106,10 @@ TEST_CASE("lint corpus: generated inputs give exactly their golden diagnostics",
   fs::path grm = tmp.write("too-many-definitions.grm", text);
   CHECK(check_single_file(grm) ==
         read_expected(kLintDir / "generated/too-many-definitions.expected"));
+  // A comment line one byte over kMaxLineBytes after a definition: the file is not read.
+  fs::path wide = tmp.write("line-too-long.grm",
+                            "package lint\nschema Thing\n// " + std::string(16384 - 2, 'x') + "\n");
+  CHECK(check_single_file(wide) == read_expected(kLintDir / "generated/line-too-long.expected"));
 }
 
 TEST_CASE("every catalogue id has a golden file and an entry in docs/lint.md", "[lint][golden]") {
@@ -153,6 +158,43 @@ TEST_CASE("docs/lint.md gives each check the catalogue's severity", "[lint][docs
   }
 }
 
+// An id written at a report is looked up when ecgc is compiled: one missing from the table
+// does not compile. These hold at compile time too.
+static_assert(ecgc::CheckRef("undefined-type").check() == ecgc::CheckId::UndefinedType);
+static_assert(ecgc::check_name(ecgc::CheckId::LineTooLong) == "line-too-long");
+static_assert(!ecgc::find_check_id("undefined-types"));
+
+TEST_CASE("each check's id, enum value and table entry agree", "[lint][catalogue]") {
+  std::size_t i = 0;
+  for (const ecgc::CheckInfo& c : ecgc::check_catalogue()) {
+    INFO(c.id);
+    CHECK(static_cast<std::size_t>(c.check) == i++);
+    CHECK(ecgc::find_check_id(c.id) == c.check);
+    CHECK(ecgc::check_name(c.check) == c.id);
+    CHECK(ecgc::CheckRef(std::string_view(c.id)).check() == c.check);
+  }
+  CHECK_THROWS_AS(ecgc::CheckRef(std::string_view("no-such-check")), std::invalid_argument);
+}
+
+TEST_CASE("no check id is compared as text outside the catalogue", "[lint][catalogue]") {
+  // Ids are compared as CheckId; the catalogue's lookup is the one place they are text.
+  std::set<std::string> ids;
+  for (const ecgc::CheckInfo& c : ecgc::check_catalogue())
+    ids.insert(std::string(c.id));
+  const std::regex compared(R"re((==|!=)\s*"([a-z0-9-]+)"|"([a-z0-9-]+)"\s*(==|!=))re");
+  for (const auto& e : fs::recursive_directory_iterator(fs::path(CONSTRUE_SOURCE_DIR) / "ecgc")) {
+    const std::string ext = e.path().extension().string();
+    if (!e.is_regular_file() || (ext != ".cpp" && ext != ".hpp")) continue;
+    const std::string text = slurp(e.path());
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), compared);
+         it != std::sregex_iterator(); ++it) {
+      const std::string id = (*it)[2].matched ? (*it)[2].str() : (*it)[3].str();
+      INFO(e.path().string() << ": " << it->str());
+      CHECK(ids.count(id) == 0);
+    }
+  }
+}
+
 TEST_CASE("ignore keeps an identical inherited constraint out, as in the ICSI reader",
           "[lint][build]") {
   // Clause binds its meaning (a Giving) to the verb's; MoveClause binds the verb's meaning to
@@ -184,6 +226,5 @@ TEST_CASE("ignore keeps an identical inherited constraint out, as in the ICSI re
   std::string without = grammar;
   without.erase(without.find("      ignore self.m <--> v.m\n"), 29);
   tmp.write("grammar/case.grm", without);
-  CHECK(check_project(tmp.path(), true) ==
-        Strings{"constraints-do-not-unify grammar/case.grm:26"});
+  CHECK(check_project(tmp.path(), true) == Strings{"constraints-do-not-unify grammar/case.grm:26"});
 }

@@ -5,6 +5,7 @@
 #include <regex>
 
 #include "ecgc/checks.hpp"
+#include "ecgc/suggest.hpp"
 #include "ecgc/suppress.hpp"
 #include "session.hpp"
 
@@ -111,38 +112,6 @@ void chain_completions(Completions& c, const Place& place, std::string_view chai
 
 // ---- code actions ----------------------------------------------------------------------
 
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j)
-    row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
-// The nearest of `names` to `wrong`, close enough to be a misspelling (a third of its
-// length, at least one edit); "" when none is.
-std::string nearest(std::string_view wrong, const std::vector<std::string_view>& names) {
-  std::string best;
-  std::size_t best_distance = std::max<std::size_t>(1, wrong.size() / 3) + 1;
-  for (std::string_view n : names) {
-    if (n == wrong) continue;
-    std::size_t d = edit_distance(wrong, n);
-    if (d < best_distance) {
-      best_distance = d;
-      best = n;
-    }
-  }
-  return best;
-}
-
 std::vector<std::string_view> names_of(const Grammar& g, std::initializer_list<Lattice> lattices) {
   std::vector<std::string_view> out;
   for (Lattice l : lattices) {
@@ -164,11 +133,13 @@ json quick_fix(const std::string& title, const std::string& uri, const json& ran
 
 std::optional<json> fix_for(const Session& s, const LoadedProject& p, FileId file,
                             const std::string& uri, const json& d) {
-  std::string code =
-      d.contains("code") && d["code"].is_string() ? d["code"].get<std::string>() : "";
+  // The code the client sends back is the check's id: read through the catalogue.
+  std::optional<CheckId> code;
+  if (d.contains("code") && d["code"].is_string())
+    code = find_check_id(d["code"].get<std::string>());
   std::string message = d.value("message", std::string());
   const Grammar& g = p.grammar;
-  if (code == "file-without-package") {
+  if (code == CheckId::FileWithoutPackage) {
     // The fix keeps the meaning: the package the file inherits, written out.
     static const std::regex kInherited(R"(previous file \('([^']+)'\))");
     std::smatch m;
@@ -177,7 +148,8 @@ std::optional<json> fix_for(const Session& s, const LoadedProject& p, FileId fil
     return quick_fix("Add 'package " + m[1].str() + "'", uri, {{"start", start}, {"end", start}},
                      "package " + m[1].str() + "\n", d);
   }
-  if (code != "undefined-type" && code != "unknown-ontology-type" && code != "unknown-role") {
+  if (code != CheckId::UndefinedType && code != CheckId::UnknownOntologyType &&
+      code != CheckId::UnknownRole) {
     return std::nullopt;
   }
   std::optional<Position> b = position_from_json(d.at("range").at("start"));
@@ -189,15 +161,15 @@ std::optional<json> fix_for(const Session& s, const LoadedProject& p, FileId fil
   std::string wrong(text.substr(from, to - from));
   if (!wrong.empty() && wrong.front() == '@') wrong.erase(0, 1), ++from;
   std::string replacement;
-  if (code == "unknown-role") {
+  if (code == CheckId::UnknownRole) {
     static const std::regex kMeant(R"(did you mean '([^']+)')");
     std::smatch m;
     if (std::regex_search(message, m, kMeant)) replacement = m[1].str();
-  } else if (code == "unknown-ontology-type") {
-    replacement = nearest(wrong, names_of(g, {Lattice::Ontology}));
+  } else if (code == CheckId::UnknownOntologyType) {
+    replacement = nearest_name(wrong, names_of(g, {Lattice::Ontology}));
   } else {
-    replacement = nearest(wrong, names_of(g, {Lattice::Construction, Lattice::Schema, Lattice::Map,
-                                              Lattice::Situation}));
+    replacement = nearest_name(wrong, names_of(g, {Lattice::Construction, Lattice::Schema,
+                                                   Lattice::Map, Lattice::Situation}));
   }
   if (replacement.empty() || wrong.find_first_of(" \t\n") != std::string::npos) return std::nullopt;
   return quick_fix("Change '" + wrong + "' to '" + replacement + "'", uri,

@@ -4,6 +4,7 @@
 // that token and inflection-table entries share. Private to ecgc.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -126,6 +127,26 @@ inline std::size_t invalid_utf8_run(std::string_view s, std::size_t pos) {
   return end > pos ? end - pos : 1;
 }
 
+// `s` with every byte of an invalid UTF-8 sequence replaced by U+FFFD, which is what Java's
+// UTF-8 reader (and so every ICSI reader) makes of such bytes.
+inline std::string replace_invalid_utf8(std::string_view s) {
+  std::string out;
+  out.reserve(s.size() + 8);
+  std::size_t i = 0;
+  while (i < s.size()) {
+    char32_t cp = 0;
+    std::size_t n = static_cast<unsigned char>(s[i]) < 0x80 ? 1 : decode_utf8(s, i, cp);
+    if (n == 0) {
+      out += "\xEF\xBF\xBD";
+      ++i;
+      continue;
+    }
+    out.append(s.substr(i, n));
+    i += n;
+  }
+  return out;
+}
+
 // Reports for one file: spans from views into its text, and at most `limit` diagnostics so
 // that a binary or garbage file yields a readable report instead of one line per byte.
 class FileReporter {
@@ -157,7 +178,7 @@ class FileReporter {
   bool full() const { return count_ > limit_; }
 
   // Returns nullptr once the cap is reached (the caller must then not add notes).
-  Diagnostic* report(std::string_view check, Span where, std::string message) {
+  Diagnostic* report(CheckRef check, Span where, std::string message) {
     if (count_ == limit_) {
       ++count_;
       return &diags_.report(check, where,
@@ -167,7 +188,7 @@ class FileReporter {
     ++count_;
     return &diags_.report(check, where, std::move(message));
   }
-  Diagnostic* report(std::string_view check, std::string_view part, std::string message) {
+  Diagnostic* report(CheckRef check, std::string_view part, std::string message) {
     return report(check, span(part), std::move(message));
   }
 
@@ -205,6 +226,21 @@ class FileReporter {
   std::size_t limit_;
   std::size_t count_ = 0;
 };
+
+// Refuses a file with a line longer than kMaxLineBytes: one error at the first such line, and
+// the caller reads nothing of the file. True when every line is within the bound.
+inline bool check_line_lengths(FileId file, const SourceManager& sources, Diagnostics& diags) {
+  std::string_view text = sources.text(file);
+  std::size_t start = find_overlong_line(text);
+  if (start == std::string_view::npos) return true;
+  std::size_t end = std::min(text.find_first_of("\r\n", start), text.size());
+  auto at = static_cast<std::uint32_t>(start + kMaxLineBytes);
+  diags.report("line-too-long", Span{file, at, at + 1},
+               "this line is " + std::to_string(end - start) + " bytes long; a line is at most " +
+                   std::to_string(kMaxLineBytes) +
+                   " bytes (kMaxLineBytes), so nothing of this file is read");
+  return false;
+}
 
 // is_identifier() with a fast path for plain ASCII names, which is what the large word-form
 // dictionaries hold (one call per inflection name, 150,000 calls for the CELEX one).

@@ -168,20 +168,6 @@ void report_unreached(ResolveContext& ctx, const PackageIndex& ix,
   }
 }
 
-Lattice lattice_of(ast::DefinitionKind k) {
-  switch (k) {
-    case ast::DefinitionKind::Schema:
-      return Lattice::Schema;
-    case ast::DefinitionKind::Construction:
-      return Lattice::Construction;
-    case ast::DefinitionKind::Map:
-      return Lattice::Map;
-    case ast::DefinitionKind::Situation:
-      return Lattice::Situation;
-  }
-  return Lattice::Schema;
-}
-
 void add_definition(ResolveContext& ctx, const ast::Definition& d) {
   Grammar& g = ctx.grammar;
   Lattice l = lattice_of(d.kind);
@@ -328,7 +314,7 @@ void add_where_defined_note(ResolveContext& ctx, Diagnostic& d, std::string_view
   }
 }
 
-void report_missing(ResolveContext& ctx, std::string_view check, Span span, std::string message,
+void report_missing(ResolveContext& ctx, CheckRef check, Span span, std::string message,
                     const std::string& name) {
   constexpr std::size_t kListedUses = 3;
   auto it = ctx.missing_names.find(name);
