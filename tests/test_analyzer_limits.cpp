@@ -98,7 +98,10 @@ TEST_CASE("200 words are refused by default and bounded when allowed", "[analyze
 
   AnalyzerOptions wide;
   wide.max_words = 256;
-  wide.timeout_ms = 500;  // 50 stacked attachments and no verb: the search runs into a limit
+  wide.timeout_ms = 500;
+  // 50 stacked attachments and no verb: a search with few unifications to spend runs into
+  // that limit however fast the machine (with the default budget it may finish in time).
+  wide.max_unifications = 2000;
   Analyzer allowed(t, wide);
   r = timed(allowed, words);
   INFO(r.result.error);
