@@ -1,6 +1,7 @@
 #include "construe/serve/http.hpp"
 
 #include <sys/socket.h>
+#include <unistd.h>
 
 #include <boost/asio.hpp>
 #include <boost/beast/core.hpp>
@@ -9,6 +10,7 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <system_error>
 #include <thread>
 
 namespace construe::serve {
@@ -31,6 +33,7 @@ namespace {
 struct Shared {
   HttpOptions options;
   Handler handler;
+  tcp protocol = tcp::v4();
   std::mutex mutex;
   std::condition_variable idle;
   std::set<int> open;  // native handles of the open connections
@@ -95,8 +98,18 @@ void serve_connection(Shared& shared, tcp::socket& socket) {
   }
 }
 
-void connection_thread(std::shared_ptr<Shared> shared, tcp::socket socket) {
-  const int fd = socket.native_handle();
+// A connection thread owns its socket on an io_context of its own: stop() waits only
+// until no thread can call the handler, so nothing a thread touches afterwards may
+// belong to the server object, which is then destroyed.
+void connection_thread(std::shared_ptr<Shared> shared, int fd) {
+  asio::io_context io;
+  tcp::socket socket(io);
+  beast::error_code ec;
+  socket.assign(shared->protocol, fd, ec);
+  if (ec) {
+    ::close(fd);
+    return;
+  }
   bool refused = false;
   {
     std::lock_guard lock(shared->mutex);
@@ -108,13 +121,14 @@ void connection_thread(std::shared_ptr<Shared> shared, tcp::socket socket) {
     return;
   }
   serve_connection(*shared, socket);
-  beast::error_code ec;
   socket.shutdown(tcp::socket::shutdown_send, ec);
   {
+    // Closed under the lock, so that stop() never shuts down a descriptor number that a
+    // later connection has been given again.
     std::lock_guard lock(shared->mutex);
+    socket.close(ec);
     shared->open.erase(fd);
   }
-  socket.close(ec);
   shared->idle.notify_all();
 }
 
@@ -128,10 +142,20 @@ struct HttpServer::Impl {
   unsigned short port = 0;
   bool stopped = false;
 
+  void start_connection(int fd) {
+    try {
+      std::thread(connection_thread, shared, fd).detach();
+    } catch (const std::system_error&) {
+      ::close(fd);  // no thread to serve it: the client sees the connection closed
+    }
+  }
+
   void accept_next() {
     acceptor.async_accept([this](beast::error_code ec, tcp::socket socket) {
       if (ec) return;  // closed by stop()
-      std::thread(connection_thread, shared, std::move(socket)).detach();
+      beast::error_code released;
+      const int fd = socket.release(released);
+      if (!released) start_connection(fd);
       accept_next();
     });
   }
@@ -161,6 +185,7 @@ Result<std::unique_ptr<HttpServer>, Error> HttpServer::start(const HttpOptions& 
                  ec.message()};
   }
   impl->port = impl->acceptor.local_endpoint().port();
+  impl->shared->protocol = endpoint.protocol();
   impl->accept_next();
   Impl* raw = impl.get();
   impl->accepting = std::thread([raw] { raw->io.run(); });
