@@ -73,6 +73,9 @@ struct SimbodyWorld::Impl {
   WorldSpec spec;
   physics::Model model;
   std::vector<physics::DriveCommand> commands;  // read by the force element
+  // A command changed since the integrator last started: it must start afresh before it
+  // steps again. Deferred, because the next primitive usually changes a command again.
+  bool stale = false;
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter{system};
   SimTK::GeneralForceSubsystem forces{system};
@@ -86,6 +89,7 @@ struct SimbodyWorld::Impl {
   std::optional<std::size_t> robot_index(std::string_view name) const;
 
   void restart(SimTK::State s);
+  void command(std::size_t i, const physics::DriveCommand& c);
   void advance(double seconds);
   void hold(std::size_t i);
   void hold_all();
@@ -167,9 +171,16 @@ void SimbodyWorld::Impl::restart(SimTK::State s) {
   system.realize(s, SimTK::Stage::Position);
   s.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
   integrator->initialize(s);
+  stale = false;
+}
+
+void SimbodyWorld::Impl::command(std::size_t i, const physics::DriveCommand& c) {
+  commands[i] = c;
+  stale = true;
 }
 
 void SimbodyWorld::Impl::advance(double seconds) {
+  if (stale) restart(state());
   const double target = integrator->getTime() + seconds;
   while (integrator->getTime() < target - 1e-12) {
     const auto status = integrator->stepTo(target);
@@ -179,20 +190,25 @@ void SimbodyWorld::Impl::advance(double seconds) {
 
 void SimbodyWorld::Impl::hold(std::size_t i) {
   const physics::State b = body(i);
-  commands[i] = physics::DriveCommand{physics::DriveMode::hold, {b.x, b.y}, b.yaw, 0.0, 0.0};
+  command(i, physics::DriveCommand{physics::DriveMode::hold, {b.x, b.y}, b.yaw, 0.0, 0.0});
 }
 
+// Every robot holds where it is, and the integrator starts afresh (also in a world without
+// robots, so that a step or a settle always starts from a clean integrator).
 void SimbodyWorld::Impl::hold_all() {
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     if (model.bodies[i].robot) hold(i);
   }
+  stale = true;
 }
 
 MotionResult SimbodyWorld::Impl::run_turn(std::size_t i, double yaw) {
   const physics::State start = body(i);
-  commands[i] = physics::DriveCommand{
-      physics::DriveMode::turn, {start.x, start.y}, yaw, 0.0, spec.physics.robot_max_turn_rate};
-  restart(state());
+  command(i, physics::DriveCommand{physics::DriveMode::turn,
+                                   {start.x, start.y},
+                                   yaw,
+                                   0.0,
+                                   spec.physics.robot_max_turn_rate});
   const double t0 = integrator->getTime();
   const double amount = std::abs(wrap_angle(yaw - start.yaw));
   const double limit = 2.0 * amount / spec.physics.robot_max_turn_rate + 3.0;
@@ -216,15 +232,13 @@ MotionResult SimbodyWorld::Impl::run_turn(std::size_t i, double yaw) {
   result.travelled = std::abs(wrap_angle(body(i).yaw - start.yaw));
   result.seconds = integrator->getTime() - t0;
   hold(i);
-  restart(state());
   return result;
 }
 
 MotionResult SimbodyWorld::Impl::run_drive(std::size_t i, Vec2 anchor, double heading,
                                            double distance, double speed) {
   const double v = std::clamp(speed, 0.01, spec.physics.robot_max_speed);
-  commands[i] = physics::DriveCommand{physics::DriveMode::drive, anchor, heading, distance, v};
-  restart(state());
+  command(i, physics::DriveCommand{physics::DriveMode::drive, anchor, heading, distance, v});
   const double t0 = integrator->getTime();
   const double limit = 2.0 * std::abs(distance) / v + 4.0;
   const double sense = distance >= 0.0 ? 1.0 : -1.0;
@@ -250,7 +264,6 @@ MotionResult SimbodyWorld::Impl::run_drive(std::size_t i, Vec2 anchor, double he
   }
   result.seconds = integrator->getTime() - t0;
   hold(i);
-  restart(state());
   return result;
 }
 
@@ -326,13 +339,11 @@ MotionResult SimbodyWorld::drive(std::string_view robot, double distance, double
 
 void SimbodyWorld::step(double seconds) {
   impl_->hold_all();
-  impl_->restart(impl_->state());
   impl_->advance(seconds);
 }
 
 void SimbodyWorld::settle() {
   impl_->hold_all();
-  impl_->restart(impl_->state());
   const double t0 = impl_->integrator->getTime();
   while (impl_->integrator->getTime() - t0 < kSettleLimit) {
     impl_->advance(kControlTick);
@@ -368,7 +379,6 @@ void SimbodyWorld::restore(const Snapshot& snapshot) {
   }
   impl_->restart(s);
   impl_->hold_all();
-  impl_->restart(impl_->state());
 }
 
 }  // namespace construe::world
