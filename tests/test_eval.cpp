@@ -336,3 +336,29 @@ TEST_CASE("ecg eval --update rewrites a wrong expectation from what the system d
   // Snapshots are of fresh runs only.
   CHECK(ecg({"eval", "--resume", "1", "--update", "--db", db}, dir).status == 2);
 }
+
+TEST_CASE("ecg eval: every item that needs a world starts from the world file's state",
+          "[eval][world]") {
+  // One worker runs the items one after the other, in the world it keeps between items:
+  // the second push must start where the first one did, not where it left the box.
+  TempDir dir("world-per-item");
+  const std::string corpus = dir / "pushes.corpus", db = dir / "eval.sqlite";
+  write_file(corpus,
+             "=== first\n> push box3 north\nstatus: done\n\n"
+             "=== moved\n> move to location 1 1\nstatus: done\n\n"
+             "=== again\n> push box3 north\nstatus: done\n");
+  const Ran r = ecg({"eval", corpus, "--db", db, "-j", "1"}, dir);
+  INFO(r.both());
+  REQUIRE(r.status == 0);
+  Sql q(db);
+  REQUIRE(q.ok());
+  const auto worlds = q.rows(
+      "SELECT i.name, r.world FROM results r JOIN items i ON i.id = r.item_id JOIN run_items ri "
+      "ON ri.run_id = r.run_id AND ri.item_id = r.item_id WHERE r.stage = 'world' "
+      "ORDER BY ri.ordinal");
+  REQUIRE(worlds.size() == 3);
+  CHECK(worlds[0][0] == "first");
+  CHECK(worlds[2][0] == "again");
+  CHECK(worlds[0][1] != worlds[1][1]);  // the items did move things
+  CHECK(worlds[0][1] == worlds[2][1]);  // to the last digit
+}
