@@ -80,7 +80,7 @@ struct SimbodyWorld::Impl {
   SimTK::SimbodyMatterSubsystem matter{system};
   SimTK::GeneralForceSubsystem forces{system};
   std::vector<SimTK::MobilizedBody::Planar> bodies;
-  std::unique_ptr<SimTK::RungeKuttaMersonIntegrator> integrator;
+  std::unique_ptr<SimTK::RungeKutta2Integrator> integrator;
 
   explicit Impl(const WorldSpec& s);
   const SimTK::State& state() const { return integrator->getState(); }
@@ -145,7 +145,11 @@ SimbodyWorld::Impl::Impl(const WorldSpec& s) : spec(s), model(physics::make_mode
   }
   SimTK::Force::Custom(forces, new BoxWorldForce(this));  // Simbody owns the element
   SimTK::State initial = system.realizeTopology();
-  integrator = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
+  // Second order, two force evaluations a step (Runge-Kutta-Merson, fourth order, takes
+  // five): contact and the regularised friction of a slowly sliding box bound the step far
+  // below what the accuracy asks, so fewer evaluations a step is what saves time. Results
+  // agree with Runge-Kutta-Merson within a millimetre on every corpus item.
+  integrator = std::make_unique<SimTK::RungeKutta2Integrator>(system);
   integrator->setAccuracy(spec.physics.accuracy);
   // Stop exactly at each tick, so a changed command takes effect at a real step.
   integrator->setAllowInterpolation(false);
