@@ -73,8 +73,9 @@ struct SimbodyWorld::Impl {
   WorldSpec spec;
   physics::Model model;
   std::vector<physics::DriveCommand> commands;  // read by the force element
-  // A command changed since the integrator last started: it must start afresh before it
-  // steps again. Deferred, because the next primitive usually changes a command again.
+  // A command changed since the integrator last started or resumed: it must drop its
+  // cached forces before it steps again (resume()). Deferred, because the next primitive
+  // usually changes a command again.
   bool stale = false;
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter{system};
@@ -89,6 +90,7 @@ struct SimbodyWorld::Impl {
   std::optional<std::size_t> robot_index(std::string_view name) const;
 
   void restart(SimTK::State s);
+  void resume();
   void command(std::size_t i, const physics::DriveCommand& c);
   void advance(double seconds);
   void hold(std::size_t i);
@@ -169,12 +171,23 @@ std::optional<std::size_t> SimbodyWorld::Impl::robot_index(std::string_view name
   return i;
 }
 
-// Starts the integrator afresh from `s`: the commands may have changed, so no cached
-// force may survive.
+// Starts the integrator afresh from `s` (a new world, a restored snapshot): nothing of its
+// past survives, and no cached force either.
 void SimbodyWorld::Impl::restart(SimTK::State s) {
   system.realize(s, SimTK::Stage::Position);
   s.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
   integrator->initialize(s);
+  stale = false;
+}
+
+// Goes on after a command changed: the cached forces are dropped, the integrator keeps its
+// step size, and its state is changed in place (copying a Simbody state, as initialize()
+// does, costs as much as a few force evaluations).
+void SimbodyWorld::Impl::resume() {
+  SimTK::State& now = integrator->updAdvancedState();
+  system.realize(now, SimTK::Stage::Position);
+  now.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
+  integrator->reinitialize(SimTK::Stage::Dynamics, false);
   stale = false;
 }
 
@@ -184,7 +197,7 @@ void SimbodyWorld::Impl::command(std::size_t i, const physics::DriveCommand& c) 
 }
 
 void SimbodyWorld::Impl::advance(double seconds) {
-  if (stale) restart(state());
+  if (stale) resume();
   const double target = integrator->getTime() + seconds;
   while (integrator->getTime() < target - 1e-12) {
     const auto status = integrator->stepTo(target);
@@ -197,8 +210,8 @@ void SimbodyWorld::Impl::hold(std::size_t i) {
   command(i, physics::DriveCommand{physics::DriveMode::hold, {b.x, b.y}, b.yaw, 0.0, 0.0});
 }
 
-// Every robot holds where it is, and the integrator starts afresh (also in a world without
-// robots, so that a step or a settle always starts from a clean integrator).
+// Every robot holds where it is, and the integrator drops its cached forces before its
+// next step (also in a world without robots: a step or a settle always does).
 void SimbodyWorld::Impl::hold_all() {
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     if (model.bodies[i].robot) hold(i);
