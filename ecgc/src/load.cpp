@@ -398,6 +398,7 @@ class ProjectLoader {
       std::size_t before = found.size();
       if (!collector.collect(root, item->span, found)) {
         report_missing(root, item->text, item->span);
+        p_.ontology_unread = true;
       } else if (found.size() == before && !fs::is_directory(root)) {
         diags_.report("ignored-ontology-file", item->span,
                       root.string() +
@@ -408,6 +409,8 @@ class ProjectLoader {
     if (found.size() == 1) {
       if (auto id = add_file(found.front())) {
         p_.ontologies.push_back(parse_ontology(*id, p_.sources, diags_, false));
+      } else {
+        p_.ontology_unread = true;
       }
       return;
     }
@@ -423,6 +426,8 @@ class ProjectLoader {
       }
       if (auto id = add_file(f)) {
         p_.ontologies.push_back(parse_ontology(*id, p_.sources, diags_, true));
+      } else {
+        p_.ontology_unread = true;
       }
     }
   }

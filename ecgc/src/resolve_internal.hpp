@@ -63,10 +63,11 @@ inline constexpr std::size_t kMaxDefinitions = 16384;
 // time one does not.
 bool room_for_definition(ResolveContext& ctx, Lattice l, Span span);
 
-// A file checked on its own has no ontology to check its @types against: they are then
-// taken as untyped instead of each being reported.
+// A file checked on its own has no ontology to check its @types against, nor has a project
+// whose ontology file could not be read: its @types are then taken as untyped instead of
+// each being reported.
 inline bool ontology_unchecked(const ResolveContext& ctx) {
-  return !ctx.project.prefs && ctx.project.ontologies.empty();
+  return ctx.project.ontology_unread || (!ctx.project.prefs && ctx.project.ontologies.empty());
 }
 
 // Records that a name of `t` (or of ctx.resolving) did not resolve.

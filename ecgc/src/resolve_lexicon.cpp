@@ -19,7 +19,7 @@ ConstraintInfo token_constraint(ResolveContext& ctx, const ast::TokenConstraint&
   switch (t.value.kind) {
     case ast::Value::Kind::Ontology:
       info.value_type = g.find(Lattice::Ontology, t.value.text);
-      if (!info.value_type) {
+      if (!info.value_type && !ontology_unchecked(ctx)) {
         ctx.report("unknown-ontology-type", t.value.span,
                    "'@" + t.value.text + "' is not a type of the ontology");
       }

@@ -47,6 +47,9 @@ struct Project {
   std::string base_dir;
   std::vector<ImportGroup> groups;
   std::vector<ast::OntologyFile> ontologies;
+  // An ONTOLOGY_PATHS item named a file that could not be read (already reported): the
+  // @types are then not checked, rather than each reported again.
+  bool ontology_unread = false;
   std::vector<ast::TokenFile> tokens;
   std::vector<ast::MorphDictionary> morphologies;
   std::optional<ast::InflectionTable> inflections;
