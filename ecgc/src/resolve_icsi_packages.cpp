@@ -110,7 +110,8 @@ class JavaHashMap {
     if (capacity_ > 0) {
       std::size_t old = capacity_;
       capacity_ *= 2;
-      threshold_ = old >= 16 ? threshold_ * 2 : static_cast<std::size_t>(static_cast<float>(capacity_) * 0.75f);
+      threshold_ = old >= 16 ? threshold_ * 2
+                             : static_cast<std::size_t>(static_cast<float>(capacity_) * 0.75f);
     } else if (threshold_ > 0) {
       capacity_ = threshold_;
       threshold_ = static_cast<std::size_t>(static_cast<float>(capacity_) * 0.75f);
