@@ -111,8 +111,14 @@ TEST_CASE("unusable n-tuples are rejected at the field", "[request]") {
        "/extra"},
       {R"({"predicate_type": "command", "return_type": "list", "process": {"kind": "stop"}})",
        "/return_type"},
-      {R"({"version": 2, "predicate_type": "command", "return_type": "none", "process": {"kind": "stop"}})",
+      {R"({"version": 3, "predicate_type": "command", "return_type": "none", "process": {"kind": "stop"}})",
        "/version"},
+      {R"({"version": 0, "predicate_type": "command", "return_type": "none", "process": {"kind": "stop"}})",
+       "/version"},
+      {R"({"predicate_type": "command", "return_type": "none", "process": {"kind": "refrain"}})",
+       "/process/process"},
+      {R"({"predicate_type": "query", "return_type": "boolean", "query": {"predication": {"protagonist": {"type": "box"}, "negated": "yes"}}})",
+       "/query/predication/negated"},
       {R"({"predicate_type": "command", "return_type": "none", "process": {"kind": "motion", "control_state": "paused"}})",
        "/process/control_state"},
   };
@@ -175,7 +181,7 @@ TEST_CASE("the schema's enumerations are the request's enums, name for name", "[
   CHECK(schema_names("/definitions/query/properties/specific_wh/enum") == cxx_names<Wh>());
   const json& version =
       construe::testing::ntuple_schema().at("/properties/version/enum"_json_pointer);
-  CHECK(version == json::array({kVersion}));
+  CHECK(version == json::array({kOldestVersion, kVersion}));
 }
 
 TEST_CASE("every enum name reads back as its value", "[request]") {

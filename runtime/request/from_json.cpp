@@ -44,6 +44,12 @@ Parsed<std::string> string_field(const json& j, const std::string& at, const cha
   return v.get<std::string>();
 }
 
+Parsed<bool> bool_field(const json& j, const std::string& at, const char* key) {
+  const json& v = j.at(key);
+  if (!v.is_boolean()) return failure(error_at(at + "/" + key, "must be a boolean"));
+  return v.get<bool>();
+}
+
 template <class E>
 Parsed<E> enum_field(const json& j, const std::string& at, const char* key) {
   auto s = string_field(j, at, key);
@@ -200,10 +206,13 @@ Parsed<Process> parse_process(const json& j, const std::string& at, const Units&
     if (!c) return failure(c.error());
     p.condition = std::make_shared<const Predication>(c.value());
   }
+  if (p.kind == ProcessKind::refrain && !j.contains("process"))
+    return failure(error_at(at + "/process", "a process to refrain from is needed"));
   if (j.contains("process")) {
     auto then = parse_process(j.at("process"), at + "/process", units);
     if (!then) return failure(then.error());
-    p.consequence = std::make_shared<const Process>(then.value());
+    auto inner = std::make_shared<const Process>(then.value());
+    (p.kind == ProcessKind::refrain ? p.refrained : p.consequence) = std::move(inner);
   }
   return p;
 }
@@ -256,7 +265,8 @@ Parsed<Comparison> parse_comparison(const json& j, const std::string& at) {
 }
 
 Parsed<Predication> parse_predication(const json& j, const std::string& at) {
-  if (auto e = only_known(j, at, {"protagonist", "property", "relation", "comparison", "category"}))
+  if (auto e = only_known(
+          j, at, {"protagonist", "property", "relation", "comparison", "category", "negated"}))
     return failure(*e);
   if (!j.contains("protagonist"))
     return failure(error_at(at + "/protagonist", "missing protagonist"));
@@ -284,6 +294,11 @@ Parsed<Predication> parse_predication(const json& j, const std::string& at) {
     auto v = object_from_json(j.at("category"), at + "/category");
     if (!v) return failure(v.error());
     p.category = v.value();
+  }
+  if (j.contains("negated")) {
+    auto n = bool_field(j, at, "negated");
+    if (!n) return failure(n.error());
+    p.negated = n.value();
   }
   return p;
 }
@@ -420,9 +435,9 @@ Parsed<ObjectDescriptor> object_from_json(const json& j, const std::string& at) 
     d.pronoun = s.value();
   }
   if (j.contains("anaphoric_one")) {
-    if (!j.at("anaphoric_one").is_boolean())
-      return failure(error_at(at + "/anaphoric_one", "must be a boolean"));
-    d.anaphoric_one = j.at("anaphoric_one").get<bool>();
+    auto one = bool_field(j, at, "anaphoric_one");
+    if (!one) return failure(one.error());
+    d.anaphoric_one = one.value();
   }
   return d;
 }
@@ -435,9 +450,11 @@ Parsed<Request> from_json(const json& j, const Units& units) {
   }
   if (j.contains("version")) {
     const json& v = j.at("version");
-    if (!v.is_number_unsigned() || v.get<std::uint64_t>() != kVersion) {
-      return failure(error_at(
-          "/version", "this program reads n-tuples of version " + std::to_string(kVersion)));
+    if (!v.is_number_unsigned() || v.get<std::uint64_t>() < kOldestVersion ||
+        v.get<std::uint64_t>() > kVersion) {
+      return failure(error_at("/version", "this program reads n-tuples of versions " +
+                                              std::to_string(kOldestVersion) + " to " +
+                                              std::to_string(kVersion)));
     }
   }
   for (const char* key : {"predicate_type", "return_type"}) {

@@ -41,11 +41,12 @@ constexpr Table<Heading, 4> kHeadings{{{"north", Heading::north},
                                        {"west", Heading::west}}};
 constexpr Table<ControlState, 2> kControlStates{
     {{"ongoing", ControlState::ongoing}, {"ended", ControlState::ended}}};
-constexpr Table<ProcessKind, 5> kKinds{{{"motion", ProcessKind::motion},
+constexpr Table<ProcessKind, 6> kKinds{{{"motion", ProcessKind::motion},
                                         {"caused_motion", ProcessKind::caused_motion},
                                         {"serial", ProcessKind::serial},
                                         {"conditional", ProcessKind::conditional},
-                                        {"stop", ProcessKind::stop}}};
+                                        {"stop", ProcessKind::stop},
+                                        {"refrain", ProcessKind::refrain}}};
 constexpr Table<Wh, 4> kWh{
     {{"where", Wh::where}, {"which", Wh::which}, {"what", Wh::what}, {"how_many", Wh::how_many}}};
 constexpr Table<Relation, 17> kRelations{{{"at", Relation::at},
@@ -93,6 +94,7 @@ json process_json(const Process& p) {
   }
   if (p.condition) j["condition"] = predication_json(*p.condition);
   if (p.consequence) j["process"] = process_json(*p.consequence);
+  if (p.refrained) j["process"] = process_json(*p.refrained);
   return j;
 }
 
@@ -111,6 +113,7 @@ json predication_json(const Predication& p) {
                        {"object", to_json(p.comparison->object)}};
   }
   if (p.category) j["category"] = to_json(*p.category);
+  if (p.negated) j["negated"] = true;
   return j;
 }
 

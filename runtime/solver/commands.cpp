@@ -1,4 +1,4 @@
-// Commands: processes (motion, caused motion, serial, stop) for the robot in the context.
+// Commands: processes (motion, caused motion, serial, stop, refrain) for the robot in the context.
 #include <algorithm>
 
 #include "internal.hpp"
@@ -81,6 +81,40 @@ Verdict run_caused_motion(const Process& p, Context& ctx) {
   return done(std::move(clauses));
 }
 
+// How a reply names what it will not push: as the descriptor picked it out when it fits one
+// object, else by the words said ("the boxes"), so that a refusal to act needs no object
+// to be there; none for a group or a description with no words of its own.
+std::optional<Mention> not_acted_upon(const Process& p, Context& ctx) {
+  if (p.acted_upon.size() != 1) return std::nullopt;
+  const ObjectDescriptor& d = p.acted_upon.front();
+  auto meant = objects_meant(d, ctx);
+  if (const auto* found = std::get_if<std::vector<ObjectInfo>>(&meant); found && found->size() == 1)
+    return mention(d, found->front());
+  if (d.type.empty() || d.pronoun) return std::nullopt;
+  return Mention{Mention::Form::description, "", d.type, d};
+}
+
+// "do not push the red box": nothing moves; the clause says what the robot will not do.
+Verdict run_refrain(const Process& p, Context& ctx) {
+  if (!p.refrained) return failed(with_detail(outcome::Kind::bad_ntuple, p.pointer));
+  const Process& not_done = *p.refrained;
+  if (auto v = take_protagonist(not_done, ctx)) return *v;
+  switch (not_done.kind) {
+    case ProcessKind::motion:
+      return done(phrase(outcome::Kind::wont_move));
+    case ProcessKind::caused_motion:
+      if (auto object = not_acted_upon(not_done, ctx)) {
+        Phrase p_said = phrase(outcome::Kind::wont_push);
+        p_said.object = std::move(object);
+        return done(std::move(p_said));
+      }
+      break;
+    default:
+      break;
+  }
+  return done(phrase(outcome::Kind::wont_do));
+}
+
 }  // namespace
 
 // A step that runs only when its condition holds; when it does not, the step does nothing
@@ -112,6 +146,9 @@ Verdict run_process(const Process& p, Context& ctx) {
       break;
     case ProcessKind::stop:
       out = done(phrase(outcome::Kind::stopped));
+      break;
+    case ProcessKind::refrain:
+      out = run_refrain(p, ctx);
       break;
     case ProcessKind::conditional:
       out = run_conditional_step(p, ctx);

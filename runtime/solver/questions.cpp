@@ -144,10 +144,10 @@ Test category_test(const ObjectDescriptor& cat, const TypeOracle& isa) {
   };
 }
 
-// The test of a predication, its landmarks and compared objects resolved first. `among`:
-// the comparison class of a size word (size_test).
-std::variant<Test, Verdict> make_test(const Predication& p, Context& ctx,
-                                      const std::vector<ObjectInfo>* among = nullptr) {
+// The test of a predication as if it were not denied, its landmarks and compared objects
+// resolved first. `among`: the comparison class of a size word (size_test).
+std::variant<Test, Verdict> affirmative_test(const Predication& p, Context& ctx,
+                                             const std::vector<ObjectInfo>* among) {
   const Scene scene = ctx.scene();
   if (p.property && p.property->value.empty()) {
     Phrase no = phrase(outcome::Kind::no_property_value);
@@ -175,6 +175,21 @@ std::variant<Test, Verdict> make_test(const Predication& p, Context& ctx,
   // No predicate: "is there a red box?" holds of whatever the protagonist found.
   return Test(
       [](const ObjectInfo&, const Mention& s) { return truth(true, outcome::Kind::there_is, s); });
+}
+
+// The test of a predication. A denied one ("the box is not red") holds where the
+// affirmative does not; its statement is the affirmative's, which says what is the case
+// either way ("box1 is not red (it is blue)", "box1 is red").
+std::variant<Test, Verdict> make_test(const Predication& p, Context& ctx,
+                                      const std::vector<ObjectInfo>* among = nullptr) {
+  auto test = affirmative_test(p, ctx, among);
+  if (!p.negated || std::holds_alternative<Verdict>(test)) return test;
+  return Test(
+      [affirmative = std::get<Test>(std::move(test))](const ObjectInfo& o, const Mention& s) {
+        Truth t = affirmative(o, s);
+        t.value = !t.value;
+        return t;
+      });
 }
 
 // The objects the wh-protagonist denotes that the predication holds of.
@@ -263,7 +278,7 @@ std::variant<Truth, Verdict> evaluate(const Predication& p, Context& ctx) {
 
 Verdict answer_query(const Query& q, Context& ctx) {
   const Predication& p = q.predication;
-  if (!q.wh && !p.property && !p.relation && !p.comparison && !p.category) {
+  if (!q.wh && !p.negated && !p.property && !p.relation && !p.comparison && !p.category) {
     // "Is there a red box?": existence, which is no reason to apologise when there is none.
     Found found = find_matches(p.protagonist, ctx.scene(), ctx.rng);
     if (!std::holds_alternative<Matches>(found)) return unresolved(found);

@@ -175,6 +175,10 @@ enum class Kind : std::uint32_t {
   chat_reset,            // The world is back to its start; the dialog starts afresh.
   chat_cannot_reset,     // Sorry, I can't reset the world: {detail}.
   chat_unknown_command,  // I don't know the command {names}; :help lists the commands.
+  // ---- clauses of what a robot was told not to do (nothing moved)
+  wont_move,  // won't move
+  wont_push,  // won't push {object}
+  wont_do,    // won't do that
 };
 
 struct KindInfo {
@@ -296,9 +300,11 @@ inline constexpr std::array kKinds{
     KindInfo{"chat_reset", slots()},
     KindInfo{"chat_cannot_reset", slots(S::detail)},
     KindInfo{"chat_unknown_command", slots(S::names)},
+    KindInfo{"wont_move", slots()},
+    KindInfo{"wont_push", slots(S::object)},
+    KindInfo{"wont_do", slots()},
 };
-inline constexpr std::uint32_t kKindCount =
-    static_cast<std::uint32_t>(Kind::chat_unknown_command) + 1;
+inline constexpr std::uint32_t kKindCount = static_cast<std::uint32_t>(Kind::wont_do) + 1;
 static_assert(kKinds.size() == kKindCount, "one KindInfo per Kind, in order");
 
 constexpr const KindInfo& info(Kind k) {

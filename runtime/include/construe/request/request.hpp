@@ -24,8 +24,10 @@
 namespace construe::request {
 
 // The version of the request's form. It goes up when a field is added, removed or changes
-// meaning; docs/ntuple.md lists the versions.
-inline constexpr std::uint32_t kVersion = 1;
+// meaning; docs/ntuple.md lists the versions. Each version so far only adds to the one
+// before, so an n-tuple of an earlier version (from kOldestVersion) reads as it was meant.
+inline constexpr std::uint32_t kVersion = 2;
+inline constexpr std::uint32_t kOldestVersion = 1;
 
 enum class PredicateType { command, query, assertion, conditional, fragment, not_understood };
 enum class ReturnType { error_descriptor, boolean, location, object_list, count, property, none };
@@ -35,7 +37,7 @@ enum class SizeWord { big, small };
 enum class Degree { positive, comparative, superlative };
 enum class Heading { north, south, east, west };
 enum class ControlState { ongoing, ended };
-enum class ProcessKind { motion, caused_motion, serial, conditional, stop };
+enum class ProcessKind { motion, caused_motion, serial, conditional, stop, refrain };
 enum class Wh { where, which, what, how_many };
 
 enum class Relation {
@@ -124,6 +126,8 @@ struct Process {
   // types are recursive)
   std::shared_ptr<const Predication> condition;
   std::shared_ptr<const Process> consequence;
+  // refrain: the process not to carry out ("do not push the red box"; JSON "process")
+  std::shared_ptr<const Process> refrained;
 };
 
 struct Property {
@@ -144,6 +148,7 @@ struct Predication {
   std::optional<LocationDescriptor> relation;
   std::optional<Comparison> comparison;
   std::optional<ObjectDescriptor> category;
+  bool negated = false;  // denied: "the box is not red"
 };
 
 struct Query {
