@@ -117,6 +117,12 @@ TEST_CASE("unusable n-tuples are rejected at the field", "[request]") {
        "/version"},
       {R"({"predicate_type": "command", "return_type": "none", "process": {"kind": "refrain"}})",
        "/process/process"},
+      {R"({"predicate_type": "command", "return_type": "none", "process": {"kind": "turn"}})",
+       "/process"},
+      {R"({"predicate_type": "command", "return_type": "none", "process": {"kind": "turn", "heading": "north", "rotation": "left"}})",
+       "/process"},
+      {R"({"predicate_type": "command", "return_type": "none", "process": {"kind": "turn", "rotation": "up"}})",
+       "/process/rotation"},
       {R"({"predicate_type": "query", "return_type": "boolean", "query": {"predication": {"protagonist": {"type": "box"}, "negated": "yes"}}})",
        "/query/predication/negated"},
       {R"({"predicate_type": "command", "return_type": "none", "process": {"kind": "motion", "control_state": "paused"}})",
@@ -174,6 +180,7 @@ TEST_CASE("the schema's enumerations are the request's enums, name for name", "[
   CHECK(schema_names("/definitions/object/properties/degree/enum") == cxx_names<Degree>());
   CHECK(schema_names("/definitions/location/properties/relation/enum") == cxx_names<Relation>());
   CHECK(schema_names("/definitions/process/properties/kind/enum") == cxx_names<ProcessKind>());
+  CHECK(schema_names("/definitions/process/properties/rotation/enum") == cxx_names<Rotation>());
   CHECK(schema_names("/definitions/process/properties/control_state/enum") ==
         cxx_names<ControlState>());
   CHECK(schema_names("/definitions/predication/properties/property/properties/degree/enum") ==

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <regex>
 #include <sstream>
 
@@ -130,7 +131,10 @@ std::string position(const world::ObjectInfo& o) {
 std::optional<std::string> check_world(const Observation& o, std::string_view text) {
   if (!o.solved) return "the world did not run for this turn";
   auto w = parse_world(text);
-  if (!w) return "world: needs 'OBJ at X Y within D', 'OBJ near OBJ2 within D' or 'OBJ unmoved'";
+  if (!w) {
+    return "world: needs 'OBJ at X Y within D', 'OBJ near OBJ2 within D', 'OBJ facing DEG "
+           "within D' or 'OBJ unmoved'";
+  }
   const world::ObjectInfo* now = find(o.after, w->object);
   if (!now) return "there is no object " + w->object;
   if (w->kind == WorldExpectation::Kind::unmoved) {
@@ -138,6 +142,17 @@ std::optional<std::string> check_world(const Observation& o, std::string_view te
     if (then && std::hypot(now->pose.x - then->pose.x, now->pose.y - then->pose.y) < 0.001)
       return std::nullopt;
     return "it moved: " + position(*now);
+  }
+  if (w->kind == WorldExpectation::Kind::facing) {
+    // The angle between the yaws, whichever way round is shorter.
+    const double yaw = now->pose.yaw * 180.0 / std::numbers::pi;
+    const double off = std::fabs(std::remainder(yaw - w->x, 360.0));
+    if (off <= w->within) return std::nullopt;
+    std::ostringstream s;
+    s.setf(std::ios::fixed);
+    s.precision(1);
+    s << now->name << " faces " << std::remainder(yaw, 360.0) << " degrees, " << off << " off";
+    return s.str();
   }
   double x = w->x, y = w->y;
   if (w->kind == WorldExpectation::Kind::near) {
@@ -258,6 +273,12 @@ std::optional<WorldExpectation> parse_world(std::string_view text) {
   if (w.size() == 6 && w[1] == "at" && w[4] == "within" && number(w[2], e.x) && number(w[3], e.y) &&
       number(w[5], e.within)) {
     e.kind = WorldExpectation::Kind::at;
+    e.object = w[0];
+    return e;
+  }
+  if (w.size() == 5 && w[1] == "facing" && w[3] == "within" && number(w[2], e.x) &&
+      number(w[4], e.within)) {
+    e.kind = WorldExpectation::Kind::facing;
     e.object = w[0];
     return e;
   }

@@ -117,10 +117,10 @@ Parsed<Predication> parse_predication(const json& j, const std::string& at);
 
 Parsed<Process> parse_process(const json& j, const std::string& at, const Units& units) {
   if (too_deep(at)) return failure(error_at(at, "nested too deeply"));
-  if (auto e =
-          only_known(j, at,
-                     {"kind", "action", "protagonist", "acted_upon", "heading", "distance", "speed",
-                      "goal", "control_state", "processes", "condition", "process"})) {
+  if (auto e = only_known(
+          j, at,
+          {"kind", "action", "protagonist", "acted_upon", "heading", "distance", "speed", "goal",
+           "rotation", "facing", "control_state", "processes", "condition", "process"})) {
     return failure(*e);
   }
   if (!j.contains("kind")) return failure(error_at(at + "/kind", "missing kind"));
@@ -176,6 +176,19 @@ Parsed<Process> parse_process(const json& j, const std::string& at, const Units&
     if (!g) return failure(g.error());
     p.goal = g.value();
   }
+  if (j.contains("rotation")) {
+    auto r = enum_field<Rotation>(j, at, "rotation");
+    if (!r) return failure(r.error());
+    p.rotation = r.value();
+  }
+  if (j.contains("facing")) {
+    auto o = object_from_json(j.at("facing"), at + "/facing");
+    if (!o) return failure(o.error());
+    p.facing = o.value();
+  }
+  if (p.kind == ProcessKind::turn &&
+      int(p.heading.has_value()) + int(p.rotation.has_value()) + int(p.facing.has_value()) != 1)
+    return failure(error_at(at, "a turn needs one of heading, rotation and facing"));
   if (j.contains("control_state")) {
     auto c = string_field(j, at, "control_state");
     if (!c) return failure(c.error());
@@ -385,7 +398,7 @@ Parsed<ObjectDescriptor> object_from_json(const json& j, const std::string& at) 
   if (too_deep(at)) return failure(error_at(at, "nested too deeply"));
   if (auto e = only_known(j, at,
                           {"type", "givenness", "number", "referent", "color", "size", "degree",
-                           "location", "pronoun", "anaphoric_one"})) {
+                           "location", "pronoun", "anaphoric_one", "hearer"})) {
     return failure(*e);
   }
   if (!j.contains("type")) return failure(error_at(at + "/type", "missing type"));
@@ -438,6 +451,11 @@ Parsed<ObjectDescriptor> object_from_json(const json& j, const std::string& at) 
     auto one = bool_field(j, at, "anaphoric_one");
     if (!one) return failure(one.error());
     d.anaphoric_one = one.value();
+  }
+  if (j.contains("hearer")) {
+    auto hearer = bool_field(j, at, "hearer");
+    if (!hearer) return failure(hearer.error());
+    d.hearer = hearer.value();
   }
   return d;
 }

@@ -41,12 +41,15 @@ constexpr Table<Heading, 4> kHeadings{{{"north", Heading::north},
                                        {"west", Heading::west}}};
 constexpr Table<ControlState, 2> kControlStates{
     {{"ongoing", ControlState::ongoing}, {"ended", ControlState::ended}}};
-constexpr Table<ProcessKind, 6> kKinds{{{"motion", ProcessKind::motion},
+constexpr Table<ProcessKind, 7> kKinds{{{"motion", ProcessKind::motion},
                                         {"caused_motion", ProcessKind::caused_motion},
                                         {"serial", ProcessKind::serial},
                                         {"conditional", ProcessKind::conditional},
                                         {"stop", ProcessKind::stop},
-                                        {"refrain", ProcessKind::refrain}}};
+                                        {"refrain", ProcessKind::refrain},
+                                        {"turn", ProcessKind::turn}}};
+constexpr Table<Rotation, 3> kRotations{
+    {{"left", Rotation::left}, {"right", Rotation::right}, {"around", Rotation::around}}};
 constexpr Table<Wh, 4> kWh{
     {{"where", Wh::where}, {"which", Wh::which}, {"what", Wh::what}, {"how_many", Wh::how_many}}};
 constexpr Table<Relation, 17> kRelations{{{"at", Relation::at},
@@ -85,6 +88,8 @@ json process_json(const Process& p) {
   if (p.distance) j["distance"] = {{"value", p.distance->value}, {"units", p.distance->units}};
   if (p.speed) j["speed"] = *p.speed;
   if (p.goal) j["goal"] = to_json(*p.goal);
+  if (p.rotation) j["rotation"] = name(*p.rotation);
+  if (p.facing) j["facing"] = to_json(*p.facing);
   if (p.control_state) j["control_state"] = name(*p.control_state);
   if (!p.steps.empty()) {
     json steps = json::array();
@@ -163,6 +168,10 @@ std::span<const Named<ProcessKind>> names() {
   return kKinds;
 }
 template <>
+std::span<const Named<Rotation>> names() {
+  return kRotations;
+}
+template <>
 std::span<const Named<Wh>> names() {
   return kWh;
 }
@@ -183,6 +192,7 @@ json to_json(const ObjectDescriptor& d) {
   if (d.location) j["location"] = to_json(*d.location);
   if (d.pronoun) j["pronoun"] = *d.pronoun;
   if (d.anaphoric_one) j["anaphoric_one"] = true;
+  if (d.hearer) j["hearer"] = true;
   return j;
 }
 

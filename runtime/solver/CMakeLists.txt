@@ -14,7 +14,8 @@ add_library(construe_solver STATIC
   resolve.cpp
   run_loop.cpp
   solver.cpp
-  spatial.cpp)
+  spatial.cpp
+  turn.cpp)
 target_include_directories(construe_solver PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(construe_solver
   PUBLIC construe_format construe_request construe_world nlohmann_json::nlohmann_json Boost::headers

@@ -101,6 +101,7 @@ Verdict run_refrain(const Process& p, Context& ctx) {
   if (auto v = take_protagonist(not_done, ctx)) return *v;
   switch (not_done.kind) {
     case ProcessKind::motion:
+    case ProcessKind::turn:
       return done(phrase(outcome::Kind::wont_move));
     case ProcessKind::caused_motion:
       if (auto object = not_acted_upon(not_done, ctx)) {
@@ -149,6 +150,9 @@ Verdict run_process(const Process& p, Context& ctx) {
       break;
     case ProcessKind::refrain:
       out = run_refrain(p, ctx);
+      break;
+    case ProcessKind::turn:
+      out = run_turn(p, ctx);
       break;
     case ProcessKind::conditional:
       out = run_conditional_step(p, ctx);

@@ -67,6 +67,8 @@ double robot_radius(const world::ObjectInfo& robot);
 std::vector<world::Footprint> obstacles(const Scene& scene, const std::vector<std::string>& skip);
 double travel_speed(double speed);
 double push_speed(double speed);
+// turn.cpp
+Verdict run_turn(const Process& p, Context& ctx);
 // push.cpp
 Verdict push_toward(const world::ObjectInfo& box, const Mention& mention, Heading h,
                     double distance, double speed, Context& ctx);

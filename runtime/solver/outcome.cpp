@@ -29,6 +29,8 @@ std::string_view to_string(ActionKind k) {
       return "back_off";
     case ActionKind::push:
       return "push";
+    case ActionKind::turn:
+      return "turn";
   }
   return "?";
 }
@@ -63,6 +65,9 @@ json to_json(const Action& a) {
       break;
     case ActionKind::back_off:
       j["distance"] = a.distance;
+      break;
+    case ActionKind::turn:
+      j["yaw"] = world::degrees(a.yaw);
       break;
   }
   j["result"] = to_string(a.result);

@@ -163,7 +163,15 @@ std::variant<Test, Verdict> affirmative_test(const Predication& p, Context& ctx,
       if (auto* v = std::get_if<Verdict>(&meant)) return *v;
       marks.push_back(std::get<std::vector<ObjectInfo>>(meant).front());
     }
-    return relation_test(*p.relation, marks, scene);
+    // "near you": the reply names the robot spoken to ("near robot2").
+    LocationDescriptor said = *p.relation;
+    for (std::size_t k = 0; k < said.landmarks.size() && k < marks.size(); ++k) {
+      ObjectDescriptor& lm = said.landmarks[k];
+      if (!lm.hearer) continue;
+      lm.hearer = false;
+      lm.referent = marks[k].name;
+    }
+    return relation_test(said, marks, scene);
   }
   if (p.comparison) {
     auto meant = objects_meant(p.comparison->object, ctx);
@@ -217,8 +225,8 @@ Verdict where(const ObjectDescriptor& d, Context& ctx) {
   Phrase said = phrase(outcome::Kind::answer);
   nlohmann::json objects = nlohmann::json::array();
   for (const ObjectInfo& o : std::get<std::vector<ObjectInfo>>(meant)) {
-    Phrase at = phrase(outcome::Kind::located);
-    at.subject = mention(d, o);
+    Phrase at = phrase(d.hearer ? outcome::Kind::located_self : outcome::Kind::located);
+    if (!d.hearer) at.subject = mention(d, o);
     at.position = o.pose.position();
     said.parts.push_back(std::move(at));
     objects.push_back({{"name", o.name}, {"x", o.pose.x}, {"y", o.pose.y}});

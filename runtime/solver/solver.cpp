@@ -73,6 +73,10 @@ Verdict unresolved(const Found& found) {
 
 std::variant<std::vector<world::ObjectInfo>, Verdict> objects_meant(const ObjectDescriptor& d,
                                                                     Context& ctx) {
+  if (d.hearer) {  // "you": the robot spoken to
+    if (const auto me = ctx.world.object(ctx.robot)) return std::vector<world::ObjectInfo>{*me};
+    return refused(phrase(outcome::Kind::no_robot));
+  }
   const Scene scene = ctx.scene();
   Found found = resolve(d, scene, ctx.rng);
   if (!std::holds_alternative<Matches>(found)) return unresolved(found);
@@ -170,6 +174,17 @@ Verdict run_conditional(const Request& r, Context& ctx) {
   return v;
 }
 
+// A question or statement addressed to a robot ("Robot2, where are you?") is answered from
+// that robot: "you" is it, and it is the viewer. The verdict to give instead when the
+// addressee is not one robot here.
+std::optional<Verdict> hear_as_addressed(const Request& r, Context& ctx) {
+  if (r.addressees.empty()) return std::nullopt;
+  auto robots = addressed_robots(r, ctx);
+  if (auto* v = std::get_if<Verdict>(&robots)) return *v;
+  ctx.robot = std::get<std::vector<std::string>>(robots).front();
+  return std::nullopt;
+}
+
 Verdict run_not_understood(const Request& r) {
   if (r.missing.empty()) return detail::failed(phrase(outcome::Kind::not_understood));
   Phrase p = phrase(outcome::Kind::not_found);
@@ -190,10 +205,18 @@ Outcome run_request(const Request& r, world::RobotApi& world, Session& session,
       v = run_conditional(r, ctx);
       break;
     case PredicateType::query:
-      v = detail::answer_query(*r.query, ctx);
+      if (auto refused = hear_as_addressed(r, ctx)) {
+        v = std::move(*refused);
+      } else {
+        v = detail::answer_query(*r.query, ctx);
+      }
       break;
     case PredicateType::assertion:
-      v = detail::answer_assertion(*r.assertion, ctx);
+      if (auto refused = hear_as_addressed(r, ctx)) {
+        v = std::move(*refused);
+      } else {
+        v = detail::answer_assertion(*r.assertion, ctx);
+      }
       break;
     case PredicateType::not_understood:
       v = run_not_understood(r);

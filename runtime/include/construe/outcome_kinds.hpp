@@ -179,6 +179,14 @@ enum class Kind : std::uint32_t {
   wont_move,  // won't move
   wont_push,  // won't push {object}
   wont_do,    // won't do that
+  // ---- answers about the robot spoken to
+  located_self,  // I am at {position}
+  // ---- clauses of a turn in place
+  turned_to,      // turned to face {heading}
+  turned_left,    // turned left
+  turned_right,   // turned right
+  turned_around,  // turned around
+  turned_toward,  // turned to face {object}
 };
 
 struct KindInfo {
@@ -303,8 +311,14 @@ inline constexpr std::array kKinds{
     KindInfo{"wont_move", slots()},
     KindInfo{"wont_push", slots(S::object)},
     KindInfo{"wont_do", slots()},
+    KindInfo{"located_self", slots(S::position)},
+    KindInfo{"turned_to", slots(S::heading)},
+    KindInfo{"turned_left", slots()},
+    KindInfo{"turned_right", slots()},
+    KindInfo{"turned_around", slots()},
+    KindInfo{"turned_toward", slots(S::object)},
 };
-inline constexpr std::uint32_t kKindCount = static_cast<std::uint32_t>(Kind::wont_do) + 1;
+inline constexpr std::uint32_t kKindCount = static_cast<std::uint32_t>(Kind::turned_toward) + 1;
 static_assert(kKinds.size() == kKindCount, "one KindInfo per Kind, in order");
 
 constexpr const KindInfo& info(Kind k) {

@@ -48,9 +48,9 @@ bool json_close(const nlohmann::json& a, const nlohmann::json& b);
 
 // A world expectation, parsed: "OBJ at X Y within D", "OBJ near OBJ2 within D", "OBJ unmoved".
 struct WorldExpectation {
-  enum class Kind { at, near, unmoved } kind = Kind::unmoved;
+  enum class Kind { at, near, unmoved, facing } kind = Kind::unmoved;
   std::string object, other;
-  double x = 0, y = 0, within = 0;
+  double x = 0, y = 0, within = 0;  // facing: x is the yaw in degrees, within in degrees
 };
 std::optional<WorldExpectation> parse_world(std::string_view text);
 

@@ -37,7 +37,9 @@ enum class SizeWord { big, small };
 enum class Degree { positive, comparative, superlative };
 enum class Heading { north, south, east, west };
 enum class ControlState { ongoing, ended };
-enum class ProcessKind { motion, caused_motion, serial, conditional, stop, refrain };
+enum class ProcessKind { motion, caused_motion, serial, conditional, stop, refrain, turn };
+// A turn to a side of the way the robot faces: a quarter turn left or right, or a half turn.
+enum class Rotation { left, right, around };
 enum class Wh { where, which, what, how_many };
 
 enum class Relation {
@@ -83,6 +85,8 @@ struct ObjectDescriptor {
   // The kind of pronoun ("personal") when the descriptor is one.
   std::optional<std::string> pronoun;
   bool anaphoric_one = false;
+  // The robot spoken to ("you", "tú", "usted"): the addressee, else the default robot.
+  bool hearer = false;
   // Which of the fields with a default the n-tuple states: to_json writes them back, and a
   // clarification answer overrides only what it says.
   struct Stated {
@@ -120,6 +124,9 @@ struct Process {
   std::optional<Distance> distance;
   std::optional<double> speed;  // 0..1; none: the default speed
   std::optional<LocationDescriptor> goal;
+  // turn: to `heading`, by `rotation`, or to face `facing` (one of the three)
+  std::optional<Rotation> rotation;
+  std::optional<ObjectDescriptor> facing;
   std::optional<ControlState> control_state;
   std::vector<Process> steps;  // serial
   // conditional: run `consequence` if `condition` holds (shared and immutable, as the

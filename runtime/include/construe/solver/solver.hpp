@@ -23,7 +23,7 @@ enum class Status { done, answered, clarify, refused, error };
 std::string_view to_string(Status s);
 
 // One thing a robot did, and how it ended.
-enum class ActionKind { move_to, back_off, push };
+enum class ActionKind { move_to, back_off, push, turn };
 enum class ActionResult { reached, blocked, stopped_at_wall };
 std::string_view to_string(ActionKind k);
 std::string_view to_string(ActionResult r);
@@ -36,6 +36,7 @@ struct Action {
   std::optional<Heading> heading;  // push
   double distance = 0.0;           // push: asked (m); back_off: driven backwards (m)
   double moved = 0.0;              // push: how far the box actually went that way (m)
+  double yaw = 0.0;                // turn: the heading reached (radians)
   ActionResult result = ActionResult::reached;
 };
 
