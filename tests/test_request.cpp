@@ -119,6 +119,8 @@ TEST_CASE("unusable n-tuples are rejected at the field", "[request]") {
        "/process/process"},
       {R"({"predicate_type": "command", "return_type": "none", "process": {"kind": "turn"}})",
        "/process"},
+      {R"({"predicate_type": "command", "return_type": "none", "process": {"kind": "motion", "goal": {"relation": "previous_place", "object": {"type": "box"}}}})",
+       "/process/goal"},
       {R"({"predicate_type": "command", "return_type": "none", "process": {"kind": "turn", "heading": "north", "rotation": "left"}})",
        "/process"},
       {R"({"predicate_type": "command", "return_type": "none", "process": {"kind": "turn", "rotation": "up"}})",

@@ -1,5 +1,5 @@
 // The simulated world through the Robot API: NDEBUG, driving, pushing, bumping, walls,
-// determinism, snapshots.
+// determinism, snapshots, the places a robot goes back to.
 #include <catch2/catch.hpp>
 #include <filesystem>
 
@@ -130,4 +130,30 @@ TEST_CASE("a world is created only from a valid spec", "[world][sim]") {
   auto w = SimWorld::create(spec);
   REQUIRE_FALSE(w.has_value());
   CHECK(w.error().pointer == "/objects/0/size");
+}
+
+TEST_CASE("the world remembers each robot's start and its place before its last move",
+          "[world][sim]") {
+  SimWorld w = default_world();
+  REQUIRE(w.start_pose("robot2"));
+  CHECK(w.start_pose("robot2")->x == Approx(-5.0));
+  CHECK_FALSE(w.start_pose("box1"));               // not a robot
+  CHECK_FALSE(w.pose_before_last_move("robot1"));  // it has not moved
+  // One move: every motion between two settles.
+  REQUIRE(w.move_to("robot1", {1.0, 0.0, 0.0}, 0.8).status == MotionStatus::reached);
+  REQUIRE(w.move_to("robot1", {1.0, 1.0, 0.0}, 0.8).status == MotionStatus::reached);
+  w.settle();
+  REQUIRE(w.pose_before_last_move("robot1"));
+  CHECK(w.pose_before_last_move("robot1")->x == Approx(0.0).margin(0.02));
+  CHECK(w.pose_before_last_move("robot1")->y == Approx(0.0).margin(0.02));
+  const Snapshot after_first = w.snapshot();
+  REQUIRE(w.move_to("robot1", {2.0, 1.0, 0.0}, 0.8).status == MotionStatus::reached);
+  w.settle();
+  CHECK(w.pose_before_last_move("robot1")->x == Approx(1.0).margin(0.02));
+  CHECK(w.pose_before_last_move("robot1")->y == Approx(1.0).margin(0.02));
+  CHECK(w.start_pose("robot1")->x == Approx(0.0));  // the start stays
+  // A restore puts the record back with the bodies.
+  w.restore(after_first);
+  CHECK(w.pose_before_last_move("robot1")->x == Approx(0.0).margin(0.02));
+  CHECK_FALSE(w.pose_before_last_move("robot2"));
 }

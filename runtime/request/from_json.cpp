@@ -90,11 +90,15 @@ Parsed<LocationDescriptor> parse_location(const json& j, const std::string& at) 
     if (!o) return failure(o.error());
     loc.landmarks.push_back(o.value());
   }
-  const std::size_t wanted = loc.relation == Relation::between ? 2 : 1;
+  // A place the world remembers for the robot ("go back") has no landmark.
+  const bool remembered =
+      loc.relation == Relation::start_point || loc.relation == Relation::previous_place;
+  const std::size_t wanted = remembered ? 0 : loc.relation == Relation::between ? 2 : 1;
   if (loc.landmarks.size() != wanted) {
     return failure(error_at(at, std::string("relation '") + std::string(name(loc.relation)) +
-                                    "' needs " +
-                                    (wanted == 2 ? "object and second_object" : "an object")));
+                                    (wanted == 0   ? "' takes no object"
+                                     : wanted == 2 ? "' needs object and second_object"
+                                                   : "' needs an object")));
   }
   return loc;
 }

@@ -52,7 +52,7 @@ constexpr Table<Rotation, 3> kRotations{
     {{"left", Rotation::left}, {"right", Rotation::right}, {"around", Rotation::around}}};
 constexpr Table<Wh, 4> kWh{
     {{"where", Wh::where}, {"which", Wh::which}, {"what", Wh::what}, {"how_many", Wh::how_many}}};
-constexpr Table<Relation, 17> kRelations{{{"at", Relation::at},
+constexpr Table<Relation, 19> kRelations{{{"at", Relation::at},
                                           {"location", Relation::location},
                                           {"near", Relation::near},
                                           {"next_to", Relation::next_to},
@@ -68,7 +68,9 @@ constexpr Table<Relation, 17> kRelations{{{"at", Relation::at},
                                           {"north_of", Relation::north_of},
                                           {"south_of", Relation::south_of},
                                           {"east_of", Relation::east_of},
-                                          {"west_of", Relation::west_of}}};
+                                          {"west_of", Relation::west_of},
+                                          {"start_point", Relation::start_point},
+                                          {"previous_place", Relation::previous_place}}};
 
 json predication_json(const Predication& p);
 

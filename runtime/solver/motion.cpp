@@ -165,7 +165,37 @@ Verdict travel(Context& ctx, Vec2 goal, std::optional<double> yaw, double speed)
   return {};
 }
 
+namespace {
+
+// "go back", "return to your starting point": to a place the world remembers for the robot.
+Verdict move_back(const LocationDescriptor& goal, double speed, Context& ctx) {
+  const bool to_start = goal.relation == Relation::start_point;
+  const std::optional<world::Pose> there =
+      to_start ? ctx.world.start_pose(ctx.robot) : ctx.world.pose_before_last_move(ctx.robot);
+  if (!there)
+    return refused(phrase(to_start ? outcome::Kind::no_start : outcome::Kind::not_moved_yet));
+  const ObjectInfo robot = ctx.robot_info();
+  const auto cannot = [&](Phrase why) {
+    Phrase no = because_of(outcome::Kind::cannot_move_to, std::move(why));
+    no.place = goal;
+    return refused(std::move(no));
+  };
+  if (world::norm(there->position() - robot.pose.position()) > 1e-3) {
+    if (auto why = why_not_here(ctx.scene(), robot, there->position()))
+      return cannot(std::move(*why));
+  }
+  if (travel(ctx, there->position(), there->yaw, travel_speed(speed)).status != Status::done)
+    return cannot(phrase(outcome::Kind::why_no_way_there));
+  Phrase moved = phrase(outcome::Kind::moved_to);
+  moved.place = goal;
+  return done(std::move(moved));
+}
+
+}  // namespace
+
 Verdict move_to_goal(const LocationDescriptor& goal, double speed, Context& ctx) {
+  if (goal.relation == Relation::start_point || goal.relation == Relation::previous_place)
+    return move_back(goal, speed, ctx);
   std::vector<ObjectInfo> marks;
   for (const ObjectDescriptor& d : goal.landmarks) {
     auto meant = objects_meant(d, ctx);

@@ -6,6 +6,7 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 #include <filesystem>
@@ -49,6 +50,24 @@ struct SimWorld::Impl {
   boost::dll::shared_library library;  // declared first: outlives the backend's code
   WorldSpec spec;
   std::unique_ptr<RobotApi> backend;
+  std::vector<NamedPose> before_last_move;
+  std::vector<std::string> moving;  // robots that have moved since the last settle()
+
+  // A robot's first motion since the last settle starts a move: where it stands is then
+  // where it was before its last move.
+  void starts_moving(std::string_view robot) {
+    if (std::find(moving.begin(), moving.end(), robot) != moving.end()) return;
+    const std::optional<Pose> now = backend->pose(robot);
+    if (!now) return;
+    moving.emplace_back(robot);
+    auto it = std::find_if(before_last_move.begin(), before_last_move.end(),
+                           [&](const NamedPose& p) { return p.name == robot; });
+    if (it == before_last_move.end()) {
+      before_last_move.push_back({std::string(robot), *now});
+    } else {
+      it->pose = *now;
+    }
+  }
 };
 
 Result<SimWorld, SpecProblem> SimWorld::create(const WorldSpec& spec) {
@@ -83,12 +102,15 @@ std::optional<Pose> SimWorld::pose(std::string_view name) const {
   return impl_->backend->pose(name);
 }
 MotionResult SimWorld::move_to(std::string_view robot, Pose goal, double speed) {
+  impl_->starts_moving(robot);
   return impl_->backend->move_to(robot, goal, speed);
 }
 MotionResult SimWorld::turn_to(std::string_view robot, double yaw) {
+  impl_->starts_moving(robot);
   return impl_->backend->turn_to(robot, yaw);
 }
 MotionResult SimWorld::drive(std::string_view robot, double distance, double speed) {
+  impl_->starts_moving(robot);
   return impl_->backend->drive(robot, distance, speed);
 }
 void SimWorld::step(double seconds) {
@@ -96,15 +118,33 @@ void SimWorld::step(double seconds) {
 }
 void SimWorld::settle() {
   impl_->backend->settle();
+  impl_->moving.clear();
 }
 double SimWorld::time() const {
   return impl_->backend->time();
 }
 Snapshot SimWorld::snapshot() const {
-  return impl_->backend->snapshot();
+  Snapshot s = impl_->backend->snapshot();
+  s.before_last_move = impl_->before_last_move;
+  s.moving = impl_->moving;
+  return s;
 }
 void SimWorld::restore(const Snapshot& snapshot) {
   impl_->backend->restore(snapshot);
+  impl_->before_last_move = snapshot.before_last_move;
+  impl_->moving = snapshot.moving;
+}
+std::optional<Pose> SimWorld::start_pose(std::string_view robot) const {
+  for (const ObjectSpec& o : impl_->spec.objects) {
+    if (o.name == robot && o.body == BodyKind::robot) return o.pose;
+  }
+  return std::nullopt;
+}
+std::optional<Pose> SimWorld::pose_before_last_move(std::string_view robot) const {
+  for (const NamedPose& p : impl_->before_last_move) {
+    if (p.name == robot) return p.pose;
+  }
+  return std::nullopt;
 }
 
 bool simbody_unit_has_ndebug() {

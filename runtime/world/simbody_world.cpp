@@ -350,7 +350,8 @@ double SimbodyWorld::time() const {
 }
 
 Snapshot SimbodyWorld::snapshot() const {
-  Snapshot s{time(), {}};
+  Snapshot s;
+  s.time = time();
   for (std::size_t i = 0; i < impl_->bodies.size(); ++i) {
     const physics::State b = impl_->body(i);
     s.bodies.push_back({Pose{b.x, b.y, b.yaw}, b.vx, b.vy, b.spin});

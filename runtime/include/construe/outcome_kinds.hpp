@@ -187,6 +187,9 @@ enum class Kind : std::uint32_t {
   turned_right,   // turned right
   turned_around,  // turned around
   turned_toward,  // turned to face {object}
+  // ---- refusals to go back
+  not_moved_yet,  // I haven't moved yet.
+  no_start,       // I don't know where I started.
 };
 
 struct KindInfo {
@@ -317,8 +320,10 @@ inline constexpr std::array kKinds{
     KindInfo{"turned_right", slots()},
     KindInfo{"turned_around", slots()},
     KindInfo{"turned_toward", slots(S::object)},
+    KindInfo{"not_moved_yet", slots()},
+    KindInfo{"no_start", slots()},
 };
-inline constexpr std::uint32_t kKindCount = static_cast<std::uint32_t>(Kind::turned_toward) + 1;
+inline constexpr std::uint32_t kKindCount = static_cast<std::uint32_t>(Kind::no_start) + 1;
 static_assert(kKinds.size() == kKindCount, "one KindInfo per Kind, in order");
 
 constexpr const KindInfo& info(Kind k) {

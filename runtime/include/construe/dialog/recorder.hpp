@@ -48,6 +48,12 @@ class RecordingWorld final : public world::RobotApi {
   void settle() override;
   double time() const override { return inner_->time(); }
   world::Snapshot snapshot() const override { return inner_->snapshot(); }
+  std::optional<world::Pose> start_pose(std::string_view robot) const override {
+    return inner_->start_pose(robot);
+  }
+  std::optional<world::Pose> pose_before_last_move(std::string_view robot) const override {
+    return inner_->pose_before_last_move(robot);
+  }
   void restore(const world::Snapshot& snapshot) override;
 
  private:

@@ -59,7 +59,9 @@ enum class Relation {
   north_of,
   south_of,
   east_of,
-  west_of
+  west_of,
+  start_point,    // where the robot started ("return to your starting point")
+  previous_place  // where the robot was before its last move ("go back", "vuelve")
 };
 
 // A point of the floor plan, in metres (relation "location").

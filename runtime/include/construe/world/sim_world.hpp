@@ -36,6 +36,8 @@ class SimWorld final : public RobotApi {
   double time() const override;
   Snapshot snapshot() const override;
   void restore(const Snapshot& snapshot) override;
+  std::optional<Pose> start_pose(std::string_view robot) const override;
+  std::optional<Pose> pose_before_last_move(std::string_view robot) const override;
 
   struct Impl;  // opaque: the loaded library and its world (sim_world.cpp)
 

@@ -49,9 +49,18 @@ struct BodyState {
   double spin = 0.0;  // rad/s
 };
 
+struct NamedPose {
+  std::string name;
+  Pose pose;
+};
+
 struct Snapshot {
   double time = 0.0;
   std::vector<BodyState> bodies;
+  // What a world that remembers moves (RobotApi::pose_before_last_move) knew then: where each
+  // robot stood before its last move, and which robots have moved since the last settle().
+  std::vector<NamedPose> before_last_move;
+  std::vector<std::string> moving;
 };
 
 // Motion speeds are in m/s (drive) and bounded by the world's limits.
@@ -82,6 +91,13 @@ class RobotApi {
 
   virtual Snapshot snapshot() const = 0;
   virtual void restore(const Snapshot& snapshot) = 0;
+
+  // Where a robot stood when the world was made, and where it stood before its last move
+  // (its motions between two settle()s: the solver settles after each command, so this is
+  // its place before the last command that moved it). None for a name that is no robot, a
+  // robot that has not moved, or a world that keeps no such record.
+  virtual std::optional<Pose> start_pose(std::string_view) const { return std::nullopt; }
+  virtual std::optional<Pose> pose_before_last_move(std::string_view) const { return std::nullopt; }
 };
 
 }  // namespace construe::world
