@@ -44,6 +44,12 @@ Parsed<std::string> string_field(const json& j, const std::string& at, const cha
   return v.get<std::string>();
 }
 
+Parsed<bool> bool_field(const json& j, const std::string& at, const char* key) {
+  const json& v = j.at(key);
+  if (!v.is_boolean()) return failure(error_at(at + "/" + key, "must be a boolean"));
+  return v.get<bool>();
+}
+
 template <class E>
 Parsed<E> enum_field(const json& j, const std::string& at, const char* key) {
   auto s = string_field(j, at, key);
@@ -84,11 +90,15 @@ Parsed<LocationDescriptor> parse_location(const json& j, const std::string& at) 
     if (!o) return failure(o.error());
     loc.landmarks.push_back(o.value());
   }
-  const std::size_t wanted = loc.relation == Relation::between ? 2 : 1;
+  // A place the world remembers for the robot ("go back") has no landmark.
+  const bool remembered =
+      loc.relation == Relation::start_point || loc.relation == Relation::previous_place;
+  const std::size_t wanted = remembered ? 0 : loc.relation == Relation::between ? 2 : 1;
   if (loc.landmarks.size() != wanted) {
     return failure(error_at(at, std::string("relation '") + std::string(name(loc.relation)) +
-                                    "' needs " +
-                                    (wanted == 2 ? "object and second_object" : "an object")));
+                                    (wanted == 0   ? "' takes no object"
+                                     : wanted == 2 ? "' needs object and second_object"
+                                                   : "' needs an object")));
   }
   return loc;
 }
@@ -111,10 +121,10 @@ Parsed<Predication> parse_predication(const json& j, const std::string& at);
 
 Parsed<Process> parse_process(const json& j, const std::string& at, const Units& units) {
   if (too_deep(at)) return failure(error_at(at, "nested too deeply"));
-  if (auto e =
-          only_known(j, at,
-                     {"kind", "action", "protagonist", "acted_upon", "heading", "distance", "speed",
-                      "goal", "control_state", "processes", "condition", "process"})) {
+  if (auto e = only_known(
+          j, at,
+          {"kind", "action", "protagonist", "acted_upon", "heading", "distance", "speed", "goal",
+           "rotation", "facing", "control_state", "processes", "condition", "process"})) {
     return failure(*e);
   }
   if (!j.contains("kind")) return failure(error_at(at + "/kind", "missing kind"));
@@ -170,6 +180,19 @@ Parsed<Process> parse_process(const json& j, const std::string& at, const Units&
     if (!g) return failure(g.error());
     p.goal = g.value();
   }
+  if (j.contains("rotation")) {
+    auto r = enum_field<Rotation>(j, at, "rotation");
+    if (!r) return failure(r.error());
+    p.rotation = r.value();
+  }
+  if (j.contains("facing")) {
+    auto o = object_from_json(j.at("facing"), at + "/facing");
+    if (!o) return failure(o.error());
+    p.facing = o.value();
+  }
+  if (p.kind == ProcessKind::turn &&
+      int(p.heading.has_value()) + int(p.rotation.has_value()) + int(p.facing.has_value()) != 1)
+    return failure(error_at(at, "a turn needs one of heading, rotation and facing"));
   if (j.contains("control_state")) {
     auto c = string_field(j, at, "control_state");
     if (!c) return failure(c.error());
@@ -200,10 +223,13 @@ Parsed<Process> parse_process(const json& j, const std::string& at, const Units&
     if (!c) return failure(c.error());
     p.condition = std::make_shared<const Predication>(c.value());
   }
+  if (p.kind == ProcessKind::refrain && !j.contains("process"))
+    return failure(error_at(at + "/process", "a process to refrain from is needed"));
   if (j.contains("process")) {
     auto then = parse_process(j.at("process"), at + "/process", units);
     if (!then) return failure(then.error());
-    p.consequence = std::make_shared<const Process>(then.value());
+    auto inner = std::make_shared<const Process>(then.value());
+    (p.kind == ProcessKind::refrain ? p.refrained : p.consequence) = std::move(inner);
   }
   return p;
 }
@@ -256,7 +282,8 @@ Parsed<Comparison> parse_comparison(const json& j, const std::string& at) {
 }
 
 Parsed<Predication> parse_predication(const json& j, const std::string& at) {
-  if (auto e = only_known(j, at, {"protagonist", "property", "relation", "comparison", "category"}))
+  if (auto e = only_known(
+          j, at, {"protagonist", "property", "relation", "comparison", "category", "negated"}))
     return failure(*e);
   if (!j.contains("protagonist"))
     return failure(error_at(at + "/protagonist", "missing protagonist"));
@@ -284,6 +311,11 @@ Parsed<Predication> parse_predication(const json& j, const std::string& at) {
     auto v = object_from_json(j.at("category"), at + "/category");
     if (!v) return failure(v.error());
     p.category = v.value();
+  }
+  if (j.contains("negated")) {
+    auto n = bool_field(j, at, "negated");
+    if (!n) return failure(n.error());
+    p.negated = n.value();
   }
   return p;
 }
@@ -370,7 +402,7 @@ Parsed<ObjectDescriptor> object_from_json(const json& j, const std::string& at) 
   if (too_deep(at)) return failure(error_at(at, "nested too deeply"));
   if (auto e = only_known(j, at,
                           {"type", "givenness", "number", "referent", "color", "size", "degree",
-                           "location", "pronoun", "anaphoric_one"})) {
+                           "location", "pronoun", "anaphoric_one", "hearer"})) {
     return failure(*e);
   }
   if (!j.contains("type")) return failure(error_at(at + "/type", "missing type"));
@@ -420,9 +452,14 @@ Parsed<ObjectDescriptor> object_from_json(const json& j, const std::string& at) 
     d.pronoun = s.value();
   }
   if (j.contains("anaphoric_one")) {
-    if (!j.at("anaphoric_one").is_boolean())
-      return failure(error_at(at + "/anaphoric_one", "must be a boolean"));
-    d.anaphoric_one = j.at("anaphoric_one").get<bool>();
+    auto one = bool_field(j, at, "anaphoric_one");
+    if (!one) return failure(one.error());
+    d.anaphoric_one = one.value();
+  }
+  if (j.contains("hearer")) {
+    auto hearer = bool_field(j, at, "hearer");
+    if (!hearer) return failure(hearer.error());
+    d.hearer = hearer.value();
   }
   return d;
 }
@@ -435,9 +472,11 @@ Parsed<Request> from_json(const json& j, const Units& units) {
   }
   if (j.contains("version")) {
     const json& v = j.at("version");
-    if (!v.is_number_unsigned() || v.get<std::uint64_t>() != kVersion) {
-      return failure(error_at(
-          "/version", "this program reads n-tuples of version " + std::to_string(kVersion)));
+    if (!v.is_number_unsigned() || v.get<std::uint64_t>() < kOldestVersion ||
+        v.get<std::uint64_t>() > kVersion) {
+      return failure(error_at("/version", "this program reads n-tuples of versions " +
+                                              std::to_string(kOldestVersion) + " to " +
+                                              std::to_string(kVersion)));
     }
   }
   for (const char* key : {"predicate_type", "return_type"}) {

@@ -41,14 +41,18 @@ constexpr Table<Heading, 4> kHeadings{{{"north", Heading::north},
                                        {"west", Heading::west}}};
 constexpr Table<ControlState, 2> kControlStates{
     {{"ongoing", ControlState::ongoing}, {"ended", ControlState::ended}}};
-constexpr Table<ProcessKind, 5> kKinds{{{"motion", ProcessKind::motion},
+constexpr Table<ProcessKind, 7> kKinds{{{"motion", ProcessKind::motion},
                                         {"caused_motion", ProcessKind::caused_motion},
                                         {"serial", ProcessKind::serial},
                                         {"conditional", ProcessKind::conditional},
-                                        {"stop", ProcessKind::stop}}};
+                                        {"stop", ProcessKind::stop},
+                                        {"refrain", ProcessKind::refrain},
+                                        {"turn", ProcessKind::turn}}};
+constexpr Table<Rotation, 3> kRotations{
+    {{"left", Rotation::left}, {"right", Rotation::right}, {"around", Rotation::around}}};
 constexpr Table<Wh, 4> kWh{
     {{"where", Wh::where}, {"which", Wh::which}, {"what", Wh::what}, {"how_many", Wh::how_many}}};
-constexpr Table<Relation, 17> kRelations{{{"at", Relation::at},
+constexpr Table<Relation, 19> kRelations{{{"at", Relation::at},
                                           {"location", Relation::location},
                                           {"near", Relation::near},
                                           {"next_to", Relation::next_to},
@@ -64,7 +68,9 @@ constexpr Table<Relation, 17> kRelations{{{"at", Relation::at},
                                           {"north_of", Relation::north_of},
                                           {"south_of", Relation::south_of},
                                           {"east_of", Relation::east_of},
-                                          {"west_of", Relation::west_of}}};
+                                          {"west_of", Relation::west_of},
+                                          {"start_point", Relation::start_point},
+                                          {"previous_place", Relation::previous_place}}};
 
 json predication_json(const Predication& p);
 
@@ -84,6 +90,8 @@ json process_json(const Process& p) {
   if (p.distance) j["distance"] = {{"value", p.distance->value}, {"units", p.distance->units}};
   if (p.speed) j["speed"] = *p.speed;
   if (p.goal) j["goal"] = to_json(*p.goal);
+  if (p.rotation) j["rotation"] = name(*p.rotation);
+  if (p.facing) j["facing"] = to_json(*p.facing);
   if (p.control_state) j["control_state"] = name(*p.control_state);
   if (!p.steps.empty()) {
     json steps = json::array();
@@ -93,6 +101,7 @@ json process_json(const Process& p) {
   }
   if (p.condition) j["condition"] = predication_json(*p.condition);
   if (p.consequence) j["process"] = process_json(*p.consequence);
+  if (p.refrained) j["process"] = process_json(*p.refrained);
   return j;
 }
 
@@ -111,6 +120,7 @@ json predication_json(const Predication& p) {
                        {"object", to_json(p.comparison->object)}};
   }
   if (p.category) j["category"] = to_json(*p.category);
+  if (p.negated) j["negated"] = true;
   return j;
 }
 
@@ -160,6 +170,10 @@ std::span<const Named<ProcessKind>> names() {
   return kKinds;
 }
 template <>
+std::span<const Named<Rotation>> names() {
+  return kRotations;
+}
+template <>
 std::span<const Named<Wh>> names() {
   return kWh;
 }
@@ -180,6 +194,7 @@ json to_json(const ObjectDescriptor& d) {
   if (d.location) j["location"] = to_json(*d.location);
   if (d.pronoun) j["pronoun"] = *d.pronoun;
   if (d.anaphoric_one) j["anaphoric_one"] = true;
+  if (d.hearer) j["hearer"] = true;
   return j;
 }
 

@@ -144,10 +144,10 @@ Test category_test(const ObjectDescriptor& cat, const TypeOracle& isa) {
   };
 }
 
-// The test of a predication, its landmarks and compared objects resolved first. `among`:
-// the comparison class of a size word (size_test).
-std::variant<Test, Verdict> make_test(const Predication& p, Context& ctx,
-                                      const std::vector<ObjectInfo>* among = nullptr) {
+// The test of a predication as if it were not denied, its landmarks and compared objects
+// resolved first. `among`: the comparison class of a size word (size_test).
+std::variant<Test, Verdict> affirmative_test(const Predication& p, Context& ctx,
+                                             const std::vector<ObjectInfo>* among) {
   const Scene scene = ctx.scene();
   if (p.property && p.property->value.empty()) {
     Phrase no = phrase(outcome::Kind::no_property_value);
@@ -163,7 +163,15 @@ std::variant<Test, Verdict> make_test(const Predication& p, Context& ctx,
       if (auto* v = std::get_if<Verdict>(&meant)) return *v;
       marks.push_back(std::get<std::vector<ObjectInfo>>(meant).front());
     }
-    return relation_test(*p.relation, marks, scene);
+    // "near you": the reply names the robot spoken to ("near robot2").
+    LocationDescriptor said = *p.relation;
+    for (std::size_t k = 0; k < said.landmarks.size() && k < marks.size(); ++k) {
+      ObjectDescriptor& lm = said.landmarks[k];
+      if (!lm.hearer) continue;
+      lm.hearer = false;
+      lm.referent = marks[k].name;
+    }
+    return relation_test(said, marks, scene);
   }
   if (p.comparison) {
     auto meant = objects_meant(p.comparison->object, ctx);
@@ -175,6 +183,21 @@ std::variant<Test, Verdict> make_test(const Predication& p, Context& ctx,
   // No predicate: "is there a red box?" holds of whatever the protagonist found.
   return Test(
       [](const ObjectInfo&, const Mention& s) { return truth(true, outcome::Kind::there_is, s); });
+}
+
+// The test of a predication. A denied one ("the box is not red") holds where the
+// affirmative does not; its statement is the affirmative's, which says what is the case
+// either way ("box1 is not red (it is blue)", "box1 is red").
+std::variant<Test, Verdict> make_test(const Predication& p, Context& ctx,
+                                      const std::vector<ObjectInfo>* among = nullptr) {
+  auto test = affirmative_test(p, ctx, among);
+  if (!p.negated || std::holds_alternative<Verdict>(test)) return test;
+  return Test(
+      [affirmative = std::get<Test>(std::move(test))](const ObjectInfo& o, const Mention& s) {
+        Truth t = affirmative(o, s);
+        t.value = !t.value;
+        return t;
+      });
 }
 
 // The objects the wh-protagonist denotes that the predication holds of.
@@ -202,8 +225,8 @@ Verdict where(const ObjectDescriptor& d, Context& ctx) {
   Phrase said = phrase(outcome::Kind::answer);
   nlohmann::json objects = nlohmann::json::array();
   for (const ObjectInfo& o : std::get<std::vector<ObjectInfo>>(meant)) {
-    Phrase at = phrase(outcome::Kind::located);
-    at.subject = mention(d, o);
+    Phrase at = phrase(d.hearer ? outcome::Kind::located_self : outcome::Kind::located);
+    if (!d.hearer) at.subject = mention(d, o);
     at.position = o.pose.position();
     said.parts.push_back(std::move(at));
     objects.push_back({{"name", o.name}, {"x", o.pose.x}, {"y", o.pose.y}});
@@ -263,7 +286,7 @@ std::variant<Truth, Verdict> evaluate(const Predication& p, Context& ctx) {
 
 Verdict answer_query(const Query& q, Context& ctx) {
   const Predication& p = q.predication;
-  if (!q.wh && !p.property && !p.relation && !p.comparison && !p.category) {
+  if (!q.wh && !p.negated && !p.property && !p.relation && !p.comparison && !p.category) {
     // "Is there a red box?": existence, which is no reason to apologise when there is none.
     Found found = find_matches(p.protagonist, ctx.scene(), ctx.rng);
     if (!std::holds_alternative<Matches>(found)) return unresolved(found);

@@ -175,6 +175,21 @@ enum class Kind : std::uint32_t {
   chat_reset,            // The world is back to its start; the dialog starts afresh.
   chat_cannot_reset,     // Sorry, I can't reset the world: {detail}.
   chat_unknown_command,  // I don't know the command {names}; :help lists the commands.
+  // ---- clauses of what a robot was told not to do (nothing moved)
+  wont_move,  // won't move
+  wont_push,  // won't push {object}
+  wont_do,    // won't do that
+  // ---- answers about the robot spoken to
+  located_self,  // I am at {position}
+  // ---- clauses of a turn in place
+  turned_to,      // turned to face {heading}
+  turned_left,    // turned left
+  turned_right,   // turned right
+  turned_around,  // turned around
+  turned_toward,  // turned to face {object}
+  // ---- refusals to go back
+  not_moved_yet,  // I haven't moved yet.
+  no_start,       // I don't know where I started.
 };
 
 struct KindInfo {
@@ -296,9 +311,19 @@ inline constexpr std::array kKinds{
     KindInfo{"chat_reset", slots()},
     KindInfo{"chat_cannot_reset", slots(S::detail)},
     KindInfo{"chat_unknown_command", slots(S::names)},
+    KindInfo{"wont_move", slots()},
+    KindInfo{"wont_push", slots(S::object)},
+    KindInfo{"wont_do", slots()},
+    KindInfo{"located_self", slots(S::position)},
+    KindInfo{"turned_to", slots(S::heading)},
+    KindInfo{"turned_left", slots()},
+    KindInfo{"turned_right", slots()},
+    KindInfo{"turned_around", slots()},
+    KindInfo{"turned_toward", slots(S::object)},
+    KindInfo{"not_moved_yet", slots()},
+    KindInfo{"no_start", slots()},
 };
-inline constexpr std::uint32_t kKindCount =
-    static_cast<std::uint32_t>(Kind::chat_unknown_command) + 1;
+inline constexpr std::uint32_t kKindCount = static_cast<std::uint32_t>(Kind::no_start) + 1;
 static_assert(kKinds.size() == kKindCount, "one KindInfo per Kind, in order");
 
 constexpr const KindInfo& info(Kind k) {

@@ -24,8 +24,10 @@
 namespace construe::request {
 
 // The version of the request's form. It goes up when a field is added, removed or changes
-// meaning; docs/ntuple.md lists the versions.
-inline constexpr std::uint32_t kVersion = 1;
+// meaning; docs/ntuple.md lists the versions. Each version so far only adds to the one
+// before, so an n-tuple of an earlier version (from kOldestVersion) reads as it was meant.
+inline constexpr std::uint32_t kVersion = 2;
+inline constexpr std::uint32_t kOldestVersion = 1;
 
 enum class PredicateType { command, query, assertion, conditional, fragment, not_understood };
 enum class ReturnType { error_descriptor, boolean, location, object_list, count, property, none };
@@ -35,7 +37,9 @@ enum class SizeWord { big, small };
 enum class Degree { positive, comparative, superlative };
 enum class Heading { north, south, east, west };
 enum class ControlState { ongoing, ended };
-enum class ProcessKind { motion, caused_motion, serial, conditional, stop };
+enum class ProcessKind { motion, caused_motion, serial, conditional, stop, refrain, turn };
+// A turn to a side of the way the robot faces: a quarter turn left or right, or a half turn.
+enum class Rotation { left, right, around };
 enum class Wh { where, which, what, how_many };
 
 enum class Relation {
@@ -55,7 +59,9 @@ enum class Relation {
   north_of,
   south_of,
   east_of,
-  west_of
+  west_of,
+  start_point,    // where the robot started ("return to your starting point")
+  previous_place  // where the robot was before its last move ("go back", "vuelve")
 };
 
 // A point of the floor plan, in metres (relation "location").
@@ -81,6 +87,8 @@ struct ObjectDescriptor {
   // The kind of pronoun ("personal") when the descriptor is one.
   std::optional<std::string> pronoun;
   bool anaphoric_one = false;
+  // The robot spoken to ("you", "tú", "usted"): the addressee, else the default robot.
+  bool hearer = false;
   // Which of the fields with a default the n-tuple states: to_json writes them back, and a
   // clarification answer overrides only what it says.
   struct Stated {
@@ -118,12 +126,17 @@ struct Process {
   std::optional<Distance> distance;
   std::optional<double> speed;  // 0..1; none: the default speed
   std::optional<LocationDescriptor> goal;
+  // turn: to `heading`, by `rotation`, or to face `facing` (one of the three)
+  std::optional<Rotation> rotation;
+  std::optional<ObjectDescriptor> facing;
   std::optional<ControlState> control_state;
   std::vector<Process> steps;  // serial
   // conditional: run `consequence` if `condition` holds (shared and immutable, as the
   // types are recursive)
   std::shared_ptr<const Predication> condition;
   std::shared_ptr<const Process> consequence;
+  // refrain: the process not to carry out ("do not push the red box"; JSON "process")
+  std::shared_ptr<const Process> refrained;
 };
 
 struct Property {
@@ -144,6 +157,7 @@ struct Predication {
   std::optional<LocationDescriptor> relation;
   std::optional<Comparison> comparison;
   std::optional<ObjectDescriptor> category;
+  bool negated = false;  // denied: "the box is not red"
 };
 
 struct Query {
