@@ -111,6 +111,9 @@ TEST_CASE("template files are checked against the grammar", "[specializer][lint]
       {"template u\n  x = 1\n", "template-syntax"},
       {"root m as u\ntemplate u\n  x <- content as name map nomap\n", "template-unknown-name"},
       {"root m as u\ntemplate u\n  x = {not json\n", "template-syntax"},
+      {"root m as u\ntemplate u\n  when content is NoSuchType\n  x = 1\n", "template-unknown-type"},
+      {"root m as u\ntemplate u\n  when content = @noSuchValue\n  x = 1\n",
+       "template-unknown-type"},
   };
   for (const Case& c : cases) {
     std::string diags;

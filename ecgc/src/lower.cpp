@@ -402,9 +402,7 @@ void lower_misc(Lowering& L) {
   for (const std::string& s : g.example_sentences)
     L.w.add(fmt::SectionId::Examples, L.w.intern(s));
   L.w.declare(fmt::SectionId::Examples, sizeof(std::uint32_t));
-  for (char c : g.templates_json)
-    L.w.add(fmt::SectionId::Templates, c);
-  L.w.declare(fmt::SectionId::Templates, 1);
+  lower_templates(L);
   for (const ReplyEntry& r : g.replies) {
     const std::uint32_t key = r.entry_class == 0 ? r.kind : L.w.intern(r.key);
     L.w.add(fmt::SectionId::Replies,

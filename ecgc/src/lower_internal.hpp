@@ -46,6 +46,7 @@ struct Lowering {
 };
 
 void lower_lexicon(Lowering& L);
+void lower_templates(Lowering& L);  // lower_templates.cpp
 
 std::string constraint_text(const Grammar& g, const ConstraintInfo& k, bool with_origin);
 

@@ -154,7 +154,7 @@ Grammar resolve(const Project& project, Diagnostics& diags) {
   detail::resolve_lexicon(ctx);
   detail::check_grammar(ctx);
   detail::finish_missing_reports(ctx);
-  g.templates_json = compile_templates(project, g, diags);
+  g.templates = compile_templates(project, g, diags);
   g.replies = compile_replies(project, g, diags);
   return g;
 }

@@ -1,12 +1,12 @@
-// The template compiler (docs/templates.md). The compiled form is JSON:
-// {"version": 1, "root": {"path", "group"}, "groups": {NAME: [template...]}, "maps": {...}},
-// where a template is {"for": TYPE|null, "when": [FACT...], "fields": [field...]} and a field
-// {"name": [part...], "const": JSON} or {"name", "sources": [{"path", "conv", "group"}],
-// "list": bool, "map", "default", "required", "accepts", "skip": [TYPE...]}.
+// The template compiler (docs/templates.md): reads the template file line by line into a
+// TemplateSet (ecgc/template_set.hpp), resolving every type and checking every role path,
+// group and map name on the way; lower_templates.cpp writes it into the table.
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string_view>
 
 #include "construe/text/strings.hpp"
+#include "ecgc/template_set.hpp"
 #include "ecgc/templates.hpp"
 
 namespace ecgc {
@@ -15,6 +15,7 @@ using construe::text::trim;
 namespace {
 
 using nlohmann::json;
+namespace fmt = construe::format;
 
 struct Line {
   std::string_view text;  // trimmed
@@ -84,9 +85,8 @@ class TemplateCompiler {
   TemplateCompiler(const Project& p, const Grammar& g, Diagnostics& d, FileId file)
       : project_(p), g_(g), diags_(d), file_(file) {}
 
-  std::string run() {
+  std::shared_ptr<const TemplateSet> run() {
     std::string_view text = project_.sources.text(file_);
-    out_ = json{{"version", 1}, {"groups", json::object()}, {"maps", json::object()}};
     for (const Line& l : split_lines(text)) {
       line_ = l;
       if (l.text.empty() || l.text.front() == '#') continue;
@@ -101,8 +101,15 @@ class TemplateCompiler {
       }
     }
     check_references();
-    if (errors_ > 0) return "";
-    return out_.dump();
+    if (errors_ > 0) return nullptr;
+    auto set = std::make_shared<TemplateSet>();
+    set->root_path = root_path_;
+    set->root_group = root_group_;
+    for (auto& [name, group] : groups_)
+      set->groups.push_back(std::move(group));
+    for (auto& [name, map] : maps_)
+      set->maps.push_back(std::move(map));
+    return set;
   }
 
  private:
@@ -120,31 +127,30 @@ class TemplateCompiler {
     current_map_ = nullptr;
     std::vector<std::string_view> w = words(t);
     if (w[0] == "root" && w.size() == 4 && w[2] == "as") {
-      if (out_.contains("root")) return error("template-syntax", "a second 'root' line");
-      out_["root"] = json{{"path", std::string(w[1])}, {"group", std::string(w[3])}};
-      root_span_ = span();
+      if (has_root_) return error("template-syntax", "a second 'root' line");
+      has_root_ = true;
+      root_path_ = std::string(w[1]);
+      root_group_ = std::string(w[3]);
       used_groups_.emplace_back(std::string(w[3]), span());
       return;
     }
     if (w[0] == "template" && (w.size() == 2 || (w.size() == 4 && w[2] == "for"))) {
-      json t_json{{"when", json::array()}, {"fields", json::array()}};
-      t_json["for"] = w.size() == 4 ? json(std::string(w[3])) : json(nullptr);
+      Template tpl;
       if (w.size() == 4)
-        for_type_ = check_type(w[3]);
+        for_type_ = tpl.for_type = check_type(w[3]);
       else
         for_type_.reset();
-      json& group = out_["groups"][std::string(w[1])];
-      if (group.is_null()) group = json::array();
-      group.push_back(std::move(t_json));
-      current_template_ = &group.back();
+      TemplateGroup& group = groups_[std::string(w[1])];
+      group.name = std::string(w[1]);
+      group.templates.push_back(std::move(tpl));
+      current_template_ = &group.templates.back();
       return;
     }
     if (w[0] == "map" && w.size() == 2) {
-      json& m = out_["maps"][std::string(w[1])];
-      if (!m.is_null())
-        return error("template-syntax", "a second map named '" + std::string(w[1]) + "'");
-      m = json{{"entries", json::array()}};
-      current_map_ = &m;
+      auto [it, fresh] = maps_.try_emplace(std::string(w[1]));
+      if (!fresh) return error("template-syntax", "a second map named '" + std::string(w[1]) + "'");
+      it->second.name = std::string(w[1]);
+      current_map_ = &it->second;
       return;
     }
     error("template-syntax",
@@ -207,25 +213,65 @@ class TemplateCompiler {
     return std::nullopt;
   }
 
-  void check_fact(std::string_view fact) {
-    for (std::string_view op : {" == ", " is ", " = "}) {
-      std::size_t p = fact.find(op);
-      if (p == std::string_view::npos) continue;
-      check_path(trim(fact.substr(0, p)));
-      std::string_view rhs = trim(fact.substr(p + op.size()));
-      if (op == " == ")
-        check_path(rhs);
-      else if (rhs.empty() || rhs.front() != '"')
-        check_type(rhs);
-      return;
+  // The type a fact compares with: the ontology type of `@name`, else the schema and the
+  // construction of the name (a SemSpec node is compared within its own lattice).
+  bool fact_types(std::string_view name, TemplateFact& f) {
+    if (!name.empty() && name.front() == '@') {
+      f.type = check_type(name);
+      return f.type.has_value();
     }
-    for (std::string_view word : {" exists", " absent"}) {
-      if (fact.size() > word.size() && fact.substr(fact.size() - word.size()) == word) {
-        check_path(trim(fact.substr(0, fact.size() - word.size())));
-        return;
+    f.type = g_.find(Lattice::Schema, name);
+    f.type2 = g_.find(Lattice::Construction, name);
+    if (f.type || f.type2) return true;
+    check_type(name);  // reports it
+    return false;
+  }
+
+  // Read as the SemSpec reads facts (SemSpec::check): `==`, then `exists`/`absent`, `is`, `=`.
+  std::optional<TemplateFact> parse_fact(std::string_view fact) {
+    TemplateFact f;
+    auto split = [&](std::string_view op) {
+      std::size_t p = fact.find(op);
+      if (p == std::string_view::npos) return false;
+      f.path = std::string(trim(fact.substr(0, p)));
+      f.other = std::string(trim(fact.substr(p + op.size())));
+      check_path(f.path);
+      return true;
+    };
+    auto ends_with = [&](std::string_view word) {
+      return fact.size() > word.size() && fact.substr(fact.size() - word.size()) == word;
+    };
+    if (split(" == ")) {
+      f.op = fmt::FactOp::Same;
+      check_path(f.other);
+      return f;
+    }
+    if (ends_with(" exists") || ends_with(" absent")) {
+      f.op = ends_with(" exists") ? fmt::FactOp::Exists : fmt::FactOp::Absent;
+      f.path = std::string(trim(fact.substr(0, fact.size() - 7)));
+      check_path(f.path);
+      return f;
+    }
+    if (split(" is ")) {
+      f.op = fmt::FactOp::Is;
+      if (!fact_types(f.other, f)) return std::nullopt;
+      f.other.clear();
+      return f;
+    }
+    if (split(" = ")) {
+      const std::string& v = f.other;
+      if (v.size() >= 2 && v.front() == '"' && v.back() == '"') {
+        f.op = fmt::FactOp::EqualsText;
+        f.other = v.substr(1, v.size() - 2);
+        return f;
       }
+      f.op = fmt::FactOp::EqualsType;
+      if (!fact_types(f.other, f)) return std::nullopt;
+      f.other.clear();
+      return f;
     }
     error("template-syntax", "cannot read the fact '" + std::string(fact) + "'");
+    return std::nullopt;
   }
 
   std::optional<json> parse_json(std::string_view text) {
@@ -237,42 +283,36 @@ class TemplateCompiler {
     return v;
   }
 
-  json name_parts(std::string_view name) {
-    json parts = json::array();
-    while (!name.empty()) {
-      std::size_t dot = name.find('.');
-      parts.push_back(std::string(name.substr(0, dot)));
-      if (dot == std::string_view::npos) break;
-      name = name.substr(dot + 1);
-    }
-    return parts;
-  }
-
-  std::optional<json> parse_source(std::string_view s) {
+  std::optional<TemplateSource> parse_source(std::string_view s) {
     std::vector<std::string_view> w = words(s);
     if (w.size() != 3 || w[1] != "as") {
       error("template-syntax", "expected 'PATH as CONVERSION', found '" + std::string(s) + "'");
       return std::nullopt;
     }
     check_path(w[0]);
-    json src{{"path", std::string(w[0])}};
+    TemplateSource src;
+    src.path = std::string(w[0]);
     std::string_view conv = w[2];
-    if (conv == "name" || conv == "string" || conv == "number" || conv == "bool") {
-      src["conv"] = std::string(conv);
+    if (conv == "name") {
+      src.conversion = fmt::Conversion::Name;
+    } else if (conv == "string") {
+      src.conversion = fmt::Conversion::String;
+    } else if (conv == "number") {
+      src.conversion = fmt::Conversion::Number;
+    } else if (conv == "bool") {
+      src.conversion = fmt::Conversion::Bool;
     } else {
-      src["conv"] = "group";
-      src["group"] = std::string(conv);
+      src.conversion = fmt::Conversion::Group;
+      src.group = std::string(conv);
       used_groups_.emplace_back(std::string(conv), span());
     }
     return src;
   }
 
   void template_line(std::string_view t) {
-    json& tpl = *current_template_;
+    Template& tpl = *current_template_;
     if (t.substr(0, 5) == "when ") {
-      std::string_view fact = trim(t.substr(5));
-      check_fact(fact);
-      tpl["when"].push_back(std::string(fact));
+      if (auto fact = parse_fact(trim(t.substr(5)))) tpl.when.push_back(std::move(*fact));
       return;
     }
     std::size_t arrow = t.find("<-");
@@ -283,25 +323,28 @@ class TemplateCompiler {
     if (arrow == std::string_view::npos || (eq != std::string_view::npos && eq < arrow)) {
       std::string_view name = trim(t.substr(0, eq));
       auto value = parse_json(trim(t.substr(eq + 3)));
-      if (value) tpl["fields"].push_back(json{{"name", name_parts(name)}, {"const", *value}});
+      if (value) {
+        TemplateField field;
+        field.name = std::string(name);
+        field.constant = std::move(*value);
+        tpl.fields.push_back(std::move(field));
+      }
       return;
     }
     std::string_view name = trim(t.substr(0, arrow));
     std::string_view rest = trim(t.substr(arrow + 2));
-    json field{{"name", name_parts(name)},
-               {"sources", json::array()},
-               {"list", false},
-               {"required", false}};
+    TemplateField field;
+    field.name = std::string(name);
     if (!rest.empty() && rest.front() == '[') {
       std::size_t close = rest.find(']');
       if (close == std::string_view::npos) return error("template-syntax", "a list without ']'");
-      field["list"] = true;
+      field.list = true;
       std::string_view items = rest.substr(1, close - 1);
       while (!trim(items).empty()) {
         std::size_t comma = items.find(',');
         auto src = parse_source(trim(items.substr(0, comma)));
         if (!src) return;
-        field["sources"].push_back(*src);
+        field.sources.push_back(std::move(*src));
         if (comma == std::string_view::npos) break;
         items = items.substr(comma + 1);
       }
@@ -312,24 +355,22 @@ class TemplateCompiler {
       std::string head = std::string(w[0]) + " " + std::string(w[1]) + " " + std::string(w[2]);
       auto src = parse_source(head);
       if (!src) return;
-      field["sources"].push_back(*src);
+      field.sources.push_back(std::move(*src));
       rest = trim(rest.substr(static_cast<std::size_t>(w[2].data() + w[2].size() - rest.data())));
     }
     while (!rest.empty()) {
       std::vector<std::string_view> w = words(rest);
       if (w[0] == "required") {
-        field["required"] = true;
+        field.required = true;
         rest = trim(rest.substr(8));
       } else if ((w[0] == "map" || w[0] == "accepts" || w[0] == "skip") && w.size() >= 2) {
         if (w[0] == "map") {
-          field["map"] = std::string(w[1]);
+          field.map = std::string(w[1]);
           used_maps_.emplace_back(std::string(w[1]), span());
         } else if (w[0] == "skip") {
-          check_type(w[1]);
-          field["skip"].push_back(std::string(w[1]));
+          if (auto type = check_type(w[1])) field.skip.push_back(*type);
         } else {
-          check_type(w[1]);
-          field["accepts"] = std::string(w[1]);
+          field.accepts = check_type(w[1]);
         }
         rest = trim(rest.substr(static_cast<std::size_t>(w[1].data() + w[1].size() - rest.data())));
       } else if (w[0] == "default") {
@@ -337,13 +378,13 @@ class TemplateCompiler {
         std::size_t n = json_extent(v);
         auto value = n ? parse_json(v.substr(0, n)) : std::nullopt;
         if (!value) return;
-        field["default"] = *value;
+        field.fallback = std::move(*value);
         rest = trim(v.substr(n));
       } else {
         return error("template-syntax", "unknown option '" + std::string(w[0]) + "'");
       }
     }
-    tpl["fields"].push_back(std::move(field));
+    tpl.fields.push_back(std::move(field));
   }
 
   void map_entry(std::string_view t) {
@@ -354,30 +395,36 @@ class TemplateCompiler {
     auto value = parse_json(trim(t.substr(eq + 3)));
     if (!value) return;
     if (key == "default") {
-      (*current_map_)["default"] = *value;
+      current_map_->fallback = std::move(*value);
       return;
     }
-    if (key.front() == '@')
-      check_type(key);
-    else if (key.front() != '"')
+    TemplateMapEntry entry;
+    if (key.front() == '@') {
+      entry.type = check_type(key);
+      if (!entry.type) return;
+    } else if (key.front() == '"' && key.size() >= 2 && key.back() == '"') {
+      entry.text = std::string(key.substr(1, key.size() - 2));
+    } else {
       return error("template-syntax", "a map key is @type, \"string\" or default");
-    (*current_map_)["entries"].push_back(json{{"key", std::string(key)}, {"value", *value}});
+    }
+    entry.value = std::move(*value);
+    current_map_->entries.push_back(std::move(entry));
   }
 
   void check_references() {
-    if (!out_.contains("root")) {
+    if (!has_root_) {
       diags_.report("template-syntax", Span{file_, 0, 0},
                     "the template file has no 'root PATH as NAME' line");
       ++errors_;
     }
     for (const auto& [name, at] : used_groups_) {
-      if (!out_["groups"].contains(name) && name != "name") {
+      if (!groups_.count(name) && name != "name") {
         ++errors_;
         diags_.report("template-unknown-name", at, "no template named '" + name + "'");
       }
     }
     for (const auto& [name, at] : used_maps_) {
-      if (!out_["maps"].contains(name)) {
+      if (!maps_.count(name)) {
         ++errors_;
         diags_.report("template-unknown-name", at, "no map named '" + name + "'");
       }
@@ -388,20 +435,23 @@ class TemplateCompiler {
   const Grammar& g_;
   Diagnostics& diags_;
   FileId file_;
-  json out_;
-  json* current_template_ = nullptr;
-  json* current_map_ = nullptr;
+  bool has_root_ = false;
+  std::string root_path_, root_group_;
+  std::map<std::string, TemplateGroup> groups_;  // sorted by name, as the table holds them
+  std::map<std::string, TemplateMap> maps_;
+  Template* current_template_ = nullptr;
+  TemplateMap* current_map_ = nullptr;
   std::optional<Type> for_type_;
   Line line_;
-  Span root_span_;
   std::vector<std::pair<std::string, Span>> used_groups_, used_maps_;
   std::size_t errors_ = 0;
 };
 
 }  // namespace
 
-std::string compile_templates(const Project& project, const Grammar& grammar, Diagnostics& diags) {
-  if (!project.templates) return "";
+std::shared_ptr<const TemplateSet> compile_templates(const Project& project, const Grammar& grammar,
+                                                     Diagnostics& diags) {
+  if (!project.templates) return nullptr;
   return TemplateCompiler(project, grammar, diags, *project.templates).run();
 }
 

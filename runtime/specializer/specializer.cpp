@@ -1,6 +1,7 @@
 #include "construe/specializer/specializer.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <charconv>
 #include <optional>
 #include <unordered_map>
@@ -10,11 +11,16 @@ namespace construe {
 using nlohmann::json;
 
 struct Specializer::Program {
-  enum class Conv { Group, Name, String, Number, Bool };
+  using Conv = format::Conversion;
   struct Source {
     std::string path;
     Conv conv = Conv::Name;
     std::size_t group = 0;
+  };
+  struct Fact {
+    format::FactOp op = format::FactOp::Exists;
+    std::string path, other;
+    TypeId type = format::kNone, type2 = format::kNone;
   };
   struct Field {
     std::vector<std::string> name;
@@ -29,7 +35,7 @@ struct Specializer::Program {
   };
   struct Template {
     std::optional<TypeId> for_type;
-    std::vector<std::string> when;
+    std::vector<Fact> when;
     std::vector<Field> fields;
   };
   struct Group {
@@ -42,6 +48,7 @@ struct Specializer::Program {
     json value;
   };
   struct Map {
+    std::string name;
     std::vector<MapEntry> entries;
     std::optional<json> fallback;
   };
@@ -58,141 +65,185 @@ namespace {
 
 using Program = Specializer::Program;
 
-std::optional<TypeId> find_named_type(const Table& t, std::string_view name) {
-  if (!name.empty() && name.front() == '@')
-    return t.find_type(format::Lattice::Ontology, name.substr(1));
-  if (auto s = t.find_type(format::Lattice::Schema, name)) return s;
-  return t.find_type(format::Lattice::Construction, name);
-}
-
-// A map's string key as written in the templates ("\"general_type\"") without its quotes.
-std::string unquoted(const std::string& key) {
-  return key.size() >= 2 && key.front() == '"' ? key.substr(1, key.size() - 2) : key;
+// The name a template wrote for a type: `@name` for an ontology type.
+std::string written_name(const Table& t, TypeId type) {
+  const bool ontology = t.lattice_of(type) == format::Lattice::Ontology;
+  return (ontology ? "@" : "") + std::string(t.type_name(type));
 }
 
 // The maps `discourse` (general_type, one_takes) and `units` (@unit = metres).
-Result<TaskWords, Error> task_words(const json& maps) {
+Result<TaskWords, Error> task_words(const Table& t, const std::vector<Program::Map>& maps) {
   TaskWords w;
-  if (maps.contains("discourse")) {
-    for (const json& e : maps.at("discourse").at("entries")) {
-      const std::string key = unquoted(e.at("key").get<std::string>());
-      const json& v = e.at("value");
-      if (key == "general_type" && v.is_string()) {
+  for (const Program::Map& m : maps) {
+    if (m.name != "discourse") continue;
+    for (const Program::MapEntry& e : m.entries) {
+      const json& v = e.value;
+      if (!e.type && e.text == "general_type" && v.is_string()) {
         w.general_type = v.get<std::string>();
-      } else if (key == "one_takes" && v.is_array()) {
-        for (const json& q : v)
+      } else if (!e.type && e.text == "one_takes" && v.is_array()) {
+        for (const json& q : v) {
+          if (!q.is_string()) return Error{"the templates' map discourse has a bad one_takes"};
           w.one_takes.push_back(q.get<std::string>());
+        }
       } else {
-        return Error{"the templates' map discourse has an unusable entry " + key};
+        return Error{"the templates' map discourse has an unusable entry " +
+                     (e.type ? written_name(t, *e.type) : e.text)};
       }
     }
   }
-  if (maps.contains("units")) {
-    for (const json& e : maps.at("units").at("entries")) {
-      const std::string key = e.at("key").get<std::string>();
-      const json& v = e.at("value");
-      if (key.empty() || key.front() != '@' || !v.is_number() || v.get<double>() <= 0.0)
-        return Error{"the templates' map units gives " + key + " no length in metres"};
-      w.units.push_back({key.substr(1), v.get<double>()});
+  for (const Program::Map& m : maps) {
+    if (m.name != "units") continue;
+    for (const Program::MapEntry& e : m.entries) {
+      const json& v = e.value;
+      const bool ontology = e.type && t.lattice_of(*e.type) == format::Lattice::Ontology;
+      if (!ontology || !v.is_number() || v.get<double>() <= 0.0) {
+        return Error{"the templates' map units gives " +
+                     (e.type ? written_name(t, *e.type) : "\"" + e.text + "\"") +
+                     " no length in metres"};
+      }
+      w.units.push_back({std::string(t.type_name(*e.type)), v.get<double>()});
     }
   }
   return w;
 }
 
-Result<std::unique_ptr<Program>, Error> compile(const Table& t, const json& j) {
-  auto p = std::make_unique<Program>();
-  p->table = &t;
-  auto words = task_words(j.at("maps"));
-  if (!words) return words.error();
-  p->task = std::move(words).value();
-  std::unordered_map<std::string, std::size_t> group_index, map_index;
-  for (const auto& [name, _] : j.at("groups").items()) {
-    group_index.emplace(name, p->groups.size());
-    p->groups.push_back(Program::Group{name, {}});
-  }
-  for (const auto& [name, m] : j.at("maps").items()) {
-    map_index.emplace(name, p->maps.size());
-    Program::Map map;
-    for (const json& e : m.at("entries")) {
-      std::string key = e.at("key");
-      Program::MapEntry entry;
-      if (key.front() == '@') {
-        entry.type = find_named_type(t, key);
-        if (!entry.type)
-          return Error{"the templates' map " + name + " names " + key + ", which the table lacks"};
-      } else {
-        entry.text = key.substr(1, key.size() - 2);
+// Reads the records (validated by Table::open: every index in range, every child after its
+// parent) into the Program the specializer runs.
+class Loader {
+ public:
+  explicit Loader(const Table& t) : t_(t) {}
+
+  Result<std::unique_ptr<Program>, Error> run(const format::TemplateSetRecord& set) {
+    auto p = std::make_unique<Program>();
+    p->table = &t_;
+    for (const format::TemplateMapRecord& m : t_.template_maps()) {
+      Program::Map map;
+      map.name = std::string(t_.str(m.name));
+      for (const auto& e : t_.template_map_entries().subspan(m.entries_begin, m.entries_count)) {
+        Program::MapEntry entry;
+        if (e.type != format::kNone)
+          entry.type = e.type;
+        else
+          entry.text = std::string(t_.str(e.text));
+        entry.value = value(e.value);
+        map.entries.push_back(std::move(entry));
       }
-      entry.value = e.at("value");
-      map.entries.push_back(std::move(entry));
+      map.fallback = optional_value(m.fallback);
+      p->maps.push_back(std::move(map));
     }
-    if (m.contains("default")) map.fallback = m.at("default");
-    p->maps.push_back(std::move(map));
-  }
-  auto group_of = [&](const std::string& name) -> Result<std::size_t, Error> {
-    auto it = group_index.find(name);
-    if (it == group_index.end()) return Error{"the templates use an undefined group " + name};
-    return it->second;
-  };
-  for (const auto& [name, templates] : j.at("groups").items()) {
-    Program::Group& g = p->groups[group_index.at(name)];
-    for (const json& tj : templates) {
-      Program::Template tpl;
-      if (!tj.at("for").is_null()) {
-        tpl.for_type = find_named_type(t, tj.at("for").get<std::string>());
-        if (!tpl.for_type) {
-          return Error{"template " + name + " is for " + tj.at("for").get<std::string>() +
-                       ", which the table lacks"};
-        }
-      }
-      for (const json& w : tj.at("when"))
-        tpl.when.push_back(w.get<std::string>());
-      for (const json& fj : tj.at("fields")) {
-        Program::Field f;
-        for (const json& part : fj.at("name"))
-          f.name.push_back(part.get<std::string>());
-        if (fj.contains("const")) {
-          f.constant = fj.at("const");
-        } else {
-          f.list = fj.at("list").get<bool>();
-          f.required = fj.at("required").get<bool>();
-          if (fj.contains("default")) f.fallback = fj.at("default");
-          if (fj.contains("accepts")) f.accepts = fj.at("accepts").get<std::string>();
-          if (fj.contains("map")) f.map = map_index.at(fj.at("map").get<std::string>());
-          for (const json& sk : fj.value("skip", json::array())) {
-            auto type = find_named_type(t, sk.get<std::string>());
-            if (!type)
-              return Error{"a template skips " + sk.get<std::string>() + ", which the table lacks"};
-            f.skip.push_back(*type);
-          }
-          for (const json& sj : fj.at("sources")) {
-            Program::Source s;
-            s.path = sj.at("path").get<std::string>();
-            std::string conv = sj.at("conv");
-            s.conv = conv == "name"     ? Program::Conv::Name
-                     : conv == "string" ? Program::Conv::String
-                     : conv == "number" ? Program::Conv::Number
-                     : conv == "bool"   ? Program::Conv::Bool
-                                        : Program::Conv::Group;
-            if (s.conv == Program::Conv::Group) {
-              auto gi = group_of(sj.at("group").get<std::string>());
-              if (!gi) return gi.error();
-              s.group = gi.value();
-            }
-            f.sources.push_back(std::move(s));
-          }
-        }
-        tpl.fields.push_back(std::move(f));
-      }
-      g.templates.push_back(std::move(tpl));
+    for (const format::TemplateGroupRecord& g : t_.template_groups()) {
+      Program::Group group{std::string(t_.str(g.name)), {}};
+      for (const auto& r : t_.templates().subspan(g.templates_begin, g.templates_count))
+        group.templates.push_back(template_of(r));
+      p->groups.push_back(std::move(group));
     }
+    if (!error_.empty()) return Error{error_};
+    auto words = task_words(t_, p->maps);
+    if (!words) return words.error();
+    p->task = std::move(words).value();
+    p->root_path = std::string(t_.str(set.root_path));
+    p->root_group = set.root_group;
+    return p;
   }
-  p->root_path = j.at("root").at("path").get<std::string>();
-  auto root = group_of(j.at("root").at("group").get<std::string>());
-  if (!root) return root.error();
-  p->root_group = root.value();
-  return p;
-}
+
+ private:
+  static constexpr int kMaxDepth = 64;  // a JSON constant nested deeper is refused
+
+  json value(std::uint32_t i, int depth = 0) {
+    const format::TemplateValueRecord& v = t_.template_values()[i];
+    using K = format::ValueKind;
+    switch (static_cast<K>(v.kind)) {
+      case K::Null:
+        return nullptr;
+      case K::False:
+        return false;
+      case K::True:
+        return true;
+      case K::Integer:
+        return static_cast<std::int64_t>(v.bits);
+      case K::Unsigned:
+        return v.bits;
+      case K::Float:
+        return std::bit_cast<double>(v.bits);
+      case K::String:
+        return std::string(t_.str(v.text));
+      case K::Array:
+      case K::Object:
+        break;
+    }
+    const bool object = v.kind == static_cast<std::uint32_t>(K::Object);
+    json out = object ? json::object() : json::array();
+    if (depth >= kMaxDepth) {
+      error_ = "a JSON constant of the templates is nested too deeply";
+      return out;
+    }
+    for (std::uint32_t c = v.children_begin; c < v.children_begin + v.children_count; ++c) {
+      const std::uint32_t key = t_.template_values()[c].key;
+      if (object)
+        out[std::string(key == format::kNone ? "" : t_.str(key))] = value(c, depth + 1);
+      else
+        out.push_back(value(c, depth + 1));
+    }
+    return out;
+  }
+  std::optional<json> optional_value(std::uint32_t i) {
+    if (i == format::kNone) return std::nullopt;
+    return value(i);
+  }
+
+  static std::vector<std::string> split_name(std::string_view name) {
+    std::vector<std::string> parts;
+    while (!name.empty()) {
+      std::size_t dot = name.find('.');
+      parts.emplace_back(name.substr(0, dot));
+      if (dot == std::string_view::npos) break;
+      name = name.substr(dot + 1);
+    }
+    if (parts.empty()) parts.emplace_back();
+    return parts;
+  }
+
+  Program::Template template_of(const format::TemplateRecord& r) {
+    Program::Template tpl;
+    if (r.for_type != format::kNone) tpl.for_type = r.for_type;
+    for (const auto& f : t_.template_facts().subspan(r.facts_begin, r.facts_count)) {
+      Program::Fact fact;
+      fact.op = static_cast<format::FactOp>(f.op);
+      fact.path = std::string(t_.str(f.path));
+      if (f.other != format::kNone) fact.other = std::string(t_.str(f.other));
+      fact.type = f.type;
+      fact.type2 = f.type2;
+      tpl.when.push_back(std::move(fact));
+    }
+    for (const auto& f : t_.template_fields().subspan(r.fields_begin, r.fields_count))
+      tpl.fields.push_back(field_of(f));
+    return tpl;
+  }
+
+  Program::Field field_of(const format::TemplateFieldRecord& r) {
+    Program::Field f;
+    f.name = split_name(t_.str(r.name));
+    f.constant = optional_value(r.constant);
+    f.fallback = optional_value(r.fallback);
+    f.list = (r.flags & format::kFieldList) != 0;
+    f.required = (r.flags & format::kFieldRequired) != 0;
+    if (r.map != format::kNone) f.map = r.map;
+    if (r.accepts != format::kNone) f.accepts = written_name(t_, r.accepts);
+    for (std::uint32_t type : t_.template_skips().subspan(r.skips_begin, r.skips_count))
+      f.skip.push_back(type);
+    for (const auto& s : t_.template_sources().subspan(r.sources_begin, r.sources_count)) {
+      Program::Source src;
+      src.path = std::string(t_.str(s.path));
+      src.conv = static_cast<Program::Conv>(s.conversion);
+      if (src.conv == Program::Conv::Group) src.group = s.group;
+      f.sources.push_back(std::move(src));
+    }
+    return f;
+  }
+
+  const Table& t_;
+  std::string error_;
+};
 
 // Applies the templates to one SemSpec. A template whose required field finds nothing does
 // not apply; the reasons travel up until a field that is not required absorbs them, or to
@@ -226,10 +277,43 @@ class Run {
       TypeId t = s_.node(node).type;
       if (t == format::kNone || !p_.table->subtype(t, *tpl.for_type)) return false;
     }
-    for (const std::string& w : tpl.when) {
-      if (s_.check(node, w)) return false;
+    for (const Program::Fact& f : tpl.when) {
+      if (!holds(f, node)) return false;
     }
     return true;
+  }
+
+  // A guard, as SemSpec::check reads its text, with the types resolved by ecgc.
+  bool holds(const Program::Fact& f, std::uint32_t node) const {
+    using Op = format::FactOp;
+    const std::vector<std::uint32_t> nodes = s_.select(node, f.path);
+    switch (f.op) {
+      case Op::Exists:
+        return !nodes.empty();
+      case Op::Absent:
+        return nodes.empty();
+      case Op::Same: {
+        const std::vector<std::uint32_t> other = s_.select(node, f.other);
+        return std::any_of(nodes.begin(), nodes.end(), [&](std::uint32_t x) {
+          return std::binary_search(other.begin(), other.end(), x);
+        });
+      }
+      case Op::Is:
+        return std::any_of(nodes.begin(), nodes.end(), [&](std::uint32_t n) {
+          const TypeId t = s_.node(n).type;
+          return p_.table->subtype(t, f.type) || p_.table->subtype(t, f.type2);
+        });
+      case Op::EqualsText:
+        return std::any_of(nodes.begin(), nodes.end(), [&](std::uint32_t n) {
+          return s_.node(n).value && *s_.node(n).value == f.other;
+        });
+      case Op::EqualsType:
+        return std::any_of(nodes.begin(), nodes.end(), [&](std::uint32_t n) {
+          const TypeId t = s_.node(n).type;
+          return t != format::kNone && (t == f.type || t == f.type2);
+        });
+    }
+    return false;
   }
 
   static void set_path(json& out, const std::vector<std::string>& name, json value) {
@@ -356,23 +440,14 @@ Specializer::Specializer(Specializer&&) noexcept = default;
 Specializer& Specializer::operator=(Specializer&&) noexcept = default;
 
 Result<Specializer, Error> Specializer::create(const Table& table) {
-  auto bytes = table.templates();
-  if (bytes.empty()) {
+  const format::TemplateSetRecord* set = table.template_set();
+  if (!set) {
     return Error{
         "the table has no n-tuple templates (the grammar's prefs file sets no TEMPLATE_PATH)"};
   }
-  json j = json::parse(reinterpret_cast<const char*>(bytes.data()),
-                       reinterpret_cast<const char*>(bytes.data()) + bytes.size(), nullptr, false);
-  if (j.is_discarded() || !j.is_object() || j.value("version", 0) != 1) {
-    return Error{"the table's template section is not a compiled template set of version 1"};
-  }
-  try {
-    auto p = compile(table, j);
-    if (!p) return p.error();
-    return Specializer(std::move(p).value());
-  } catch (const json::exception& e) {
-    return Error{std::string("the table's template section is malformed: ") + e.what()};
-  }
+  auto p = Loader(table).run(*set);
+  if (!p) return p.error();
+  return Specializer(std::move(p).value());
 }
 
 const TaskWords& Specializer::task() const {

@@ -231,6 +231,24 @@ std::string_view section_name(format::SectionId id) {
       return "templates";
     case S::Replies:
       return "replies";
+    case S::TemplateSets:
+      return "template set";
+    case S::TemplateGroups:
+      return "template groups";
+    case S::TemplateFacts:
+      return "template guards";
+    case S::TemplateFields:
+      return "template fields";
+    case S::TemplateSources:
+      return "template sources";
+    case S::TemplateSkips:
+      return "template skipped types";
+    case S::TemplateMaps:
+      return "template maps";
+    case S::TemplateMapEntries:
+      return "template map entries";
+    case S::TemplateValues:
+      return "template values";
   }
   return "unknown section";
 }

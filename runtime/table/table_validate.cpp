@@ -170,33 +170,42 @@ struct TableValidator {
   }
 
   bool sections() {
-    std::span<const std::byte> raw;
-    bool ok = section(S::StringRefs, sizeof(format::StringRef), t.string_refs_) &&
-              section(S::StringBytes, 1, t.string_bytes_) &&
-              section(S::Lattices, sizeof(format::LatticeRecord), t.lattices_) &&
-              section(S::Types, sizeof(format::TypeRecord), t.types_) &&
-              section(S::TypeParents, 4, t.type_parents_) &&
-              section(S::Ancestors, 8, t.ancestors_) &&
-              section(S::Schemas, sizeof(format::SchemaRecord), t.schemas_) &&
-              section(S::Roles, sizeof(format::RoleRecord), t.roles_) &&
-              section(S::Constructions, sizeof(format::ConstructionRecord), t.constructions_) &&
-              section(S::Constituents, sizeof(format::ConstituentRecord), t.constituents_) &&
-              section(S::Nodes, sizeof(format::NodeRecord), t.nodes_) &&
-              section(S::Arcs, sizeof(format::ArcRecord), t.arcs_) &&
-              section(S::Fillers, 8, t.fillers_) && section(S::Projections, 4, t.projections_) &&
-              section(S::Predictions, 8, t.predictions_) &&
-              section(S::Orths, sizeof(format::OrthRecord), t.orths_) &&
-              section(S::Forms, sizeof(format::FormRecord), t.forms_) &&
-              section(S::Analyses, sizeof(format::AnalysisRecord), t.analyses_) &&
-              section(S::Inflections, sizeof(format::InflectionRecord), t.inflections_) &&
-              section(S::LexEntries, sizeof(format::LexEntryRecord), t.lex_entries_) &&
-              section(S::Tokens, sizeof(format::TokenRecord), t.tokens_) &&
-              section(S::ConstraintText, 4, t.constraint_text_) &&
-              section(S::Parameters, sizeof(format::ParametersRecord), t.parameters_) &&
-              section(S::Mappings, sizeof(format::MappingRecord), t.mappings_) &&
-              section(S::Examples, 4, t.examples_) && section(S::Templates, 1, raw) &&
-              section(S::Replies, sizeof(format::ReplyRecord), t.replies_);
-    t.templates_ = raw;
+    bool ok =
+        section(S::StringRefs, sizeof(format::StringRef), t.string_refs_) &&
+        section(S::StringBytes, 1, t.string_bytes_) &&
+        section(S::Lattices, sizeof(format::LatticeRecord), t.lattices_) &&
+        section(S::Types, sizeof(format::TypeRecord), t.types_) &&
+        section(S::TypeParents, 4, t.type_parents_) && section(S::Ancestors, 8, t.ancestors_) &&
+        section(S::Schemas, sizeof(format::SchemaRecord), t.schemas_) &&
+        section(S::Roles, sizeof(format::RoleRecord), t.roles_) &&
+        section(S::Constructions, sizeof(format::ConstructionRecord), t.constructions_) &&
+        section(S::Constituents, sizeof(format::ConstituentRecord), t.constituents_) &&
+        section(S::Nodes, sizeof(format::NodeRecord), t.nodes_) &&
+        section(S::Arcs, sizeof(format::ArcRecord), t.arcs_) &&
+        section(S::Fillers, 8, t.fillers_) && section(S::Projections, 4, t.projections_) &&
+        section(S::Predictions, 8, t.predictions_) &&
+        section(S::Orths, sizeof(format::OrthRecord), t.orths_) &&
+        section(S::Forms, sizeof(format::FormRecord), t.forms_) &&
+        section(S::Analyses, sizeof(format::AnalysisRecord), t.analyses_) &&
+        section(S::Inflections, sizeof(format::InflectionRecord), t.inflections_) &&
+        section(S::LexEntries, sizeof(format::LexEntryRecord), t.lex_entries_) &&
+        section(S::Tokens, sizeof(format::TokenRecord), t.tokens_) &&
+        section(S::ConstraintText, 4, t.constraint_text_) &&
+        section(S::Parameters, sizeof(format::ParametersRecord), t.parameters_) &&
+        section(S::Mappings, sizeof(format::MappingRecord), t.mappings_) &&
+        section(S::Examples, 4, t.examples_) &&
+        section(S::Templates, sizeof(format::TemplateRecord), t.templates_) &&
+        section(S::Replies, sizeof(format::ReplyRecord), t.replies_) &&
+        section(S::TemplateSets, sizeof(format::TemplateSetRecord), t.template_sets_) &&
+        section(S::TemplateGroups, sizeof(format::TemplateGroupRecord), t.template_groups_) &&
+        section(S::TemplateFacts, sizeof(format::TemplateFactRecord), t.template_facts_) &&
+        section(S::TemplateFields, sizeof(format::TemplateFieldRecord), t.template_fields_) &&
+        section(S::TemplateSources, sizeof(format::TemplateSourceRecord), t.template_sources_) &&
+        section(S::TemplateSkips, 4, t.template_skips_) &&
+        section(S::TemplateMaps, sizeof(format::TemplateMapRecord), t.template_maps_) &&
+        section(S::TemplateMapEntries, sizeof(format::TemplateMapEntryRecord),
+                t.template_map_entries_) &&
+        section(S::TemplateValues, sizeof(format::TemplateValueRecord), t.template_values_);
     strings = t.string_refs_.size();
     types = t.types_.size();
     return ok;
@@ -460,10 +469,97 @@ struct TableValidator {
     return check(ok, S::Parameters, "a bad index or analyzer setting");
   }
 
+  // ---- the n-tuple templates ------------------------------------------------------------
+
+  bool template_set() {
+    const u64 groups = t.template_groups_.size();
+    if (!check(t.template_sets_.size() <= 1, S::TemplateSets, "more than one template set")) {
+      return false;
+    }
+    if (t.template_sets_.empty()) {
+      return check(groups == 0 && t.templates_.empty() && t.template_maps_.empty(), S::TemplateSets,
+                   "templates without a template set");
+    }
+    const format::TemplateSetRecord& r = t.template_sets_[0];
+    if (!check(r.version == format::kTemplatesVersion, S::TemplateSets,
+               "template records of another version; rebuild the table with ecgc build")) {
+      return false;
+    }
+    return check((r.root_path < strings) & (r.root_group < groups), S::TemplateSets,
+                 "a bad root path or group");
+  }
+
+  bool template_records() {
+    const u64 nv = t.template_values_.size(), nm = t.template_maps_.size();
+    bool groups = true, templates = true, facts = true, fields = true, sources = true, skips = true,
+         maps = true, entries = true, values = true;
+    for (const format::TemplateGroupRecord& g : t.template_groups_)
+      groups &=
+          (g.name < strings) & within(g.templates_begin, g.templates_count, t.templates_.size());
+    for (const format::TemplateRecord& r : t.templates_) {
+      templates &= optional_index(r.for_type, types) &
+                   within(r.facts_begin, r.facts_count, t.template_facts_.size()) &
+                   within(r.fields_begin, r.fields_count, t.template_fields_.size());
+    }
+    for (const format::TemplateFactRecord& f : t.template_facts_) {
+      const bool other = f.op == static_cast<std::uint32_t>(format::FactOp::EqualsText) ||
+                         f.op == static_cast<std::uint32_t>(format::FactOp::Same);
+      facts &= (f.op < format::kFactOpCount) & (f.path < strings) &
+               (other ? f.other < strings : f.other == kNone) & optional_index(f.type, types) &
+               optional_index(f.type2, types);
+    }
+    for (const format::TemplateFieldRecord& f : t.template_fields_) {
+      fields &= (f.name < strings) &
+                ((f.flags & ~(format::kFieldList | format::kFieldRequired)) == 0) &
+                optional_index(f.constant, nv) & optional_index(f.fallback, nv) &
+                optional_index(f.map, nm) & optional_index(f.accepts, types) &
+                within(f.sources_begin, f.sources_count, t.template_sources_.size()) &
+                within(f.skips_begin, f.skips_count, t.template_skips_.size()) &
+                ((f.constant == kNone) == (f.sources_count != 0));
+    }
+    for (const format::TemplateSourceRecord& s : t.template_sources_) {
+      const bool group = s.conversion == static_cast<std::uint32_t>(format::Conversion::Group);
+      sources &= (s.path < strings) & (s.conversion < format::kConversionCount) &
+                 (group ? s.group < t.template_groups_.size() : s.group == kNone);
+    }
+    for (std::uint32_t s : t.template_skips_)
+      skips &= s < types;
+    for (const format::TemplateMapRecord& m : t.template_maps_) {
+      maps &= (m.name < strings) &
+              within(m.entries_begin, m.entries_count, t.template_map_entries_.size()) &
+              optional_index(m.fallback, nv);
+    }
+    for (const format::TemplateMapEntryRecord& e : t.template_map_entries_) {
+      entries &=
+          optional_index(e.type, types) & (e.type != kNone || e.text < strings) & (e.value < nv);
+    }
+    // A value's children come after it, so that no value contains itself.
+    for (std::uint32_t i = 0; i < nv; ++i) {
+      const format::TemplateValueRecord& v = t.template_values_[i];
+      const bool container = v.kind == static_cast<std::uint32_t>(format::ValueKind::Array) ||
+                             v.kind == static_cast<std::uint32_t>(format::ValueKind::Object);
+      values &=
+          (v.kind < format::kValueKindCount) & optional_index(v.key, strings) &
+          optional_index(v.text, strings) &
+          (v.kind != static_cast<std::uint32_t>(format::ValueKind::String) || v.text < strings) &
+          (container ? (v.children_begin > i) & within(v.children_begin, v.children_count, nv)
+                     : v.children_count == 0);
+    }
+    return check(groups, S::TemplateGroups, "a bad name or template range") &&
+           check(templates, S::Templates, "a bad type or guard or field range") &&
+           check(facts, S::TemplateFacts, "a bad operator, path, operand or type") &&
+           check(fields, S::TemplateFields, "a bad name, flag, value, map, type or range") &&
+           check(sources, S::TemplateSources, "a bad path, conversion or group") &&
+           check(skips, S::TemplateSkips, "a bad type") &&
+           check(maps, S::TemplateMaps, "a bad name, entry range or default") &&
+           check(entries, S::TemplateMapEntries, "a bad type, key or value") &&
+           check(values, S::TemplateValues, "a bad kind, string or children range");
+  }
+
   bool run() {
     return header() && sections() && string_refs() && string_lists() && lattices() &&
            type_records() && roles() && schemas() && nodes() && constructions() && lexicon() &&
-           parameters();
+           parameters() && template_set() && template_records();
   }
 };
 

@@ -26,3 +26,12 @@ add_dependencies(test_table_hostile ecg ecgc)
 if(TARGET analyzer_test_tables)
   add_dependencies(test_table_hostile analyzer_test_tables)
 endif()
+
+# The n-tuple template records of a small table (the tiny grammar with tiny.templates) cut
+# short, out of range, self-containing, and changed one byte at a time; checked spans.
+construe_add_test(test_table_hostile_templates
+  SOURCES test_table_hostile_templates.cpp ${CMAKE_SOURCE_DIR}/tools/fuzz/table_exercise.cpp
+  LIBS ecgc_lib construe_table construe_specializer construe_analyzer)
+target_include_directories(test_table_hostile_templates PRIVATE ${CMAKE_SOURCE_DIR}/tools/fuzz)
+target_compile_definitions(test_table_hostile_templates PRIVATE ${TABLE_TEST_DEFINES}
+                           _GLIBCXX_ASSERTIONS)

@@ -171,8 +171,65 @@ void rest(const Table& t, Digest& d) {
   }
   for (std::uint32_t s : t.examples())
     d.add(t.str(s));
-  d.add(t.templates().size());
   d.add(t.checksum() ^ t.source_hash() ^ t.size_bytes() ^ t.string_count());
+}
+
+void optional_type(const Table& t, std::uint32_t type, Digest& d) {
+  if (type != kNone) d.add(t.type_name(type));
+}
+
+// As deep as the specializer reads a constant (it refuses deeper ones).
+void value(const Table& t, std::uint32_t i, Digest& d, int depth = 0) {
+  const fmt::TemplateValueRecord& v = t.template_values()[i];
+  if (depth > 64) return;
+  d.add(v.kind);
+  d.add(v.bits);
+  if (v.key != kNone) d.add(t.str(v.key));
+  if (v.text != kNone) d.add(t.str(v.text));
+  for (std::uint32_t c = v.children_begin; c < v.children_begin + v.children_count; ++c)
+    value(t, c, d, depth + 1);
+}
+
+// Every template record through the indices it holds, as the specializer reads them.
+void templates(const Table& t, Digest& d) {
+  const fmt::TemplateSetRecord* set = t.template_set();
+  if (!set) return;
+  d.add(t.str(set->root_path));
+  d.add(t.str(t.template_groups()[set->root_group].name));
+  for (const fmt::TemplateGroupRecord& g : t.template_groups()) {
+    d.add(t.str(g.name));
+    for (const auto& r : t.templates().subspan(g.templates_begin, g.templates_count)) {
+      optional_type(t, r.for_type, d);
+      for (const auto& f : t.template_facts().subspan(r.facts_begin, r.facts_count)) {
+        d.add(t.str(f.path));
+        if (f.other != kNone) d.add(t.str(f.other));
+        optional_type(t, f.type, d);
+        optional_type(t, f.type2, d);
+      }
+    }
+  }
+  for (const fmt::TemplateFieldRecord& f : t.template_fields()) {
+    d.add(t.str(f.name));
+    for (std::uint32_t v : {f.constant, f.fallback}) {
+      if (v != kNone) value(t, v, d);
+    }
+    if (f.map != kNone) d.add(t.str(t.template_maps()[f.map].name));
+    optional_type(t, f.accepts, d);
+    for (const auto& s : t.template_sources().subspan(f.sources_begin, f.sources_count)) {
+      d.add(t.str(s.path));
+      if (s.group != kNone) d.add(t.str(t.template_groups()[s.group].name));
+    }
+    for (std::uint32_t type : t.template_skips().subspan(f.skips_begin, f.skips_count))
+      d.add(t.type_name(type));
+  }
+  for (const fmt::TemplateMapRecord& m : t.template_maps()) {
+    if (m.fallback != kNone) value(t, m.fallback, d);
+    for (const auto& e : t.template_map_entries().subspan(m.entries_begin, m.entries_count)) {
+      optional_type(t, e.type, d);
+      if (e.text != kNone) d.add(t.str(e.text));
+      value(t, e.value, d);
+    }
+  }
 }
 
 }  // namespace
@@ -184,6 +241,7 @@ std::uint64_t exercise_table(const Table& t) {
   constructions(t, d);
   lexicon(t, d);
   rest(t, d);
+  templates(t, d);
   return d.h;
 }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -15,6 +16,8 @@
 #include "ecgc/load.hpp"
 
 namespace ecgc {
+
+struct TemplateSet;  // ecgc/template_set.hpp
 
 inline constexpr std::uint32_t kNoIndex = 0xffffffffu;
 
@@ -164,7 +167,8 @@ struct Grammar {
   Parameters parameters;
   std::vector<std::string> packages;  // the selected packages, sorted
   std::vector<std::string> example_sentences;
-  std::string templates_json;       // the compiled n-tuple templates (docs/templates.md), or ""
+  // The compiled n-tuple templates (docs/templates.md, ecgc/template_set.hpp), or none.
+  std::shared_ptr<const TemplateSet> templates;
   std::vector<ReplyEntry> replies;  // the checked reply file (docs/replies.md), or none
 
   // ancestors[lattice][i]: every supertype of i, i included (reflexive-transitive closure).

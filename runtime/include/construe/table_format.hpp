@@ -18,8 +18,9 @@ namespace construe::format {
 
 inline constexpr std::array<char, 8> kMagic{'E', 'C', 'G', 'T', 'A', 'B', 'L', 'E'};
 // 2: the checksum covers the header too (format 1 left source_hash and reserved unchecked);
-// the Replies section.
-inline constexpr std::uint32_t kFormatVersion = 2;
+// the Replies section. 3: the n-tuple templates as records (TemplateSetRecord and the
+// sections after Replies) rather than JSON text.
+inline constexpr std::uint32_t kFormatVersion = 3;
 inline constexpr std::uint32_t kNone = 0xffffffffu;
 inline constexpr std::uint32_t kAlignment = 8;
 // Limits the writer enforces and the reader relies on.
@@ -54,35 +55,44 @@ struct SectionEntry {
 };
 
 enum class SectionId : std::uint32_t {
-  StringRefs = 1,       // StringRef: every string, by StringId = index
-  StringBytes = 2,      // char: the bytes StringRefs point into
-  Lattices = 3,         // LatticeRecord x 5, in Lattice order
-  Types = 4,            // TypeRecord: all types of all lattices; TypeId = index
-  TypeParents = 5,      // u32 TypeId
-  Ancestors = 6,        // u64 words of per-type ancestor bitsets (see LatticeRecord)
-  Schemas = 7,          // SchemaRecord, one per schema-lattice type, in type order
-  Roles = 8,            // RoleRecord
-  Constructions = 9,    // ConstructionRecord, one per construction type, in type order
-  Constituents = 10,    // ConstituentRecord
-  Nodes = 11,           // NodeRecord: the canonical feature structures
-  Arcs = 12,            // ArcRecord
-  Fillers = 13,         // u64 words: per constituent, a bitset over construction indices
-  Projections = 14,     // u32 global constituent index: what each construction can start
-  Predictions = 15,     // u64 words: per constituent, the constructions that can start it
-  Orths = 16,           // OrthRecord, sorted by orth bytes
-  Forms = 17,           // FormRecord, sorted by form bytes
-  Analyses = 18,        // AnalysisRecord
-  Inflections = 19,     // InflectionRecord, sorted by key bytes
-  LexEntries = 20,      // LexEntryRecord, sorted by (lemma bytes, inflection)
-  Tokens = 21,          // TokenRecord
-  ConstraintText = 22,  // u32 StringId: each definition's flattened constraints, as text
-  Parameters = 23,      // ParametersRecord x 1
-  Mappings = 24,        // MappingRecord
-  Examples = 25,        // u32 StringId: the prefs file's example sentences
-  Templates = 26,       // char: reserved for the specializer's templates (may be empty)
-  Replies = 27,         // ReplyRecord: the reply file (docs/replies.md); empty when none
+  StringRefs = 1,           // StringRef: every string, by StringId = index
+  StringBytes = 2,          // char: the bytes StringRefs point into
+  Lattices = 3,             // LatticeRecord x 5, in Lattice order
+  Types = 4,                // TypeRecord: all types of all lattices; TypeId = index
+  TypeParents = 5,          // u32 TypeId
+  Ancestors = 6,            // u64 words of per-type ancestor bitsets (see LatticeRecord)
+  Schemas = 7,              // SchemaRecord, one per schema-lattice type, in type order
+  Roles = 8,                // RoleRecord
+  Constructions = 9,        // ConstructionRecord, one per construction type, in type order
+  Constituents = 10,        // ConstituentRecord
+  Nodes = 11,               // NodeRecord: the canonical feature structures
+  Arcs = 12,                // ArcRecord
+  Fillers = 13,             // u64 words: per constituent, a bitset over construction indices
+  Projections = 14,         // u32 global constituent index: what each construction can start
+  Predictions = 15,         // u64 words: per constituent, the constructions that can start it
+  Orths = 16,               // OrthRecord, sorted by orth bytes
+  Forms = 17,               // FormRecord, sorted by form bytes
+  Analyses = 18,            // AnalysisRecord
+  Inflections = 19,         // InflectionRecord, sorted by key bytes
+  LexEntries = 20,          // LexEntryRecord, sorted by (lemma bytes, inflection)
+  Tokens = 21,              // TokenRecord
+  ConstraintText = 22,      // u32 StringId: each definition's flattened constraints, as text
+  Parameters = 23,          // ParametersRecord x 1
+  Mappings = 24,            // MappingRecord
+  Examples = 25,            // u32 StringId: the prefs file's example sentences
+  Templates = 26,           // TemplateRecord: the n-tuple templates (docs/templates.md)
+  Replies = 27,             // ReplyRecord: the reply file (docs/replies.md); empty when none
+  TemplateSets = 28,        // TemplateSetRecord x 1, or none when the grammar has no templates
+  TemplateGroups = 29,      // TemplateGroupRecord
+  TemplateFacts = 30,       // TemplateFactRecord: the `when` guards
+  TemplateFields = 31,      // TemplateFieldRecord
+  TemplateSources = 32,     // TemplateSourceRecord
+  TemplateSkips = 33,       // u32 TypeId: the types a field skips
+  TemplateMaps = 34,        // TemplateMapRecord
+  TemplateMapEntries = 35,  // TemplateMapEntryRecord
+  TemplateValues = 36,      // TemplateValueRecord: the JSON constants of fields and maps
 };
-inline constexpr std::uint32_t kSectionCount = 27;
+inline constexpr std::uint32_t kSectionCount = 36;
 
 struct StringRef {
   std::uint32_t offset;  // into StringBytes
@@ -266,6 +276,121 @@ struct ReplyRecord {
   std::uint32_t text;
 };
 
+// ---- the n-tuple templates (docs/templates.md) ---------------------------------------
+// Every name is resolved: types are TypeIds, groups, maps and values indices. Role paths stay
+// StringIds of their dotted text, as the SemSpec is walked by role name. Lists a record owns
+// are [begin, begin + count) of the section named.
+
+// The version of the template records inside a table format; the specializer reads only its
+// own.
+inline constexpr std::uint32_t kTemplatesVersion = 1;
+
+struct TemplateSetRecord {
+  std::uint32_t version;     // kTemplatesVersion
+  std::uint32_t root_path;   // StringId: where the root group applies, from the SemSpec's root
+  std::uint32_t root_group;  // index into TemplateGroups
+  std::uint32_t reserved;
+};
+
+struct TemplateGroupRecord {
+  std::uint32_t name;                              // StringId
+  std::uint32_t templates_begin, templates_count;  // into Templates, in the order tried
+  std::uint32_t reserved;
+};
+
+struct TemplateRecord {
+  std::uint32_t for_type;                    // TypeId or kNone (any node)
+  std::uint32_t facts_begin, facts_count;    // into TemplateFacts
+  std::uint32_t fields_begin, fields_count;  // into TemplateFields
+  std::uint32_t reserved;
+};
+
+// A guard `PATH is TYPE`, `PATH = VALUE`, `PATH == PATH2`, `PATH exists`, `PATH absent`.
+enum class FactOp : std::uint32_t {
+  Is,          // a node at `path` is at or below `type` (or `type2`, see below)
+  EqualsText,  // a node at `path` holds the string `other`
+  EqualsType,  // a node at `path` has exactly the type `type` (or `type2`)
+  Same,        // `path` and the path `other` reach a common node
+  Exists,
+  Absent,
+};
+inline constexpr std::uint32_t kFactOpCount = 6;
+
+// `type` is an ontology type for `@name`; for a bare name, the schema of that name and
+// `type2` the construction of that name (either may be kNone, not both).
+struct TemplateFactRecord {
+  std::uint32_t op;     // FactOp
+  std::uint32_t path;   // StringId
+  std::uint32_t other;  // StringId (EqualsText, Same) or kNone
+  std::uint32_t type, type2;
+  std::uint32_t reserved;
+};
+
+enum class Conversion : std::uint32_t { Group, Name, String, Number, Bool };
+inline constexpr std::uint32_t kConversionCount = 5;
+
+enum TemplateFieldFlags : std::uint32_t {
+  kFieldList = 1u << 0,      // a list of sources, each element one value
+  kFieldRequired = 1u << 1,  // no value: the template does not apply
+};
+
+// A field is a constant (`constant` set, no sources) or computed from its sources.
+struct TemplateFieldRecord {
+  std::uint32_t name;                          // StringId: the dotted field name ("distance.value")
+  std::uint32_t flags;                         // TemplateFieldFlags
+  std::uint32_t constant;                      // index into TemplateValues or kNone
+  std::uint32_t fallback;                      // `default`: index into TemplateValues or kNone
+  std::uint32_t map;                           // index into TemplateMaps or kNone
+  std::uint32_t accepts;                       // TypeId or kNone
+  std::uint32_t sources_begin, sources_count;  // into TemplateSources
+  std::uint32_t skips_begin, skips_count;      // into TemplateSkips
+};
+
+struct TemplateSourceRecord {
+  std::uint32_t path;        // StringId
+  std::uint32_t conversion;  // Conversion
+  std::uint32_t group;       // Conversion::Group: index into TemplateGroups, else kNone
+  std::uint32_t reserved;
+};
+
+struct TemplateMapRecord {
+  std::uint32_t name;                          // StringId
+  std::uint32_t entries_begin, entries_count;  // into TemplateMapEntries, in the order tried
+  std::uint32_t fallback;                      // `default`: index into TemplateValues or kNone
+};
+
+// A map entry's key is a type (`@type`: `type` set) or a string (`type` kNone, `text`).
+struct TemplateMapEntryRecord {
+  std::uint32_t type;   // TypeId or kNone
+  std::uint32_t text;   // StringId or kNone
+  std::uint32_t value;  // index into TemplateValues
+  std::uint32_t reserved;
+};
+
+enum class ValueKind : std::uint32_t {
+  Null,
+  False,
+  True,
+  Integer,   // `bits` is the std::int64_t
+  Unsigned,  // `bits` is the std::uint64_t
+  Float,     // `bits` is the IEEE double
+  String,    // `text`
+  Array,     // the children in order
+  Object,    // the children, each with its `key`
+};
+inline constexpr std::uint32_t kValueKindCount = 9;
+
+// A JSON value as a tree of records; an array's or object's children come after it, so
+// that a value never contains itself.
+struct TemplateValueRecord {
+  std::uint32_t kind;  // ValueKind
+  std::uint32_t key;   // StringId: the member name in an Object, else kNone
+  std::uint32_t text;  // StringId (String) or kNone
+  std::uint32_t children_begin, children_count;  // into TemplateValues
+  std::uint32_t reserved;
+  std::uint64_t bits;
+};
+
 // Every record is trivially copyable, padded to a multiple of 4 bytes, with no implicit
 // padding between fields, so that the bytes on disk are the bytes in memory.
 template <class T>
@@ -277,7 +402,11 @@ static_assert(kIsRecord<SchemaRecord> && kIsRecord<ConstructionRecord>);
 static_assert(kIsRecord<NodeRecord> && kIsRecord<ArcRecord> && kIsRecord<OrthRecord>);
 static_assert(kIsRecord<FormRecord> && kIsRecord<AnalysisRecord> && kIsRecord<InflectionRecord>);
 static_assert(kIsRecord<LexEntryRecord> && kIsRecord<TokenRecord> && kIsRecord<MappingRecord>);
-static_assert(kIsRecord<ReplyRecord>);
+static_assert(kIsRecord<ReplyRecord> && kIsRecord<TemplateSetRecord>);
+static_assert(kIsRecord<TemplateGroupRecord> && kIsRecord<TemplateRecord>);
+static_assert(kIsRecord<TemplateFactRecord> && kIsRecord<TemplateFieldRecord>);
+static_assert(kIsRecord<TemplateSourceRecord> && kIsRecord<TemplateMapRecord>);
+static_assert(kIsRecord<TemplateMapEntryRecord> && kIsRecord<TemplateValueRecord>);
 static_assert(sizeof(ConstituentRecord) == 72 && sizeof(ParametersRecord) == 56);
 static_assert(sizeof(Header) == 48 && sizeof(SectionEntry) == 24);
 

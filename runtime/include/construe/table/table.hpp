@@ -113,7 +113,24 @@ class Table {
   const format::ParametersRecord& parameters() const { return parameters_[0]; }
   std::span<const format::MappingRecord> mappings() const { return mappings_; }
   std::span<const std::uint32_t> examples() const { return examples_; }
-  std::span<const std::byte> templates() const { return templates_; }
+  // The n-tuple templates (docs/templates.md), validated: every index and TypeId in range.
+  // No template set: the grammar has no templates.
+  const format::TemplateSetRecord* template_set() const {
+    return template_sets_.empty() ? nullptr : template_sets_.data();
+  }
+  std::span<const format::TemplateGroupRecord> template_groups() const { return template_groups_; }
+  std::span<const format::TemplateRecord> templates() const { return templates_; }
+  std::span<const format::TemplateFactRecord> template_facts() const { return template_facts_; }
+  std::span<const format::TemplateFieldRecord> template_fields() const { return template_fields_; }
+  std::span<const format::TemplateSourceRecord> template_sources() const {
+    return template_sources_;
+  }
+  std::span<const std::uint32_t> template_skips() const { return template_skips_; }
+  std::span<const format::TemplateMapRecord> template_maps() const { return template_maps_; }
+  std::span<const format::TemplateMapEntryRecord> template_map_entries() const {
+    return template_map_entries_;
+  }
+  std::span<const format::TemplateValueRecord> template_values() const { return template_values_; }
   std::span<const format::ReplyRecord> replies() const { return replies_; }
   std::uint64_t checksum() const { return header().checksum; }
   std::uint64_t source_hash() const { return header().source_hash; }
@@ -154,8 +171,17 @@ class Table {
   std::span<const format::ParametersRecord> parameters_;
   std::span<const format::MappingRecord> mappings_;
   std::span<const std::uint32_t> examples_;
-  std::span<const std::byte> templates_;
   std::span<const format::ReplyRecord> replies_;
+  std::span<const format::TemplateSetRecord> template_sets_;
+  std::span<const format::TemplateGroupRecord> template_groups_;
+  std::span<const format::TemplateRecord> templates_;
+  std::span<const format::TemplateFactRecord> template_facts_;
+  std::span<const format::TemplateFieldRecord> template_fields_;
+  std::span<const format::TemplateSourceRecord> template_sources_;
+  std::span<const std::uint32_t> template_skips_;
+  std::span<const format::TemplateMapRecord> template_maps_;
+  std::span<const format::TemplateMapEntryRecord> template_map_entries_;
+  std::span<const format::TemplateValueRecord> template_values_;
 };
 
 // The checksum a table's header must hold: XXH3-64 of every byte after the header.
