@@ -173,6 +173,7 @@ TEST_CASE("the schema's enumerations are the request's enums, name for name", "[
   CHECK(schema_names("/definitions/predication/properties/property/properties/degree/enum") ==
         cxx_names<Degree>());
   CHECK(schema_names("/definitions/query/properties/specific_wh/enum") == cxx_names<Wh>());
+  CHECK(schema_names("/properties/reason/enum") == cxx_names<Unmatched>());
   const json& version =
       construe::testing::ntuple_schema().at("/properties/version/enum"_json_pointer);
   CHECK(version == json::array({kVersion}));

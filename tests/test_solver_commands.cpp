@@ -302,6 +302,35 @@ TEST_CASE("stop, not understood and unusable n-tuples", "[solver][commands]") {
   CHECK(run("move_nowhere").outcome.status == solver::Status::error);
 }
 
+TEST_CASE("the specializer's reason is worded by the reply file, its missing text is not said",
+          "[solver][commands]") {
+  struct Case {
+    const char* reason;
+    const char* english;
+    const char* spanish;
+  };
+  const Case cases[] = {
+      {"no_analysis", "Sorry, I did not understand that.", "Lo siento, no lo he entendido."},
+      {"no_meaning", "Sorry, I found no meaning in that.",
+       "Lo siento, no le encuentro ningún significado a eso."},
+      {"no_template", "Sorry, I understood the words, but not what you want me to do.",
+       "Lo siento, he entendido las palabras, pero no lo que quieres que haga."},
+      {"required_field", "Sorry, I understood only part of what you want me to do.",
+       "Lo siento, solo he entendido una parte de lo que quieres que haga."},
+  };
+  for (const Case& c : cases) {
+    INFO(c.reason);
+    json n = ntuple("not_understood");
+    n["reason"] = c.reason;
+    world::SimWorld w = default_world();
+    solver::Session session(1);
+    const solver::Outcome o = solver::solve(n, testing::robot_units(), w, session);
+    CHECK(o.status == solver::Status::error);
+    CHECK(testing::worded(o).reply == c.english);
+    CHECK(testing::worded(o, testing::spanish()).reply == c.spanish);
+  }
+}
+
 TEST_CASE("two identical solver runs give identical records", "[solver][commands]") {
   const Ran a = run("push_box4_north_3m");
   const Ran b = run("push_box4_north_3m");

@@ -78,6 +78,8 @@ TEST_CASE(
   REQUIRE(n["missing"].is_array());
   REQUIRE(!n["missing"].empty());
   CHECK(n["missing"][0].get<std::string>().find("process") != std::string::npos);
+  // The utterance template fits; its required process does not: the reason the reply words.
+  CHECK(n["reason"] == "required_field");
   CHECK(construe::testing::validate(construe::testing::ntuple_schema(), n).empty());
 }
 

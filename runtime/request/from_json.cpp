@@ -428,9 +428,10 @@ Parsed<ObjectDescriptor> object_from_json(const json& j, const std::string& at) 
 }
 
 Parsed<Request> from_json(const json& j, const Units& units) {
-  if (auto e = only_known(j, "",
-                          {"version", "predicate_type", "return_type", "utterance", "addressee",
-                           "process", "condition", "query", "assertion", "fragment", "missing"})) {
+  if (auto e = only_known(
+          j, "",
+          {"version", "predicate_type", "return_type", "utterance", "addressee", "process",
+           "condition", "query", "assertion", "fragment", "missing", "reason"})) {
     return failure(*e);
   }
   if (j.contains("version")) {
@@ -479,6 +480,11 @@ Parsed<Request> from_json(const json& j, const Units& units) {
       if (!s.is_string()) return failure(error_at("/missing", "must be an array of strings"));
       r.missing.push_back(s.get<std::string>());
     }
+  }
+  if (j.contains("reason")) {
+    auto reason = enum_field<Unmatched>(j, "", "reason");
+    if (!reason) return failure(reason.error());
+    r.reason = reason.value();
   }
   if (auto e = check_required_parts(r)) return failure(*e);
   return r;

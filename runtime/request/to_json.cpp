@@ -48,6 +48,10 @@ constexpr Table<ProcessKind, 5> kKinds{{{"motion", ProcessKind::motion},
                                         {"stop", ProcessKind::stop}}};
 constexpr Table<Wh, 4> kWh{
     {{"where", Wh::where}, {"which", Wh::which}, {"what", Wh::what}, {"how_many", Wh::how_many}}};
+constexpr Table<Unmatched, 4> kUnmatched{{{"no_analysis", Unmatched::no_analysis},
+                                          {"no_meaning", Unmatched::no_meaning},
+                                          {"no_template", Unmatched::no_template},
+                                          {"required_field", Unmatched::required_field}}};
 constexpr Table<Relation, 17> kRelations{{{"at", Relation::at},
                                           {"location", Relation::location},
                                           {"near", Relation::near},
@@ -164,6 +168,10 @@ std::span<const Named<Wh>> names() {
   return kWh;
 }
 template <>
+std::span<const Named<Unmatched>> names() {
+  return kUnmatched;
+}
+template <>
 std::span<const Named<Relation>> names() {
   return kRelations;
 }
@@ -214,6 +222,7 @@ json to_json(const Request& r) {
   if (r.query) j["query"] = query_json(*r.query);
   if (r.fragment) j["fragment"] = to_json(*r.fragment);
   if (!r.missing.empty()) j["missing"] = r.missing;
+  if (r.reason) j["reason"] = name(*r.reason);
   return j;
 }
 

@@ -170,7 +170,21 @@ Verdict run_conditional(const Request& r, Context& ctx) {
   return v;
 }
 
+// The specializer's reason when it gives one; its `missing` is for developers, in English.
 Verdict run_not_understood(const Request& r) {
+  using request::Unmatched;
+  if (r.reason) {
+    switch (*r.reason) {
+      case Unmatched::no_analysis:
+        return detail::failed(phrase(outcome::Kind::not_understood));
+      case Unmatched::no_meaning:
+        return detail::failed(phrase(outcome::Kind::no_meaning));
+      case Unmatched::no_template:
+        return detail::failed(phrase(outcome::Kind::no_template));
+      case Unmatched::required_field:
+        return detail::failed(phrase(outcome::Kind::required_field));
+    }
+  }
   if (r.missing.empty()) return detail::failed(phrase(outcome::Kind::not_understood));
   Phrase p = phrase(outcome::Kind::not_found);
   p.names = r.missing;

@@ -267,9 +267,13 @@ class Run {
       if (missing.empty()) return out;
       why.insert(why.end(), missing.begin(), missing.end());
     }
+    if (depth == 0) root_fit_ = root_fit_ || any_fit;
     if (!any_fit) why.push_back("no template '" + g.name + "' fits " + s_.describe(node));
     return std::nullopt;
   }
+
+  // Whether a root template fitted (and so a required field failed) in any apply so far.
+  bool root_fit() const { return root_fit_; }
 
  private:
   bool fits(const Program::Template& tpl, std::uint32_t node) const {
@@ -430,7 +434,13 @@ class Run {
 
   const Program& p_;
   const SemSpec& s_;
+  bool root_fit_ = false;
 };
+
+json with_reason(json ntuple, request::Unmatched reason) {
+  ntuple["reason"] = std::string(request::name(reason));
+  return ntuple;
+}
 
 }  // namespace
 
@@ -464,7 +474,11 @@ json Specializer::not_understood(std::string_view utterance, std::vector<std::st
 
 json Specializer::specialize(const SemSpec& semspec, std::string_view utterance) const {
   const Program& p = *program_;
-  if (semspec.empty()) return not_understood(utterance, {"an analysis of the utterance"});
+  using request::Unmatched;
+  if (semspec.empty()) {
+    return with_reason(not_understood(utterance, {"an analysis of the utterance"}),
+                       Unmatched::no_analysis);
+  }
   Run run(p, semspec);
   std::optional<json> result;
   std::vector<std::string> why;
@@ -480,7 +494,10 @@ json Specializer::specialize(const SemSpec& semspec, std::string_view utterance)
       if (std::find(unique.begin(), unique.end(), w) == unique.end())
         unique.push_back(std::move(w));
     }
-    return not_understood(utterance, std::move(unique));
+    const Unmatched reason = roots.empty()    ? Unmatched::no_meaning
+                             : run.root_fit() ? Unmatched::required_field
+                                              : Unmatched::no_template;
+    return with_reason(not_understood(utterance, std::move(unique)), reason);
   }
   if (!utterance.empty()) (*result)["utterance"] = std::string(utterance);
   return *result;

@@ -175,6 +175,10 @@ enum class Kind : std::uint32_t {
   chat_reset,            // The world is back to its start; the dialog starts afresh.
   chat_cannot_reset,     // Sorry, I can't reset the world: {detail}.
   chat_unknown_command,  // I don't know the command {names}; :help lists the commands.
+  // ---- why the specializer made no request of an analysis (request::Unmatched)
+  no_meaning,      // Sorry, I found no meaning in that.
+  no_template,     // Sorry, I understood the words, but not what you want me to do.
+  required_field,  // Sorry, I understood only part of what you want me to do.
 };
 
 struct KindInfo {
@@ -296,9 +300,11 @@ inline constexpr std::array kKinds{
     KindInfo{"chat_reset", slots()},
     KindInfo{"chat_cannot_reset", slots(S::detail)},
     KindInfo{"chat_unknown_command", slots(S::names)},
+    KindInfo{"no_meaning", slots()},
+    KindInfo{"no_template", slots()},
+    KindInfo{"required_field", slots()},
 };
-inline constexpr std::uint32_t kKindCount =
-    static_cast<std::uint32_t>(Kind::chat_unknown_command) + 1;
+inline constexpr std::uint32_t kKindCount = static_cast<std::uint32_t>(Kind::required_field) + 1;
 static_assert(kKinds.size() == kKindCount, "one KindInfo per Kind, in order");
 
 constexpr const KindInfo& info(Kind k) {

@@ -37,6 +37,11 @@ enum class Heading { north, south, east, west };
 enum class ControlState { ongoing, ended };
 enum class ProcessKind { motion, caused_motion, serial, conditional, stop };
 enum class Wh { where, which, what, how_many };
+// Why the specializer made no request of an analysis (a not_understood n-tuple's `reason`):
+// it had no SemSpec, nothing at the templates' root, no template fitted, or a template fitted
+// but a required field found nothing. The reply file words each (outcome kinds no_meaning,
+// no_template, required_field); `missing` says the same for developers.
+enum class Unmatched { no_analysis, no_meaning, no_template, required_field };
 
 enum class Relation {
   at,
@@ -165,6 +170,7 @@ struct Request {
   std::optional<Query> query;
   std::optional<ObjectDescriptor> fragment;
   std::vector<std::string> missing;
+  std::optional<Unmatched> reason;  // not_understood by the specializer
 };
 
 // A unit of distance the grammar names ("meter") and its length. The task's units come
