@@ -116,6 +116,41 @@ TEST_CASE("chat: :lang switches the grammar and the world goes on", "[dialog][ch
   CHECK(chat.handle("dónde está la caja azul?").text == "La caja azul está en (3,0; 2,0).");
 }
 
+TEST_CASE("chat: in Spanish the banner, help, world table and analysis are Spanish",
+          "[dialog][chat]") {
+  dialog::ChatConfig c = config();
+  c.lang = "es";
+  dialog::Chat chat = open_chat(c);
+  const std::string banner = chat.banner();
+  CHECK(banner.rfind("Chat de Construe, en español, en el mundo " + small_world().string() + ":\n",
+                     0) == 0);
+  CHECK(banner.find("  robot1: robot en (") != std::string::npos);
+  CHECK(banner.find("  box1: caja azul, 1,0 m, en (3,0; 2,0)\n") != std::string::npos);
+  CHECK(banner.find("\n:help enumera las órdenes; :quit o Ctrl-D sale.\n") != std::string::npos);
+  const std::string help = chat.handle(":help").text;
+  CHECK(help.rfind("Pide algo o haz una pregunta, por ejemplo:\n", 0) == 0);
+  CHECK(help.find("\n  :world       el mundo ahora, como tabla\n") != std::string::npos);
+  const std::string world = chat.handle(":world").text;
+  CHECK(world.rfind("nombre    tipo    color   tamaño x       y       rumbo\n", 0) == 0);
+  CHECK(world.find("\nbox1      caja    azul    1.00   ") != std::string::npos);
+  chat.handle("Robot1, empuja la caja azul al este!");
+  const std::string why = chat.handle(":why").text;
+  CHECK(why.rfind("análisis de \"Robot1, empuja la caja azul al este!\": completo, coste ", 0) ==
+        0);
+  CHECK(why.find("\nárbol de construcciones") != std::string::npos);
+  CHECK(why.find("\nn-tupla:\n") != std::string::npos);
+  for (const std::string& english : {"robot at", "facing", "Talk to", "Commands", "analysis of"}) {
+    CHECK(banner.find(english) == std::string::npos);
+    CHECK(help.find(english) == std::string::npos);
+    CHECK(why.find(english) == std::string::npos);
+  }
+  // The English table keeps its words.
+  dialog::Chat english = open_chat();
+  CHECK(english.banner().rfind("Construe chat, speaking English, in the world ", 0) == 0);
+  CHECK(english.handle(":help").text.rfind("Say a request or ask a question, for example:\n", 0) ==
+        0);
+}
+
 TEST_CASE("chat: the script replays the dialog without :save, :help or :quit", "[dialog][chat]") {
   dialog::ChatConfig c = config();
   c.seed = 7;

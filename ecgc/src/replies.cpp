@@ -148,6 +148,8 @@ class ReplyReader {
       return error("reply-unknown-name", "no setting is called '" + e.key + "'");
     if (p.entry_class == "list" && !listed(oc::kLists, p.key))
       return error("reply-unknown-name", "no list is called '" + e.key + "'");
+    if (p.entry_class == "chat" && !listed(oc::kChatTexts, p.key))
+      return error("reply-unknown-name", "no chat text is called '" + e.key + "'");
     if (p.entry_class == "gender") genders_.insert(e.text);
     const auto id = std::make_tuple(e.entry_class, e.key, e.features);
     if (!seen_.insert(id).second) {
@@ -219,6 +221,10 @@ class ReplyReader {
     for (std::string_view s : oc::kSettings) {
       if (!has("setting", s, ""))
         error("reply-missing-wording", "the file gives no setting " + std::string(s));
+    }
+    for (std::string_view c : oc::kChatTexts) {
+      if (!has("chat", c, ""))
+        error("reply-missing-wording", "the file gives no chat text " + std::string(c));
     }
     for (std::string_view l : oc::kLists) {
       if (!has("list", l, "") || !has("list", l, "last"))

@@ -28,7 +28,10 @@ struct ChatArgs {
   bool json = false;
 };
 
-void print_event(const dialog::ChatEvent& ev, bool echo, bool json) {
+// `you`: the prompt the line was typed at; `words`: the replies of the session's language
+// now (after a :lang, the new one's).
+void print_event(const dialog::ChatEvent& ev, const std::string& you, const reply::Replies& words,
+                 bool echo, bool json) {
   using Kind = dialog::ChatEvent::Kind;
   if (json) {
     if (ev.kind != Kind::comment) std::cout << dialog::json_text(ev.record) << '\n';
@@ -37,12 +40,13 @@ void print_event(const dialog::ChatEvent& ev, bool echo, bool json) {
   } else {
     // The line and the reply (which may quote the user's words) reach a terminal: control
     // characters are shown as escapes, never sent as they are.
-    if (echo) std::cout << "you: " << terminal_text(ev.line) << '\n';
+    if (echo) std::cout << you << ": " << terminal_text(ev.line) << '\n';
     if (ev.kind == Kind::turn) std::cout << terminal_text(ev.speaker) << ": ";
     std::cout << terminal_text(ev.text);
     if (ev.text.empty() || ev.text.back() != '\n') std::cout << '\n';
     // At the terminal, say where the picture went; a transcript stays the dialog alone.
-    if (!echo && !ev.picture.empty()) std::cout << "  (picture: " << ev.picture << ")\n";
+    if (!echo && !ev.picture.empty())
+      std::cout << dialog::chat_text(words, "picture", {{"file", ev.picture}}) << '\n';
   }
   std::cout << std::flush;
 }
@@ -50,9 +54,11 @@ void print_event(const dialog::ChatEvent& ev, bool echo, bool json) {
 int talk(dialog::Chat& chat, dialog::LineReader& reader, bool interactive, bool json) {
   if (interactive) std::cout << chat.banner() << std::flush;
   while (!chat.finished()) {
-    std::optional<std::string> line = reader.read("you: ");
+    const std::string you = dialog::chat_text(chat.session().replies(), "you");
+    std::optional<std::string> line = reader.read(you + ": ");
     if (!line) break;
-    print_event(chat.handle(*line), !interactive, json);
+    const dialog::ChatEvent ev = chat.handle(*line);
+    print_event(ev, you, chat.session().replies(), !interactive, json);
   }
   return 0;
 }

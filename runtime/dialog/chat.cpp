@@ -22,17 +22,38 @@ using nlohmann::json;
 
 namespace {
 
-// For the banner of an interactive chat.
-std::string language_name(const std::string& lang) {
-  if (lang == "en") return "English";
-  if (lang == "es") return "Spanish";
-  return lang;
+// "red box", "caja roja": a world object's type and colour in the reply file's words.
+std::string object_words(const reply::Replies& replies, const world::ObjectInfo& obj) {
+  solver::ObjectDescriptor d;
+  d.type = obj.type;
+  if (!obj.color.empty()) d.color = obj.color;
+  return reply::describe(replies, d);
 }
 
-std::string pos_text(double x, double y) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "(%.1f, %.1f)", x, y);
-  return buf;
+// A number with one decimal, a point and a length as the reply file's settings write them.
+std::string number_text(const reply::Replies& replies, double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", v);
+  std::string text = buf;
+  const std::string decimal = reply::word(replies, "setting", "decimal");
+  if (const std::size_t dot = text.find('.'); dot != std::string::npos && !decimal.empty())
+    text.replace(dot, 1, decimal);
+  return text;
+}
+std::string setting_text(const reply::Replies& replies, std::string_view setting,
+                         std::string_view plain, const TextFields& fields) {
+  std::string text = reply::word(replies, "setting", setting);
+  if (text.empty()) text = plain;
+  for (const auto& [name, value] : fields) {
+    const std::string slot = "{" + std::string(name) + "}";
+    if (const std::size_t at = text.find(slot); at != std::string::npos)
+      text.replace(at, slot.size(), value);
+  }
+  return text;
+}
+std::string pos_text(const reply::Replies& replies, double x, double y) {
+  return setting_text(replies, "point", "({x}, {y})",
+                      {{"x", number_text(replies, x)}, {"y", number_text(replies, y)}});
 }
 
 // Writes a file whole, through a temporary name so that a reader never sees half of it.
@@ -142,7 +163,9 @@ std::string speaker_of(const Turn& t, world::RobotApi& w) {
 std::string picture(State& s, const std::string& name, const SceneText& text, ChatEvent* ev) {
   if (s.config.svg_dir.empty() && s.config.html_file.empty()) return {};
   world::RobotApi& w = s.session->world();
-  std::string svg = scene_svg(w.room(), w.objects(), s.recorder->tracks(), text);
+  SceneText with_legend = text;
+  with_legend.legend = scene_legend(s.session->replies());
+  std::string svg = scene_svg(w.room(), w.objects(), s.recorder->tracks(), with_legend);
   if (!s.config.svg_dir.empty()) {
     const std::filesystem::path file = s.config.svg_dir / (name + ".svg");
     if (std::string e = write_file(file, svg); e.empty()) {
@@ -181,8 +204,10 @@ ChatEvent say(State& s, const std::string& line) {
   ev.record = turn.record();
   std::string svg;
   if (turn.outcome.status == solver::Status::done) {
-    SceneText text{"Turn " + std::to_string(s.turns) + " · you: " + line,
-                   ev.speaker + ": " + ev.text};
+    SceneText text{chat_text(s.session->replies(), "turn_caption",
+                             {{"n", std::to_string(s.turns)}, {"line", line}}),
+                   ev.speaker + ": " + ev.text,
+                   {}};
     svg = picture(s, turn_name(s.turns), text, &ev);
   }
   if (s.html) s.html->add_turn(*s.table, turn, ev.speaker, svg);
@@ -193,8 +218,9 @@ ChatEvent say(State& s, const std::string& line) {
 
 // A change of the world that is not a turn (:undo, :reset): a picture of the result.
 void world_changed(State& s, ChatEvent& ev, const char* suffix, const std::string& what) {
-  std::string svg = picture(s, turn_name(s.turns, suffix),
-                            {"After turn " + std::to_string(s.turns) + ": " + what, ""}, &ev);
+  const std::string caption = chat_text(s.session->replies(), "after_turn",
+                                        {{"n", std::to_string(s.turns)}, {"what", what}});
+  std::string svg = picture(s, turn_name(s.turns, suffix), {caption, "", {}}, &ev);
   if (s.html) s.html->add_command(ev.line, ev.text);
   if (s.html && !svg.empty()) s.html->add_scene(what, svg);
 }
@@ -263,7 +289,7 @@ ChatEvent command(State& s, const std::string& line) {
       ev.text = said(s, K::chat_cannot_write, arg);
     }
   } else if (name == ":help" || name == ":?") {
-    ev.text = chat_help();
+    ev.text = chat_help(s.session->replies());
   } else if (name == ":quit" || name == ":q" || name == ":exit") {
     ev.text = said(s, K::chat_bye);
     s.quit = true;
@@ -274,7 +300,7 @@ ChatEvent command(State& s, const std::string& line) {
     ev.text =
         started ? said(s, K::chat_reset) : said(s, K::chat_cannot_reset, started.error().message);
     if (started) {
-      world_changed(s, ev, "-reset", "the world from its file again");
+      world_changed(s, ev, "-reset", chat_text(s.session->replies(), "reset_scene"));
       html_done = true;
     }
   } else {
@@ -308,12 +334,12 @@ Result<Chat, Error> Chat::create(ChatConfig config) {
     if (ec)
       return Error{"cannot make the folder " + s->config.svg_dir.string() + ": " + ec.message()};
   }
-  if (!s->config.html_file.empty()) {
-    s->html.emplace("Talking to the robot: " + s->config.world.filename().string());
-  }
-  SceneText start{"The start: " + s->config.world.filename().string(), ""};
+  const reply::Replies& words = s->session->replies();
+  const TextFields world{{"world", s->config.world.filename().string()}};
+  if (!s->config.html_file.empty()) s->html.emplace(chat_text(words, "page_title", world));
+  SceneText start{chat_text(words, "start_caption", world), "", {}};
   std::string svg = picture(*s, "scene-000", start, nullptr);
-  if (s->html && !svg.empty()) s->html->add_scene("The world at the start.", svg);
+  if (s->html && !svg.empty()) s->html->add_scene(chat_text(words, "start_scene"), svg);
   save_html(*s);
   // The first picture and page are written before the dialog starts: a folder or file that
   // cannot be written is an error now, not an empty result at the end.
@@ -356,23 +382,24 @@ std::string Chat::script() const {
 
 std::string Chat::banner() const {
   const State& s = *state_;
+  const reply::Replies& words = s.session->replies();
   std::ostringstream o;
-  o << "Construe chat, speaking " << language_name(s.lang) << ", in the world "
-    << s.config.world.string() << ":\n";
+  o << chat_text(words, "banner",
+                 {{"language", chat_text(words, "language")}, {"world", s.config.world.string()}})
+    << '\n';
   for (const world::ObjectInfo& obj : s.recorder->objects()) {
-    o << "  " << obj.name << ": ";
+    TextFields fields{{"name", obj.name}, {"position", pos_text(words, obj.pose.x, obj.pose.y)}};
     if (obj.body == world::BodyKind::robot) {
-      o << "robot at " << pos_text(obj.pose.x, obj.pose.y) << ", facing "
-        << heading_text(obj.pose.yaw, s.session->replies()) << '\n';
+      fields.emplace_back("heading", heading_text(obj.pose.yaw, words));
+      o << chat_text(words, "robot_line", fields) << '\n';
     } else {
-      char size[16];
-      std::snprintf(size, sizeof size, "%.1f", obj.size);
-      o << (obj.color.empty() ? "" : obj.color + " ") << obj.type << ", " << size << " m, at "
-        << pos_text(obj.pose.x, obj.pose.y) << '\n';
+      fields.emplace_back(
+          "size", setting_text(words, "metres", "{n} m", {{"n", number_text(words, obj.size)}}));
+      fields.emplace_back("description", object_words(words, obj));
+      o << chat_text(words, "object_line", fields) << '\n';
     }
   }
-  o << "Talk to the robot, e.g. \"Robot1, push the blue box East!\" or \"where is the green "
-       "box?\".\n:help lists the commands; :quit or Ctrl-D leaves.\n";
+  o << chat_text(words, "hint") << '\n';
   return o.str();
 }
 
@@ -386,21 +413,8 @@ Session& Chat::session() {
   return *state_->session;
 }
 
-std::string chat_help() {
-  return "Say a request or ask a question, for example:\n"
-         "  Robot1, move to the north side of the blue box!\n"
-         "  Robot1, push the blue box East!\n"
-         "  where is the green box?\n"
-         "Commands:\n"
-         "  :why         the last analysis: construction tree, SemSpec, n-tuple\n"
-         "  :world       the world now, as a table\n"
-         "  :undo        put the world back as it was before the last command\n"
-         "  :save FILE   write the dialog so far as a script (ecg chat --script FILE replays it)\n"
-         "  :lang en|es  speak English or Spanish from now on (the world goes on)\n"
-         "  :reset       start again from the world file\n"
-         "  :help        this list\n"
-         "  :quit        leave (so does Ctrl-D)\n"
-         "In a script, a line starting with # is a comment.";
+std::string chat_help(const reply::Replies& replies) {
+  return chat_text(replies, "help");
 }
 
 }  // namespace construe::dialog

@@ -121,7 +121,7 @@ std::string tree_text(const Table& table, const AnalysisResult& r) {
 }
 
 std::string semspec_text(const SemSpec& s) {
-  if (s.empty()) return "  (empty)\n";
+  if (s.empty()) return "  -\n";
   std::ostringstream o;
   std::vector<bool> shown(s.size(), false);
   shown[SemSpec::root()] = true;
@@ -131,28 +131,25 @@ std::string semspec_text(const SemSpec& s) {
 }
 
 std::string why_text(const Table& table, const Turn& turn) {
+  const reply::Replies words = reply::load_replies(table);
   std::ostringstream o;
   const AnalysisResult& r = turn.analysis;
-  o << "analysis of \"" << turn.input << "\": ";
-  if (r.ok) {
-    o << "complete";
-  } else if (r.partial) {
-    o << "partial (nothing spans the whole utterance)";
-  } else {
-    o << "none";
-  }
-  if (!r.analyses.empty()) o << ", cost " << fixed(r.analyses.front().cost, 2);
+  const std::string result = chat_text(words, r.ok        ? "why_complete"
+                                              : r.partial ? "why_partial"
+                                                          : "why_none");
+  o << chat_text(words, "why_analysis", {{"input", turn.input}, {"result", result}});
+  if (!r.analyses.empty())
+    o << chat_text(words, "why_cost", {{"cost", fixed(r.analyses.front().cost, 2)}});
   o << '\n';
   for (const std::string& m : unknown_word_messages(r))
     o << "  " << m << '\n';
   if (!r.error.empty()) o << "  " << r.error << '\n';
   if (!r.analyses.empty()) {
-    o << "construction tree (token spans [begin,end)):\n" << tree_text(table, r);
-    o << "SemSpec (the meaning; roles left at their declared type are not shown):\n"
-      << semspec_text(r.analyses.front().semspec);
+    o << chat_text(words, "why_tree") << '\n' << tree_text(table, r);
+    o << chat_text(words, "why_semspec") << '\n' << semspec_text(r.analyses.front().semspec);
   }
   const nlohmann::json& nt = turn.outcome.ntuple.is_object() ? turn.outcome.ntuple : turn.ntuple;
-  o << "n-tuple:\n" << json_text(nt, 2) << '\n';
+  o << chat_text(words, "why_ntuple") << '\n' << json_text(nt, 2) << '\n';
   return o.str();
 }
 
@@ -168,14 +165,46 @@ std::string heading_text(double yaw, const reply::Replies& replies) {
   return fixed(deg, 0) + "°" + (name.empty() ? "" : " (" + name + ")");
 }
 
+std::string chat_text(const reply::Replies& replies, std::string_view key,
+                      const TextFields& fields) {
+  std::string text = reply::word(replies, "chat", key);
+  if (text.empty()) return std::string(key);
+  for (std::size_t at = text.find("\\n"); at != std::string::npos; at = text.find("\\n", at))
+    text.replace(at, 2, "\n");
+  for (const auto& [name, value] : fields) {
+    const std::string slot = "{" + std::string(name) + "}";
+    for (std::size_t at = text.find(slot); at != std::string::npos;
+         at = text.find(slot, at + value.size())) {
+      text.replace(at, slot.size(), value);
+    }
+  }
+  return text;
+}
+
+std::vector<std::string> scene_legend(const reply::Replies& replies) {
+  return {chat_text(replies, "legend_path"), chat_text(replies, "legend_pushed"),
+          chat_text(replies, "legend_robot"), chat_text(replies, "legend_grid")};
+}
+
 std::string world_table(const std::vector<world::ObjectInfo>& objects,
                         const reply::Replies& replies) {
+  constexpr std::size_t kWidths[] = {10, 8, 8, 7, 8, 8};
+  std::istringstream names(chat_text(replies, "columns"));
+  std::string headings, heading;
+  for (std::size_t i = 0; names >> heading; ++i)
+    headings += i < std::size(kWidths) ? pad(heading, kWidths[i]) : heading + " ";
+  while (!headings.empty() && headings.back() == ' ')
+    headings.pop_back();
   std::ostringstream o;
-  o << pad("name", 10) << pad("type", 8) << pad("colour", 8) << pad("size", 7) << pad("x", 8)
-    << pad("y", 8) << "heading\n";
+  o << headings << '\n';
   for (const world::ObjectInfo& obj : objects) {
-    o << pad(obj.name, 10) << pad(obj.type, 8) << pad(obj.color.empty() ? "-" : obj.color, 8)
-      << pad(fixed(obj.size, 2), 7) << pad(fixed(obj.pose.x, 2), 8) << pad(fixed(obj.pose.y, 2), 8)
+    // The world file's type and colour names, in the reply file's words where it has them.
+    std::string type = reply::word(replies, "noun", obj.type);
+    std::string colour = obj.color.empty() ? "-" : reply::word(replies, "adjective", obj.color);
+    if (type.empty()) type = obj.type;
+    if (colour.empty()) colour = obj.color;
+    o << pad(obj.name, 10) << pad(type, 8) << pad(colour, 8) << pad(fixed(obj.size, 2), 7)
+      << pad(fixed(obj.pose.x, 2), 8) << pad(fixed(obj.pose.y, 2), 8)
       << heading_text(obj.pose.yaw, replies) << '\n';
   }
   return o.str();

@@ -327,7 +327,8 @@ void obstacles(const Drawn& d, std::vector<Rect>& out) {
   }
 }
 
-void legend(std::ostream& o, const Frame& f) {
+void legend(std::ostream& o, const Frame& f, const std::vector<std::string>& words) {
+  if (words.size() < 4) return;
   const double y = f.py(f.room.min_y) + 50, x = f.left;
   o << "<g class=\"legend\" font-size=\"11\" fill=\"#333\">\n"
     << "<circle cx=\"" << num(x + 3) << "\" cy=\"" << num(y) << "\" r=\"3.5\" fill=\"#fff\" "
@@ -335,7 +336,8 @@ void legend(std::ostream& o, const Frame& f) {
     << "\" x2=\"" << num(x + 36) << "\" y2=\"" << num(y) << "\" stroke=\"#222\" stroke-width=\"2\" "
     << "stroke-dasharray=\"7 4\"/>";
   arrowhead(o, {x + 44, y}, {1, 0}, "#222222");
-  o << "<text x=\"" << num(x + 52) << "\" y=\"" << num(y + 4) << "\">a robot's path</text>\n";
+  o << "<text x=\"" << num(x + 52) << "\" y=\"" << num(y + 4) << "\">" << escape_markup(words[0])
+    << "</text>\n";
   const double x2 = x + 170;
   o << "<rect x=\"" << num(x2) << "\" y=\"" << num(y - 7) << "\" width=\"14\" height=\"14\" "
     << "fill=\"#3a72c4\" fill-opacity=\"0.18\" stroke=\"#234477\" stroke-dasharray=\"4 2\"/>"
@@ -343,16 +345,16 @@ void legend(std::ostream& o, const Frame& f) {
     << "\" y2=\"" << num(y) << "\" stroke=\"#234477\" stroke-width=\"3\"/>";
   arrowhead(o, {x2 + 50, y}, {1, 0}, "#234477");
   o << "<text x=\"" << num(x2 + 56) << "\" y=\"" << num(y + 4) << "\" font-weight=\"bold\" "
-    << "fill=\"#234477\">1.0 m</text><text x=\"" << num(x2 + 94) << "\" y=\"" << num(y + 4)
-    << "\">a pushed box: where it was, which way and how far it went</text>\n";
+    << "fill=\"#234477\">1.0 m</text><text x=\"" << num(x2 + 94) << "\" y=\"" << num(y + 4) << "\">"
+    << escape_markup(words[1]) << "</text>\n";
   const double y2 = y + 22;
   o << "<rect x=\"" << num(x) << "\" y=\"" << num(y2 - 8) << "\" width=\"16\" height=\"16\" "
     << "rx=\"5\" fill=\"#9a9a9a\" stroke=\"#5c5c5c\"/><polygon points=\"" << num(x + 15) << ","
     << num(y2) << " " << num(x + 3) << "," << num(y2 - 5) << " " << num(x + 6) << "," << num(y2)
     << " " << num(x + 3) << "," << num(y2 + 5) << "\" fill=\"#fff\" stroke=\"#333\"/><text x=\""
-    << num(x + 22) << "\" y=\"" << num(y2 + 4) << "\">a robot, pointing where it faces</text>\n"
-    << "<text x=\"" << num(x + 240) << "\" y=\"" << num(y2 + 4) << "\" fill=\"#666\">grid: 1 m; "
-    << "boxes are drawn to scale in their colours</text>\n</g>\n";
+    << num(x + 22) << "\" y=\"" << num(y2 + 4) << "\">" << escape_markup(words[2]) << "</text>\n"
+    << "<text x=\"" << num(x + 240) << "\" y=\"" << num(y2 + 4) << "\" fill=\"#666\">"
+    << escape_markup(words[3]) << "</text>\n</g>\n";
 }
 
 }  // namespace
@@ -418,7 +420,7 @@ std::string scene_svg(const world::Room& room, const std::vector<world::ObjectIn
     obstacles(d, avoid);  // a label may cover the faint outline of where a box was
   }
   labels(o, f, objects, avoid);
-  legend(o, f);
+  legend(o, f, text.legend);
   o << "</svg>\n";
   return o.str();
 }

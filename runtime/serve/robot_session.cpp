@@ -1,6 +1,7 @@
 #include "robot_session.hpp"
 
 #include "construe/analyzer/analysis_json.hpp"
+#include "construe/dialog/explain.hpp"
 #include "construe/dialog/recorder.hpp"
 #include "construe/dialog/scene_svg.hpp"
 #include "construe/dialog/session.hpp"
@@ -88,7 +89,8 @@ nlohmann::json RobotSession::world_json() const {
 
 std::string RobotSession::scene() const {
   const world::RobotApi& w = *dialog_->world;
-  return dialog::scene_svg(w.room(), w.objects(), dialog_->tracks, {title_, ""});
+  dialog::SceneText text{title_, "", dialog::scene_legend(dialog_->session.replies())};
+  return dialog::scene_svg(w.room(), w.objects(), dialog_->tracks, text);
 }
 
 const TurnView* RobotSession::turn(std::size_t n) const {

@@ -337,11 +337,20 @@ inline constexpr std::array<std::string_view, 6> kSettings{"decimal", "order",  
                                                            "metres",  "plural_suffix", "quote"};
 // The lists a reply file must give: "box1, box2 and box3", "box3 or box4", "a, then b".
 inline constexpr std::array<std::string_view, 3> kLists{"and", "or", "then"};
-// The word classes of a reply file.
-// "say KIND" gives a wording; "setting" and "list" the settings and lists above.
-inline constexpr std::array<std::string_view, 12> kEntryClasses{
-    "say",     "setting", "list",    "noun",     "gender", "adjective",
-    "article", "pronoun", "heading", "relation", "goal",   "contraction"};
+// The texts of `ecg chat` itself a reply file must give (docs/replies.md, "The chat's
+// texts"): its banner, help, language name, the :world table's headings, the captions of
+// its pictures and page.
+inline constexpr std::array<std::string_view, 27> kChatTexts{
+    "banner",      "robot_line",   "object_line",   "hint",        "help",          "language",
+    "columns",     "page_title",   "start_caption", "start_scene", "turn_caption",  "after_turn",
+    "reset_scene", "why_analysis", "why_complete",  "why_partial", "why_none",      "why_cost",
+    "why_tree",    "why_semspec",  "why_ntuple",    "legend_path", "legend_pushed", "legend_robot",
+    "legend_grid", "you",          "picture"};
+// The word classes of a reply file; a class is only added at the end (tables hold indices).
+// "say KIND" gives a wording; "setting", "list" and "chat" the settings, lists and texts above.
+inline constexpr std::array<std::string_view, 13> kEntryClasses{
+    "say",     "setting", "list",     "noun", "gender",      "adjective", "article",
+    "pronoun", "heading", "relation", "goal", "contraction", "chat"};
 
 // The forms a slot may be asked for in ("{description:bare}"), besides the plain one.
 constexpr bool form_allowed(Slot s, std::string_view form) {

@@ -64,7 +64,7 @@ class Chat {
   std::unique_ptr<State> state_;
 };
 
-// What `:help` prints.
-std::string chat_help();
+// What `:help` prints, in the words of `replies` (the reply file's `chat help`).
+std::string chat_help(const reply::Replies& replies);
 
 }  // namespace construe::dialog

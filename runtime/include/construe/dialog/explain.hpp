@@ -19,9 +19,17 @@ std::string semspec_text(const SemSpec& s);
 // What `:why` prints: the tree, the SemSpec and the n-tuple, or why there is no analysis.
 std::string why_text(const Table& table, const Turn& turn);
 // One row per object: name, type, colour, size, x, y, heading (its compass point in the
-// words of `replies`).
+// words of `replies`), under the headings of the reply file's `chat columns`.
 std::string world_table(const std::vector<world::ObjectInfo>& objects,
                         const reply::Replies& replies);
+// One of the chat's own texts in the words of `replies` (the reply file's `chat KEY`,
+// docs/replies.md): `\n` starts a line, each `{name}` of `fields` is filled in. The key
+// itself when the file has none (a table without a reply file).
+using TextFields = std::vector<std::pair<std::string_view, std::string>>;
+std::string chat_text(const reply::Replies& replies, std::string_view key,
+                      const TextFields& fields = {});
+// The scene legend's texts (SceneText::legend) in the words of `replies`.
+std::vector<std::string> scene_legend(const reply::Replies& replies);
 // JSON text that never throws: bytes that are not UTF-8 (a user can type anything) become
 // U+FFFD.
 std::string json_text(const nlohmann::json& j, int indent = -1);

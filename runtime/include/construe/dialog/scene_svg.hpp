@@ -17,6 +17,9 @@ namespace construe::dialog {
 struct SceneText {
   std::string title;    // above the room, e.g. "3 · Robot1, push the blue box East!"
   std::string caption;  // below it, e.g. the robot's reply
+  // The legend's four texts (a robot's path, a pushed box, a robot, the grid), in the
+  // dialog's language (dialog::scene_legend); fewer: no legend.
+  std::vector<std::string> legend;
 };
 
 std::string scene_svg(const world::Room& room, const std::vector<world::ObjectInfo>& objects,
