@@ -28,8 +28,8 @@ struct TaskWords {
 
 class Specializer {
  public:
-  // Reads the table's template section; an error when it is missing or does not fit the
-  // table (a template names a type the table lacks).
+  // Reads the table's template records (validated when the table was opened); an error
+  // when the table has none or the task's maps (discourse, units) are unusable.
   static Result<Specializer, Error> create(const Table& table);
   ~Specializer();
   Specializer(Specializer&&) noexcept;
