@@ -139,7 +139,7 @@ TEST_CASE("chat: in Spanish the banner, help, world table and analysis are Spani
         0);
   CHECK(why.find("\nárbol de construcciones") != std::string::npos);
   CHECK(why.find("\nn-tupla:\n") != std::string::npos);
-  for (const std::string& english : {"robot at", "facing", "Talk to", "Commands", "analysis of"}) {
+  for (const char* english : {"robot at", "facing", "Talk to", "Commands", "analysis of"}) {
     CHECK(banner.find(english) == std::string::npos);
     CHECK(help.find(english) == std::string::npos);
     CHECK(why.find(english) == std::string::npos);

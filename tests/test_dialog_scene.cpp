@@ -87,7 +87,7 @@ TEST_CASE("scene SVG: well-formed XML with one element per object at its place, 
           "[dialog][svg]") {
   auto w = small_world();
   const std::string svg =
-      dialog::scene_svg(w->room(), w->objects(), {}, {"Turn 1 · you: <push> & \"go\"", "ok"});
+      dialog::scene_svg(w->room(), w->objects(), {}, {"Turn 1 · you: <push> & \"go\"", "ok", {}});
   const pt::ptree tree = parse(svg);
   const Walls walls = walls_of(tree);
   const world::Room& room = w->room();
