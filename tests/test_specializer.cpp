@@ -78,6 +78,8 @@ TEST_CASE(
   REQUIRE(n["missing"].is_array());
   REQUIRE(!n["missing"].empty());
   CHECK(n["missing"][0].get<std::string>().find("process") != std::string::npos);
+  // The utterance template fits; its required process does not: the reason the reply words.
+  CHECK(n["reason"] == "required_field");
   CHECK(construe::testing::validate(construe::testing::ntuple_schema(), n).empty());
 }
 
@@ -111,6 +113,9 @@ TEST_CASE("template files are checked against the grammar", "[specializer][lint]
       {"template u\n  x = 1\n", "template-syntax"},
       {"root m as u\ntemplate u\n  x <- content as name map nomap\n", "template-unknown-name"},
       {"root m as u\ntemplate u\n  x = {not json\n", "template-syntax"},
+      {"root m as u\ntemplate u\n  when content is NoSuchType\n  x = 1\n", "template-unknown-type"},
+      {"root m as u\ntemplate u\n  when content = @noSuchValue\n  x = 1\n",
+       "template-unknown-type"},
   };
   for (const Case& c : cases) {
     std::string diags;

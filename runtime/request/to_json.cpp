@@ -52,6 +52,10 @@ constexpr Table<Rotation, 3> kRotations{
     {{"left", Rotation::left}, {"right", Rotation::right}, {"around", Rotation::around}}};
 constexpr Table<Wh, 4> kWh{
     {{"where", Wh::where}, {"which", Wh::which}, {"what", Wh::what}, {"how_many", Wh::how_many}}};
+constexpr Table<Unmatched, 4> kUnmatched{{{"no_analysis", Unmatched::no_analysis},
+                                          {"no_meaning", Unmatched::no_meaning},
+                                          {"no_template", Unmatched::no_template},
+                                          {"required_field", Unmatched::required_field}}};
 constexpr Table<Relation, 19> kRelations{{{"at", Relation::at},
                                           {"location", Relation::location},
                                           {"near", Relation::near},
@@ -178,6 +182,10 @@ std::span<const Named<Wh>> names() {
   return kWh;
 }
 template <>
+std::span<const Named<Unmatched>> names() {
+  return kUnmatched;
+}
+template <>
 std::span<const Named<Relation>> names() {
   return kRelations;
 }
@@ -229,6 +237,7 @@ json to_json(const Request& r) {
   if (r.query) j["query"] = query_json(*r.query);
   if (r.fragment) j["fragment"] = to_json(*r.fragment);
   if (!r.missing.empty()) j["missing"] = r.missing;
+  if (r.reason) j["reason"] = name(*r.reason);
   return j;
 }
 

@@ -185,7 +185,21 @@ std::optional<Verdict> hear_as_addressed(const Request& r, Context& ctx) {
   return std::nullopt;
 }
 
+// The specializer's reason when it gives one; its `missing` is for developers, in English.
 Verdict run_not_understood(const Request& r) {
+  using request::Unmatched;
+  if (r.reason) {
+    switch (*r.reason) {
+      case Unmatched::no_analysis:
+        return detail::failed(phrase(outcome::Kind::not_understood));
+      case Unmatched::no_meaning:
+        return detail::failed(phrase(outcome::Kind::no_meaning));
+      case Unmatched::no_template:
+        return detail::failed(phrase(outcome::Kind::no_template));
+      case Unmatched::required_field:
+        return detail::failed(phrase(outcome::Kind::required_field));
+    }
+  }
   if (r.missing.empty()) return detail::failed(phrase(outcome::Kind::not_understood));
   Phrase p = phrase(outcome::Kind::not_found);
   p.names = r.missing;

@@ -190,6 +190,10 @@ enum class Kind : std::uint32_t {
   // ---- refusals to go back
   not_moved_yet,  // I haven't moved yet.
   no_start,       // I don't know where I started.
+  // ---- why the specializer made no request of an analysis (request::Unmatched)
+  no_meaning,      // Sorry, I found no meaning in that.
+  no_template,     // Sorry, I understood the words, but not what you want me to do.
+  required_field,  // Sorry, I understood only part of what you want me to do.
 };
 
 struct KindInfo {
@@ -322,8 +326,11 @@ inline constexpr std::array kKinds{
     KindInfo{"turned_toward", slots(S::object)},
     KindInfo{"not_moved_yet", slots()},
     KindInfo{"no_start", slots()},
+    KindInfo{"no_meaning", slots()},
+    KindInfo{"no_template", slots()},
+    KindInfo{"required_field", slots()},
 };
-inline constexpr std::uint32_t kKindCount = static_cast<std::uint32_t>(Kind::no_start) + 1;
+inline constexpr std::uint32_t kKindCount = static_cast<std::uint32_t>(Kind::required_field) + 1;
 static_assert(kKinds.size() == kKindCount, "one KindInfo per Kind, in order");
 
 constexpr const KindInfo& info(Kind k) {
@@ -356,11 +363,20 @@ inline constexpr std::array<std::string_view, 6> kSettings{"decimal", "order",  
                                                            "metres",  "plural_suffix", "quote"};
 // The lists a reply file must give: "box1, box2 and box3", "box3 or box4", "a, then b".
 inline constexpr std::array<std::string_view, 3> kLists{"and", "or", "then"};
-// The word classes of a reply file.
-// "say KIND" gives a wording; "setting" and "list" the settings and lists above.
-inline constexpr std::array<std::string_view, 12> kEntryClasses{
-    "say",     "setting", "list",    "noun",     "gender", "adjective",
-    "article", "pronoun", "heading", "relation", "goal",   "contraction"};
+// The texts of `ecg chat` itself a reply file must give (docs/replies.md, "The chat's
+// texts"): its banner, help, language name, the :world table's headings, the captions of
+// its pictures and page.
+inline constexpr std::array<std::string_view, 27> kChatTexts{
+    "banner",      "robot_line",   "object_line",   "hint",        "help",          "language",
+    "columns",     "page_title",   "start_caption", "start_scene", "turn_caption",  "after_turn",
+    "reset_scene", "why_analysis", "why_complete",  "why_partial", "why_none",      "why_cost",
+    "why_tree",    "why_semspec",  "why_ntuple",    "legend_path", "legend_pushed", "legend_robot",
+    "legend_grid", "you",          "picture"};
+// The word classes of a reply file; a class is only added at the end (tables hold indices).
+// "say KIND" gives a wording; "setting", "list" and "chat" the settings, lists and texts above.
+inline constexpr std::array<std::string_view, 13> kEntryClasses{
+    "say",     "setting", "list",     "noun", "gender",      "adjective", "article",
+    "pronoun", "heading", "relation", "goal", "contraction", "chat"};
 
 // The forms a slot may be asked for in ("{description:bare}"), besides the plain one.
 constexpr bool form_allowed(Slot s, std::string_view form) {
