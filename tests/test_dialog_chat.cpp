@@ -151,6 +151,26 @@ TEST_CASE("chat: in Spanish the banner, help, world table and analysis are Spani
         0);
 }
 
+TEST_CASE("chat: the HTML page of a Spanish dialog is Spanish", "[dialog][chat][svg]") {
+  dialog::ChatConfig c = config();
+  c.lang = "es";
+  c.html_file = scratch("pagina.html");
+  {
+    dialog::Chat chat = open_chat(c);
+    chat.handle("Robot1, empuja la caja azul al este!");
+    chat.handle(":undo");
+  }
+  const std::string page = slurp(c.html_file);
+  CHECK(page.find("<b>tú:</b> Robot1, empuja la caja azul al este!") != std::string::npos);
+  CHECK(page.find("<b>tú:</b> :undo") != std::string::npos);
+  CHECK(page.find("<summary>análisis</summary>") != std::string::npos);
+  CHECK(page.find("árbol de construcciones") != std::string::npos);
+  CHECK(page.find("n-tupla:") != std::string::npos);
+  for (const char* english : {"<b>you:</b>", ">analysis<", "construction tree", "n-tuple:"})
+    CHECK(page.find(english) == std::string::npos);
+  fs::remove(c.html_file);
+}
+
 TEST_CASE("chat: the script replays the dialog without :save, :help or :quit", "[dialog][chat]") {
   dialog::ChatConfig c = config();
   c.seed = 7;
@@ -201,7 +221,9 @@ TEST_CASE("chat: pictures after each command and an HTML page", "[dialog][chat][
   const std::string page = slurp(c.html_file);
   CHECK(page.rfind("<!DOCTYPE html>", 0) == 0);
   CHECK(page.find("OK, I pushed the blue box 1.0 m east.") != std::string::npos);
-  CHECK(page.find("Construction tree") != std::string::npos);
+  CHECK(page.find("<b>you:</b> Robot1, push the blue box East!") != std::string::npos);
+  CHECK(page.find("<summary>analysis</summary>") != std::string::npos);
+  CHECK(page.find("construction tree (token spans") != std::string::npos);
   CHECK(page.find("&quot;predicate_type&quot;: &quot;command&quot;") != std::string::npos);
   CHECK(page.find("<svg") != std::string::npos);
   CHECK(page.find("src=\"") == std::string::npos);  // self-contained: nothing to fetch

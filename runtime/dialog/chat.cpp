@@ -210,7 +210,7 @@ ChatEvent say(State& s, const std::string& line) {
                    {}};
     svg = picture(s, turn_name(s.turns), text, &ev);
   }
-  if (s.html) s.html->add_turn(*s.table, turn, ev.speaker, svg);
+  if (s.html) s.html->add_turn(*s.table, turn, s.session->replies(), ev.speaker, svg);
   s.last = std::move(turn);
   s.last_table = s.table;
   return ev;
@@ -221,7 +221,7 @@ void world_changed(State& s, ChatEvent& ev, const char* suffix, const std::strin
   const std::string caption = chat_text(s.session->replies(), "after_turn",
                                         {{"n", std::to_string(s.turns)}, {"what", what}});
   std::string svg = picture(s, turn_name(s.turns, suffix), {caption, "", {}}, &ev);
-  if (s.html) s.html->add_command(ev.line, ev.text);
+  if (s.html) s.html->add_command(s.session->replies(), ev.line, ev.text);
   if (s.html && !svg.empty()) s.html->add_scene(what, svg);
 }
 
@@ -307,7 +307,7 @@ ChatEvent command(State& s, const std::string& line) {
     ev.text = said(s, K::chat_unknown_command, "", {name});
   }
   ev.record = json{{"command", line}, {"output", ev.text}};
-  if (s.html && !html_done) s.html->add_command(line, ev.text);
+  if (s.html && !html_done) s.html->add_command(s.session->replies(), line, ev.text);
   return ev;
 }
 

@@ -87,8 +87,9 @@ void HtmlTranscript::add_comment(std::string_view text) {
   comment_open_ = true;
 }
 
-void HtmlTranscript::add_command(std::string_view line, std::string_view output) {
-  std::string s = "<div class=\"command\">" + speaker_line("you", line, "you");
+void HtmlTranscript::add_command(const reply::Replies& words, std::string_view line,
+                                 std::string_view output) {
+  std::string s = "<div class=\"command\">" + speaker_line(chat_text(words, "you"), line, "you");
   if (!output.empty()) s += "<pre>" + h(output) + "</pre>";
   sections_.push_back(s + "</div>\n");
   comment_open_ = false;
@@ -100,28 +101,29 @@ void HtmlTranscript::add_scene(std::string_view heading, std::string_view scene)
   comment_open_ = false;
 }
 
-void HtmlTranscript::add_turn(const Table& table, const Turn& turn, std::string_view speaker,
-                              std::string_view scene) {
+void HtmlTranscript::add_turn(const Table& table, const Turn& turn, const reply::Replies& words,
+                              std::string_view speaker, std::string_view scene) {
   std::ostringstream s;
-  s << "<div class=\"turn\">" << speaker_line("you", turn.input, "you")
+  s << "<div class=\"turn\">" << speaker_line(chat_text(words, "you"), turn.input, "you")
     << speaker_line(speaker, turn.outcome.reply, "robot", solver::to_string(turn.outcome.status));
-  s << "<details><summary>analysis</summary>";
+  s << "<details><summary>" << h(chat_text(words, "analysis")) << "</summary>";
   if (turn.analysis.analyses.empty()) {
     s << "<pre>" << h(why_text(table, turn)) << "</pre>";
   } else {
     const SemSpec& semspec = turn.analysis.analyses.front().semspec;
-    s << "<p>Construction tree (token spans [begin,end)):</p><pre>"
+    s << "<p>" << h(chat_text(words, "why_tree")) << "</p><pre>"
       << h(tree_text(table, turn.analysis)) << "</pre><p>SemSpec:</p>";
     std::optional<std::string> graph = dot_ ? dot_to_svg(semspec.to_dot(turn.input)) : std::nullopt;
     if (graph) {
       s << "<div class=\"graph\">" << *graph << "</div>";
     } else {
-      s << "<p class=\"note\">Graphviz <code>dot</code> was not found, so the SemSpec graph is "
-        << "omitted; here it is as text.</p><pre>" << h(semspec_text(semspec)) << "</pre>";
+      s << "<p class=\"note\">" << h(chat_text(words, "no_dot")) << "</p><pre>"
+        << h(semspec_text(semspec)) << "</pre>";
     }
   }
   const nlohmann::json& nt = turn.outcome.ntuple.is_object() ? turn.outcome.ntuple : turn.ntuple;
-  s << "<p>n-tuple:</p><pre>" << h(json_text(nt, 2)) << "</pre></details>";
+  s << "<p>" << h(chat_text(words, "why_ntuple")) << "</p><pre>" << h(json_text(nt, 2))
+    << "</pre></details>";
   if (!scene.empty()) s << "<div class=\"picture\">" << scene << "</div>";
   s << "</div>\n";
   sections_.push_back(s.str());

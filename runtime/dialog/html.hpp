@@ -17,10 +17,12 @@ class HtmlTranscript {
  public:
   explicit HtmlTranscript(std::string title);
   void add_comment(std::string_view text);
-  void add_command(std::string_view line, std::string_view output);
+  // The page's own words (the user's name, the headings of an analysis) come from `words`,
+  // the reply file in force at that turn: the chat can change language midway.
+  void add_command(const reply::Replies& words, std::string_view line, std::string_view output);
   // `scene` is the SVG after the turn, or "" when the turn changed nothing.
-  void add_turn(const Table& table, const Turn& turn, std::string_view speaker,
-                std::string_view scene);
+  void add_turn(const Table& table, const Turn& turn, const reply::Replies& words,
+                std::string_view speaker, std::string_view scene);
   void add_scene(std::string_view heading, std::string_view scene);
   std::string page() const;
 
