@@ -189,6 +189,7 @@ TEST_CASE("the schema's enumerations are the request's enums, name for name", "[
         cxx_names<Degree>());
   CHECK(schema_names("/definitions/query/properties/specific_wh/enum") == cxx_names<Wh>());
   CHECK(schema_names("/properties/reason/enum") == cxx_names<Unmatched>());
+  CHECK(schema_names("/definitions/predication/properties/activity/enum") == cxx_names<Activity>());
   const json& version =
       construe::testing::ntuple_schema().at("/properties/version/enum"_json_pointer);
   CHECK(version == json::array({kOldestVersion, kVersion}));

@@ -283,7 +283,8 @@ Parsed<Comparison> parse_comparison(const json& j, const std::string& at) {
 
 Parsed<Predication> parse_predication(const json& j, const std::string& at) {
   if (auto e = only_known(
-          j, at, {"protagonist", "property", "relation", "comparison", "category", "negated"}))
+          j, at,
+          {"protagonist", "property", "relation", "comparison", "category", "negated", "activity"}))
     return failure(*e);
   if (!j.contains("protagonist"))
     return failure(error_at(at + "/protagonist", "missing protagonist"));
@@ -316,6 +317,11 @@ Parsed<Predication> parse_predication(const json& j, const std::string& at) {
     auto n = bool_field(j, at, "negated");
     if (!n) return failure(n.error());
     p.negated = n.value();
+  }
+  if (j.contains("activity")) {
+    auto a = enum_field<Activity>(j, at, "activity");
+    if (!a) return failure(a.error());
+    p.activity = a.value();
   }
   return p;
 }

@@ -19,12 +19,13 @@ constexpr Table<PredicateType, 6> kPredicateTypes{
      {"conditional", PredicateType::conditional},
      {"fragment", PredicateType::fragment},
      {"not_understood", PredicateType::not_understood}}};
-constexpr Table<ReturnType, 7> kReturnTypes{{{"error_descriptor", ReturnType::error_descriptor},
+constexpr Table<ReturnType, 8> kReturnTypes{{{"error_descriptor", ReturnType::error_descriptor},
                                              {"boolean", ReturnType::boolean},
                                              {"location", ReturnType::location},
                                              {"object_list", ReturnType::object_list},
                                              {"count", ReturnType::count},
                                              {"property", ReturnType::property},
+                                             {"distance", ReturnType::distance},
                                              {"none", ReturnType::none}}};
 constexpr Table<Givenness, 4> kGivenness{{{"definite", Givenness::definite},
                                           {"indefinite", Givenness::indefinite},
@@ -50,13 +51,18 @@ constexpr Table<ProcessKind, 7> kKinds{{{"motion", ProcessKind::motion},
                                         {"turn", ProcessKind::turn}}};
 constexpr Table<Rotation, 3> kRotations{
     {{"left", Rotation::left}, {"right", Rotation::right}, {"around", Rotation::around}}};
-constexpr Table<Wh, 4> kWh{
-    {{"where", Wh::where}, {"which", Wh::which}, {"what", Wh::what}, {"how_many", Wh::how_many}}};
+constexpr Table<Wh, 5> kWh{{{"where", Wh::where},
+                            {"which", Wh::which},
+                            {"what", Wh::what},
+                            {"how_many", Wh::how_many},
+                            {"how_far", Wh::how_far}}};
+constexpr Table<Activity, 2> kActivities{
+    {{"completed", Activity::completed}, {"ongoing", Activity::ongoing}}};
 constexpr Table<Unmatched, 4> kUnmatched{{{"no_analysis", Unmatched::no_analysis},
                                           {"no_meaning", Unmatched::no_meaning},
                                           {"no_template", Unmatched::no_template},
                                           {"required_field", Unmatched::required_field}}};
-constexpr Table<Relation, 19> kRelations{{{"at", Relation::at},
+constexpr Table<Relation, 22> kRelations{{{"at", Relation::at},
                                           {"location", Relation::location},
                                           {"near", Relation::near},
                                           {"next_to", Relation::next_to},
@@ -74,7 +80,10 @@ constexpr Table<Relation, 19> kRelations{{{"at", Relation::at},
                                           {"east_of", Relation::east_of},
                                           {"west_of", Relation::west_of},
                                           {"start_point", Relation::start_point},
-                                          {"previous_place", Relation::previous_place}}};
+                                          {"previous_place", Relation::previous_place},
+                                          {"closest_to", Relation::closest_to},
+                                          {"farthest_from", Relation::farthest_from},
+                                          {"away_from", Relation::away_from}}};
 
 json predication_json(const Predication& p);
 
@@ -125,6 +134,7 @@ json predication_json(const Predication& p) {
   }
   if (p.category) j["category"] = to_json(*p.category);
   if (p.negated) j["negated"] = true;
+  if (p.activity) j["activity"] = name(*p.activity);
   return j;
 }
 
@@ -180,6 +190,10 @@ std::span<const Named<Rotation>> names() {
 template <>
 std::span<const Named<Wh>> names() {
   return kWh;
+}
+template <>
+std::span<const Named<Activity>> names() {
+  return kActivities;
 }
 template <>
 std::span<const Named<Unmatched>> names() {

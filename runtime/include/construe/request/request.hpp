@@ -30,7 +30,16 @@ inline constexpr std::uint32_t kVersion = 2;
 inline constexpr std::uint32_t kOldestVersion = 1;
 
 enum class PredicateType { command, query, assertion, conditional, fragment, not_understood };
-enum class ReturnType { error_descriptor, boolean, location, object_list, count, property, none };
+enum class ReturnType {
+  error_descriptor,
+  boolean,
+  location,
+  object_list,
+  count,
+  property,
+  distance,
+  none
+};
 enum class Givenness { definite, indefinite, wh, unspecified };
 enum class Number { singular, plural };
 enum class SizeWord { big, small };
@@ -40,7 +49,9 @@ enum class ControlState { ongoing, ended };
 enum class ProcessKind { motion, caused_motion, serial, conditional, stop, refrain, turn };
 // A turn to a side of the way the robot faces: a quarter turn left or right, or a half turn.
 enum class Rotation { left, right, around };
-enum class Wh { where, which, what, how_many };
+enum class Wh { where, which, what, how_many, how_far };
+// What a robot carried out last ("what did you do?") or carries out now ("what are you doing?").
+enum class Activity { completed, ongoing };
 // Why the specializer made no request of an analysis (a not_understood n-tuple's `reason`):
 // it had no SemSpec, nothing at the templates' root, no template fitted, or a template fitted
 // but a required field found nothing. The reply file words each (outcome kinds no_meaning,
@@ -65,8 +76,15 @@ enum class Relation {
   south_of,
   east_of,
   west_of,
-  start_point,    // where the robot started ("return to your starting point")
-  previous_place  // where the robot was before its last move ("go back", "vuelve")
+  start_point,     // where the robot started ("return to your starting point")
+  previous_place,  // where the robot was before its last move ("go back", "vuelve")
+  // Of the objects a description fits, those whose footprints are nearest to (farthest
+  // from) the landmark: "the box closest to box1", "which box is farthest from you?"
+  closest_to,
+  farthest_from,
+  // The landmark a distance is measured from ("how far is box1 from box2?"), or a goal a
+  // metre further from it ("push the green box away from box1").
+  away_from
 };
 
 // A point of the floor plan, in metres (relation "location").
@@ -162,7 +180,8 @@ struct Predication {
   std::optional<LocationDescriptor> relation;
   std::optional<Comparison> comparison;
   std::optional<ObjectDescriptor> category;
-  bool negated = false;  // denied: "the box is not red"
+  bool negated = false;              // denied: "the box is not red"
+  std::optional<Activity> activity;  // asks what the protagonist did or does
 };
 
 struct Query {
