@@ -101,8 +101,9 @@ Verdict run_refrain(const Process& p, Context& ctx) {
   if (auto v = take_protagonist(not_done, ctx)) return *v;
   switch (not_done.kind) {
     case ProcessKind::motion:
-    case ProcessKind::turn:
       return done(phrase(outcome::Kind::wont_move));
+    case ProcessKind::turn:
+      return done(phrase(outcome::Kind::wont_turn));
     case ProcessKind::caused_motion:
       if (auto object = not_acted_upon(not_done, ctx)) {
         Phrase p_said = phrase(outcome::Kind::wont_push);

@@ -86,5 +86,8 @@ struct Truth {
 std::variant<Truth, Verdict> evaluate(const Predication& p, Context& ctx);
 Verdict answer_query(const Query& q, Context& ctx);
 Verdict answer_assertion(const Predication& p, Context& ctx);
+// "what did you do?", "what are you doing?": from the commands `carried` out, the last that
+// moved or turned the robot in the context.
+Verdict answer_activity(request::Activity asked, Context& ctx, const std::vector<Carried>& carried);
 
 }  // namespace construe::solver::detail

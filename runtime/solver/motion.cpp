@@ -64,6 +64,14 @@ std::vector<GoalPose> goal_poses(const LocationDescriptor& g, const std::vector<
   const ObjectInfo& l = marks.front();
   const Vec2 c = l.pose.position();
   std::vector<GoalPose> out;
+  if (g.relation == Relation::away_from) {
+    // "move away from box1": a metre further along the line from the landmark through the
+    // robot.
+    const Vec2 away = here - c;
+    if (world::norm(away) > 0.0)
+      out.push_back({here + (th::kDefaultMoveDistance / world::norm(away)) * away, std::nullopt});
+    return out;
+  }
   if (const auto axis = relation_axis(g.relation, c, here)) {
     out.push_back(facing(point_beside(l.footprint(), *axis, gap), l));
     return out;

@@ -227,6 +227,21 @@ Verdict push_to_goal(const ObjectInfo& box, const Mention& mention, const Locati
     targets.push_back(*point_of(goal));
   } else if (goal.relation == Relation::between) {
     targets.push_back(0.5 * (marks[0].pose.position() + marks[1].pose.position()));
+  } else if (goal.relation == Relation::away_from) {
+    // "push the box away from box1": a metre further along the line from the landmark
+    // through the box, else along the compass axis nearest to that line.
+    const Vec2 away = box.pose.position() - marks[0].pose.position();
+    if (world::norm(away) > 0.0) {
+      const Vec2 along = (1.0 / world::norm(away)) * away;
+      targets.push_back(box.pose.position() + th::kDefaultPushDistance * along);
+      Heading best = Heading::north;
+      for (const Heading h : {Heading::north, Heading::east, Heading::south, Heading::west}) {
+        const Vec2 u = unit_vector(h);
+        const Vec2 b = unit_vector(best);
+        if (u.x * along.x + u.y * along.y > b.x * along.x + b.y * along.y) best = h;
+      }
+      targets.push_back(box.pose.position() + th::kDefaultPushDistance * unit_vector(best));
+    }
   } else if (const auto axis =
                  relation_axis(goal.relation, marks[0].pose.position(), robot.pose.position())) {
     targets.push_back(point_beside(marks[0].footprint(), *axis, gap + box.size / 2));

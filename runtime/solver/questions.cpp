@@ -113,6 +113,21 @@ Test relation_test(const LocationDescriptor& loc, const std::vector<ObjectInfo>&
   };
 }
 
+// "which box is closest to box1?", "is box3 the farthest from you?": the relation holds of
+// the nearest (farthest) of `among`, the objects the question is about.
+Test extreme_test(const LocationDescriptor& loc, const std::vector<ObjectInfo>& marks,
+                  const std::vector<ObjectInfo>& among) {
+  std::vector<std::string> winners;
+  for (std::size_t k : extreme_by_gap(loc.relation, among, marks))
+    winners.push_back(among[k].name);
+  return [loc, winners](const ObjectInfo& o, const Mention& s) {
+    const bool yes = std::find(winners.begin(), winners.end(), o.name) != winners.end();
+    Truth t = truth(yes, yes ? outcome::Kind::in_relation : outcome::Kind::not_in_relation, s);
+    t.statement.place = loc;
+    return t;
+  };
+}
+
 Test comparison_test(const Comparison& c, const ObjectInfo& other, const Mention& other_said) {
   return [c, other, other_said](const ObjectInfo& o, const Mention& s) {
     const bool yes = c.more ? o.size > other.size + th::kSizeTolerance
@@ -170,6 +185,11 @@ std::variant<Test, Verdict> affirmative_test(const Predication& p, Context& ctx,
       if (!lm.hearer) continue;
       lm.hearer = false;
       lm.referent = marks[k].name;
+    }
+    if (is_extreme(said.relation)) {
+      return extreme_test(
+          said, marks,
+          among && !among->empty() ? *among : objects_of_type(scene, p.protagonist.type));
     }
     return relation_test(said, marks, scene);
   }
@@ -230,6 +250,32 @@ Verdict where(const ObjectDescriptor& d, Context& ctx) {
     at.position = o.pose.position();
     said.parts.push_back(std::move(at));
     objects.push_back({{"name", o.name}, {"x", o.pose.x}, {"y", o.pose.y}});
+  }
+  return answered(std::move(said), {{"objects", objects}});
+}
+
+// "how far is box1 from box2?", "how far am I from the blue box?": the gap between the
+// footprints, edge to edge, as "near" measures it (0 when they touch).
+Verdict how_far(const Predication& p, Context& ctx) {
+  if (!p.relation || p.relation->landmarks.empty())
+    return failed(phrase(outcome::Kind::unknown_question));
+  const ObjectDescriptor& from = p.relation->landmarks.front();
+  auto marks = objects_meant(from, ctx);
+  if (auto* v = std::get_if<Verdict>(&marks)) return *v;
+  const ObjectInfo landmark = std::get<std::vector<ObjectInfo>>(marks).front();
+  auto meant = objects_meant(p.protagonist, ctx);
+  if (auto* v = std::get_if<Verdict>(&meant)) return *v;
+  Phrase said = phrase(outcome::Kind::answer);
+  nlohmann::json objects = nlohmann::json::array();
+  for (const ObjectInfo& o : std::get<std::vector<ObjectInfo>>(meant)) {
+    const bool self = p.protagonist.hearer;
+    Phrase part = phrase(self ? outcome::Kind::distance_self_from : outcome::Kind::distance_from);
+    if (!self) part.subject = mention(p.protagonist, o);
+    // "from you": the reply names the robot spoken to.
+    part.other = from.hearer ? named(landmark) : mention(from, landmark);
+    part.distance = o.name == landmark.name ? 0.0 : gap(o, landmark);
+    objects.push_back({{"name", o.name}, {"from", landmark.name}, {"distance", *part.distance}});
+    said.parts.push_back(std::move(part));
   }
   return answered(std::move(said), {{"objects", objects}});
 }
@@ -316,6 +362,8 @@ Verdict answer_query(const Query& q, Context& ctx) {
       return where(q.predication.protagonist, ctx);
     case Wh::what:
       return what(q, ctx);
+    case Wh::how_far:
+      return how_far(q.predication, ctx);
     case Wh::which:
     case Wh::how_many: {
       auto found = which(q.predication, ctx);
@@ -337,6 +385,24 @@ Verdict answer_query(const Query& q, Context& ctx) {
     }
   }
   return failed(phrase(outcome::Kind::unknown_question));
+}
+
+Verdict answer_activity(request::Activity asked, Context& ctx,
+                        const std::vector<Carried>& carried) {
+  const double now = ctx.world.time();
+  const auto last = std::find_if(carried.rbegin(), carried.rend(), [&](const Carried& c) {
+    return c.time <= now + 1e-9 &&
+           std::find(c.robots.begin(), c.robots.end(), ctx.robot) != c.robots.end();
+  });
+  using K = outcome::Kind;
+  // Between two requests a robot holds still: "what are you doing?" says so, and what it
+  // did last.
+  const bool ongoing = asked == request::Activity::ongoing;
+  if (last == carried.rend())
+    return answered(phrase(ongoing ? K::doing_nothing_yet : K::did_nothing), {{"did", nullptr}});
+  Phrase said = phrase(ongoing ? K::doing_nothing : K::did);
+  said.parts = last->clauses;
+  return answered(std::move(said), {{"did", last->time}});
 }
 
 Verdict answer_assertion(const Predication& p, Context& ctx) {

@@ -29,6 +29,17 @@ std::optional<Found> filter_location(const LocationDescriptor& loc, const Scene&
     if (!std::holds_alternative<Matches>(f)) return f;
     landmark_sets.push_back(pick(scene, std::get<Matches>(f).objects));
   }
+  if (is_extreme(loc.relation)) {
+    // "the box closest to box1": the nearest of what the rest of the description fits.
+    const std::vector<ObjectInfo> among = pick(scene, cands);
+    std::vector<std::size_t> kept;
+    for (std::size_t k :
+         extreme_by_gap(loc.relation, among,
+                        landmark_sets.empty() ? std::vector<ObjectInfo>{} : landmark_sets.front()))
+      kept.push_back(cands[k]);
+    cands = std::move(kept);
+    return std::nullopt;
+  }
   std::erase_if(cands, [&](std::size_t i) {
     const ObjectInfo& o = scene.objects[i];
     if (loc.relation == Relation::between) {

@@ -206,10 +206,26 @@ Verdict run_not_understood(const Request& r) {
   return detail::failed(std::move(p));
 }
 
+// Keeps what a command carried out; what an undo took back (entries after `started`) goes.
+void remember_carried(Session& session, double started, double ended,
+                      const std::vector<Action>& actions, const Phrase& said) {
+  std::erase_if(session.carried, [started](const Carried& c) { return c.time > started + 1e-9; });
+  Carried c;
+  c.time = ended;
+  for (const Action& a : actions) {
+    if (std::find(c.robots.begin(), c.robots.end(), a.robot) == c.robots.end())
+      c.robots.push_back(a.robot);
+  }
+  c.clauses = said.parts;
+  session.carried.push_back(std::move(c));
+  if (session.carried.size() > kCarriedKept) session.carried.erase(session.carried.begin());
+}
+
 Outcome run_request(const Request& r, world::RobotApi& world, Session& session,
                     const TypeOracle& isa) {
   Context ctx{world, isa, session.rng, {}, first_robot(world).value_or(""), {}};
   const world::Snapshot before = world.snapshot();
+  const double started = world.time();
   Verdict v;
   switch (r.type) {
     case PredicateType::command:
@@ -221,6 +237,8 @@ Outcome run_request(const Request& r, world::RobotApi& world, Session& session,
     case PredicateType::query:
       if (auto refused = hear_as_addressed(r, ctx)) {
         v = std::move(*refused);
+      } else if (r.query->predication.activity) {
+        v = detail::answer_activity(*r.query->predication.activity, ctx, session.carried);
       } else {
         v = detail::answer_query(*r.query, ctx);
       }
@@ -244,7 +262,10 @@ Outcome run_request(const Request& r, world::RobotApi& world, Session& session,
     world.restore(before);  // all or nothing: the world is as it was
     ctx.actions.clear();
   }
-  if (v.status == Status::done) world.settle();
+  if (v.status == Status::done) {
+    world.settle();
+    if (!ctx.actions.empty()) remember_carried(session, started, world.time(), ctx.actions, v.said);
+  }
   Outcome out;
   out.status = v.status;
   out.said.push_back(std::move(v.said));

@@ -113,6 +113,36 @@ bool relation_holds(Relation r, const ObjectInfo& o, const std::vector<ObjectInf
   return true;
 }
 
+bool is_extreme(Relation r) {
+  return r == Relation::closest_to || r == Relation::farthest_from;
+}
+
+std::vector<std::size_t> extreme_by_gap(Relation r, const std::vector<ObjectInfo>& among,
+                                        const std::vector<ObjectInfo>& landmarks) {
+  const bool closest = r == Relation::closest_to;
+  // Each object's gap to the nearest of the landmarks; a landmark itself takes no part.
+  std::vector<std::optional<double>> gaps(among.size());
+  for (std::size_t i = 0; i < among.size(); ++i) {
+    for (const ObjectInfo& l : landmarks) {
+      if (among[i].name == l.name) {
+        gaps[i].reset();
+        break;
+      }
+      const double g = gap(among[i], l);
+      if (!gaps[i] || g < *gaps[i]) gaps[i] = g;
+    }
+  }
+  std::optional<double> best;
+  for (const auto& g : gaps) {
+    if (g && (!best || (closest ? *g < *best : *g > *best))) best = g;
+  }
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < among.size(); ++i) {
+    if (gaps[i] && std::abs(*gaps[i] - *best) <= th::kSizeTolerance) out.push_back(i);
+  }
+  return out;
+}
+
 bool sizes_vary(const std::vector<ObjectInfo>& objects) {
   if (objects.size() < 2) return false;
   double lo = objects.front().size;

@@ -25,6 +25,16 @@ bool relation_holds(Relation r, const world::ObjectInfo& o,
                     const std::vector<world::ObjectInfo>& landmarks,
                     std::optional<world::Vec2> point, world::Vec2 viewer);
 
+// The relations that pick, of several objects, the nearest to or the farthest from a
+// landmark (closest_to, farthest_from): they hold of an object only among others.
+bool is_extreme(Relation r);
+
+// The indices of the objects of `among` whose footprints are nearest to (`r` closest_to)
+// or farthest from (farthest_from) any of `landmarks`, ties within kSizeTolerance kept. A
+// landmark is never one of them; no landmark, or nothing else among them: none.
+std::vector<std::size_t> extreme_by_gap(Relation r, const std::vector<world::ObjectInfo>& among,
+                                        const std::vector<world::ObjectInfo>& landmarks);
+
 enum class SizeClass { big, small, neither };
 
 // big/small of `o` relative to `kind`, the objects of its descriptor's type.

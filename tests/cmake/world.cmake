@@ -6,6 +6,7 @@ construe_add_test(test_world
 construe_add_test(test_solver
   SOURCES test_solver_resolve.cpp test_solver_planner.cpp
           test_solver_questions.cpp test_solver_commands.cpp test_solver_dialog.cpp
+          test_solver_activity.cpp
           test_reply.cpp
   LIBS construe_solver construe_reply construe_world construe_specializer
   INTERNALS solver)

@@ -194,6 +194,16 @@ enum class Kind : std::uint32_t {
   no_meaning,      // Sorry, I found no meaning in that.
   no_template,     // Sorry, I understood the words, but not what you want me to do.
   required_field,  // Sorry, I understood only part of what you want me to do.
+  // ---- what a robot was told not to do, continued
+  wont_turn,  // won't turn
+  // ---- how far one thing is from another (footprints, edge to edge)
+  distance_from,       // {subject} is {distance} from {other}
+  distance_self_from,  // I am {distance} from {other}
+  // ---- what the robot carried out (the clauses of the last command done)
+  did,                // {parts}.
+  did_nothing,        // I haven't done anything yet.
+  doing_nothing,      // Nothing now; before this, {parts}.
+  doing_nothing_yet,  // Nothing now; I haven't done anything yet.
 };
 
 struct KindInfo {
@@ -329,8 +339,15 @@ inline constexpr std::array kKinds{
     KindInfo{"no_meaning", slots()},
     KindInfo{"no_template", slots()},
     KindInfo{"required_field", slots()},
+    KindInfo{"wont_turn", slots()},
+    KindInfo{"distance_from", slots(S::subject, S::distance, S::other)},
+    KindInfo{"distance_self_from", slots(S::distance, S::other)},
+    KindInfo{"did", slots(S::parts)},
+    KindInfo{"did_nothing", slots()},
+    KindInfo{"doing_nothing", slots(S::parts)},
+    KindInfo{"doing_nothing_yet", slots()},
 };
-inline constexpr std::uint32_t kKindCount = static_cast<std::uint32_t>(Kind::required_field) + 1;
+inline constexpr std::uint32_t kKindCount = static_cast<std::uint32_t>(Kind::doing_nothing_yet) + 1;
 static_assert(kKinds.size() == kKindCount, "one KindInfo per Kind, in order");
 
 constexpr const KindInfo& info(Kind k) {

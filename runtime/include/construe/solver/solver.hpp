@@ -73,11 +73,24 @@ struct Outcome {
 
 // What lasts from one n-tuple to the next in a dialog: the open question and the
 // generator that picks among indefinite matches.
+// A command a robot carried out: the clauses of the reply that said so ("I pushed the blue
+// box 1.0 m north") and the world's time when it ended, for "what did you do?".
+struct Carried {
+  double time = 0.0;
+  std::vector<std::string> robots;  // the robots that moved or turned
+  std::vector<Phrase> clauses;      // the parts of the `done` phrase
+};
+
 struct Session {
   explicit Session(std::uint64_t seed = 1) : rng(seed) {}
   std::optional<Pending> pending;
   std::mt19937_64 rng;
+  // The commands carried out, oldest first (at most kCarriedKept). An entry later than the
+  // world's time was undone (the world was restored to a snapshot before it): it is skipped,
+  // and dropped when the next command is carried out.
+  std::vector<Carried> carried;
 };
+inline constexpr std::size_t kCarriedKept = 16;
 
 // Handles one request. A "fragment" request answers session.pending when there is one.
 // A refused or clarifying command leaves the world as it was.
