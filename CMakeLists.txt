@@ -53,6 +53,7 @@ set(CONSTRUE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
 
 add_subdirectory(ecgc)
 add_subdirectory(runtime)
+add_subdirectory(apps)
 add_subdirectory(grammars)
 add_subdirectory(tools)
 
