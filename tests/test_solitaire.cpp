@@ -30,6 +30,7 @@ TEST_CASE("solitaire cards: short names round-trip, colours and ordinals", "[sol
   for (const char* bad : {"", "H", "1H", "11H", "5X", "5h", "AHH", "010H"}) {
     CHECK_FALSE(parse_card(bad).has_value());
   }
+  CHECK(short_name(Card{Suit::clubs, static_cast<Rank>(0)}) == "??");
   CHECK_FALSE(ColumnIndex::make(-1).has_value());
   CHECK_FALSE(ColumnIndex::make(7).has_value());
   CHECK(ColumnIndex::make(6)->value == 6);
@@ -241,6 +242,7 @@ TEST_CASE("solitaire queries: where a card is, what is on top, what is free, the
       cards_move(col(0), found(Suit::hearts)),                           // AH home
   };
   CHECK(moves == expected);
+  CHECK(movable_cards(s) == std::vector<Card>{card("2H"), card("AH")});
   CHECK_FALSE(is_won(s));
 }
 

@@ -1,5 +1,6 @@
 // The state file (JSON) round-trips and refuses layouts that no game reaches; the text and SVG
 // pictures show every pile.
+#include <algorithm>
 #include <boost/property_tree/ptree.hpp>
 #include <boost/property_tree/xml_parser.hpp>
 #include <map>
@@ -128,16 +129,18 @@ TEST_CASE("solitaire state file: hostile files are refused with the place of the
 
 TEST_CASE("solitaire state file: a column must hold a descending alternating run face up",
           "[solitaire]") {
-  json j = state_to_json(deal(8));
-  // Swap the face-up tops of columns 6 and 7 beneath a second face-up card: easier to build a
-  // layout by hand. Column 2 gets its face-down card turned, then a bad card is compared.
-  j["tableau"][1][0]["up"] = true;  // column 2: two face-up cards, almost never a run
-  const Result<State, construe::Error> r = state_from_json(j);
-  const Card lower = card(j["tableau"][1][0]["card"].get<std::string>());
-  const Card upper = card(j["tableau"][1][1]["card"].get<std::string>());
-  const bool a_run = colour(lower) != colour(upper) && value(upper.rank) + 1 == value(lower.rank);
-  CHECK(r.has_value() == a_run);
-  if (!a_run) CHECK(r.error().message.find("cannot lie on") != std::string::npos);
+  State s = deal(8);
+  const Card top = s.tableau[0].back().card;
+  // A stock card of the same colour as column 1's top, laid face up on it.
+  const auto same_colour = std::find_if(s.stock.begin(), s.stock.end(), [&](const PlacedCard& pc) {
+    return colour(pc.card) == colour(top);
+  });
+  REQUIRE(same_colour != s.stock.end());
+  s.tableau[0].push_back({same_colour->card, true});
+  s.stock.erase(same_colour);
+  CHECK(refusal_of(state_to_json(s)) ==
+        "state file: column 1: " + short_name(s.tableau[0].back().card) + " cannot lie on " +
+            short_name(top));
 }
 
 TEST_CASE("solitaire text picture: stock, waste, foundations and the columns, ASCII only",

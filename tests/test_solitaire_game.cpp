@@ -207,6 +207,9 @@ TEST_CASE("solitaire snapshots: 66 bytes that restore the state, hostile bytes r
   Snapshot no_card = snap;
   no_card.bytes[30] = 0x7F;
   CHECK(restore(no_card).error().message == "a snapshot byte names no card");
+  State odd = g.state;
+  odd.stock.front().card.rank = static_cast<Rank>(14);
+  CHECK(validate(odd).error().message == "a card that is not in the deck");
   Snapshot draw = snap;
   draw.bytes[0] = 2;
   CHECK(restore(draw).error().message == "the draw count must be 1 or 3");

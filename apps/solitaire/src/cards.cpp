@@ -18,6 +18,7 @@ Card card_of_ordinal(int ordinal) {
 }
 
 std::string short_name(Card c) {
+  if (value(c.rank) < 1 || value(c.rank) > kRanks || index(c.suit) > 3) return "??";
   std::string name(kRankNames[static_cast<std::size_t>(value(c.rank) - 1)]);
   name += kSuitLetters[static_cast<std::size_t>(index(c.suit))];
   return name;

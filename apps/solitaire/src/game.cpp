@@ -23,8 +23,10 @@ Result<void, Error> check_cards_once(const State& s) {
   std::size_t total = 0;
   auto count = [&](const Pile& p) -> std::optional<std::string> {
     for (const PlacedCard& pc : p) {
+      if (value(pc.card.rank) < 1 || value(pc.card.rank) > kRanks || index(pc.card.suit) > 3) {
+        return std::string("a card that is not in the deck");
+      }
       const int o = ordinal(pc.card);
-      if (o < 0 || o >= kDeckSize) return std::string("a card that is not in the deck");
       if (seen.test(static_cast<std::size_t>(o))) return short_name(pc.card) + " appears twice";
       seen.set(static_cast<std::size_t>(o));
       ++total;

@@ -1,4 +1,6 @@
 // What the dialog asks of a layout: where a card is, what can move, what is free, who won.
+#include <algorithm>
+
 #include "construe/solitaire/klondike.hpp"
 
 namespace construe::solitaire {
@@ -58,6 +60,17 @@ std::vector<Move> legal_moves(const State& s) {
     }
   }
   return moves;
+}
+
+std::vector<Card> movable_cards(const State& s) {
+  std::vector<Card> cards;
+  for (const Move& m : legal_moves(s)) {
+    if (m.kind != MoveKind::move_cards) continue;
+    const Pile& from = pile(s, m.from);
+    const Card c = from[from.size() - m.count].card;
+    if (std::find(cards.begin(), cards.end(), c) == cards.end()) cards.push_back(c);
+  }
+  return cards;
 }
 
 std::optional<ColumnIndex> column_with_top(const State& s, Card c) {

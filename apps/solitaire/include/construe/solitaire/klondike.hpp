@@ -73,7 +73,8 @@ inline int ordinal(Card c) {
 // The card of an ordinal in 0..51.
 Card card_of_ordinal(int ordinal);
 
-// "AH", "10C", "QS": rank (A, 2..10, J, Q, K) then suit letter (C, D, H, S).
+// "AH", "10C", "QS": rank (A, 2..10, J, Q, K) then suit letter (C, D, H, S); "??" for a
+// value outside the deck.
 std::string short_name(Card c);
 // The card of a short name (upper case as short_name writes it), or nothing.
 std::optional<Card> parse_card(std::string_view name);
@@ -207,6 +208,9 @@ struct Location {
 std::optional<Location> locate(const State& s, Card c);
 // Every legal move in s: draw, turn-overs, then card moves by source pile.
 std::vector<Move> legal_moves(const State& s);
+// The cards a legal move can pick up (the lowest card of each moving run), each once, in
+// the order of legal_moves().
+std::vector<Card> movable_cards(const State& s);
 // The column whose top card c is (face up or down), if any.
 std::optional<ColumnIndex> column_with_top(const State& s, Card c);
 // Whether c can go to its foundation now.
