@@ -80,6 +80,8 @@ TEST_CASE("solitaire runs: only face-up cards in alternating descending order mo
   CHECK(refusal(s, cards_move(col(0), col(1), 3)) == Refusal::card_face_down);
   CHECK(refusal(s, cards_move(col(0), col(1), 4)) == Refusal::no_such_cards);
   CHECK(refusal(s, cards_move(col(0), col(1), 0)) == Refusal::no_such_cards);
+  CHECK(refusal(s, cards_move(col(0), col(1), 257)) == Refusal::no_such_cards);
+  CHECK(refusal(s, cards_move(col(0), col(1), -1)) == Refusal::no_such_cards);
   CHECK(refusal(s, cards_move(col(2), col(3), 2)) == Refusal::not_alternating_colour);
   CHECK(refusal(s, cards_move(col(4), col(1), 2)) == Refusal::not_one_lower);
   CHECK(refusal(s, cards_move(col(5), col(1))) == Refusal::empty_pile);

@@ -10,6 +10,7 @@ namespace construe::solitaire {
 std::uint64_t bounded_draw(std::mt19937_64& gen, std::uint64_t bound) {
   // Accept only raw values below the largest multiple of bound, so that every remainder is
   // equally likely.
+  if (bound == 0) return 0;
   constexpr std::uint64_t kMax = std::numeric_limits<std::uint64_t>::max();
   const std::uint64_t limit = kMax - kMax % bound;
   std::uint64_t raw = gen();

@@ -136,7 +136,7 @@ Pile& pile(State& s, PileRef p);
 // --- Dealing -------------------------------------------------------------------------------
 
 // A uniform integer in [0, bound) from the generator's raw 64-bit output (rejection sampling),
-// the same on every platform, unlike std::uniform_int_distribution. bound > 0.
+// the same on every platform, unlike std::uniform_int_distribution. 0 for a bound of 0.
 std::uint64_t bounded_draw(std::mt19937_64& gen, std::uint64_t bound);
 
 // The deck shuffled by a Fisher-Yates shuffle over std::mt19937_64 seeded with seed.
@@ -166,8 +166,10 @@ inline Move draw_move() {
 inline Move turn_over_move(ColumnIndex c) {
   return {MoveKind::turn_over, column_pile(c), column_pile(c), 1};
 }
+// A count outside 1..255 becomes 0, which check() refuses as no_such_cards.
 inline Move cards_move(PileRef from, PileRef to, int count = 1) {
-  return {MoveKind::move_cards, from, to, static_cast<std::uint8_t>(count)};
+  const int kept = count < 0 || count > 255 ? 0 : count;
+  return {MoveKind::move_cards, from, to, static_cast<std::uint8_t>(kept)};
 }
 
 // Why a move is refused. The rule is named, never worded: replies word it per language.
