@@ -122,6 +122,9 @@ TEST_CASE("solitaire state file: hostile files are refused with the place of the
   CHECK(refusal_of(format) == "state file: format: must be \"construe-klondike-state\"");
 
   CHECK(refusal_of(json::array()) == "state file: state: must be an object");
+  const std::string deep = std::string(30000, '[') + std::string(30000, ']');
+  CHECK(parse_state(deep).error().message == "state file: state: must be an object");
+  CHECK(parse_state("{\"format\": \"\xff\xfe\"}").error().message == "state file: not valid JSON");
   CHECK(parse_state("{\"format\": ").error().message == "state file: not valid JSON");
   CHECK(parse_state(std::string(kMaxStateBytes + 1, ' ')).error().message.find("larger than") !=
         std::string::npos);
