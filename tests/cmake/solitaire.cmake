@@ -1,4 +1,5 @@
 # The Klondike game model (apps/solitaire): rules, deals, undo, state files and pictures.
 construe_add_test(test_solitaire
   SOURCES test_solitaire.cpp test_solitaire_game.cpp test_solitaire_files.cpp
-  LIBS construe_solitaire Boost::headers)
+          test_solitaire_layering.cpp
+  LIBS construe_solitaire Boost::headers Boost::filesystem)
