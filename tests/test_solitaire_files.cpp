@@ -204,3 +204,47 @@ TEST_CASE("solitaire SVG picture: well-formed, each visible card once where it l
   }
   CHECK(total_faces == want_faces);
 }
+
+TEST_CASE("solitaire moves as data: pile ids and the JSON form of a move round-trip",
+          "[solitaire]") {
+  std::vector<PileRef> piles = {stock_pile(), waste_pile()};
+  for (Suit s : kSuits)
+    piles.push_back(foundation_pile(s));
+  for (int c = 0; c < kColumns; ++c)
+    piles.push_back(col(c));
+  for (PileRef p : piles)
+    CHECK(parse_pile_id(pile_id(p)) == p);
+  CHECK(pile_id(col(2)) == "column:3");
+  CHECK(pile_id(found(Suit::hearts)) == "foundation:H");
+  for (const char* bad : {"", "column:0", "column:8", "column:12", "foundation:X", "Stock"}) {
+    CHECK_FALSE(parse_pile_id(bad).has_value());
+  }
+
+  for (const Move& m : legal_moves(played(21, 30))) {
+    CHECK(move_from_json(move_to_json(m)).value() == m);
+  }
+  CHECK(move_to_json(cards_move(col(1), found(Suit::spades))) ==
+        json::parse(R"({"move": "cards", "from": "column:2", "to": "foundation:S", "count": 1})"));
+  CHECK(move_to_json(turn_over_move(ColumnIndex{6})) ==
+        json::parse(R"({"move": "turn_over", "column": 7})"));
+
+  const auto refused = [](const char* text) {
+    const Result<Move, construe::Error> m = move_from_json(json::parse(text));
+    REQUIRE_FALSE(m);
+    return m.error().message;
+  };
+  CHECK(refused(R"([1])") == "move: move: must be an object with a \"move\" key");
+  CHECK(refused(R"({"move": "shuffle"})") ==
+        "move: move: must be \"draw\", \"turn_over\" or \"cards\"");
+  CHECK(refused(R"({"move": "draw", "count": 3})") == "move: draw: unknown key \"count\"");
+  CHECK(refused(R"({"move": "turn_over", "column": 0})") ==
+        "move: column: must be a column number 1..7");
+  CHECK(refused(R"({"move": "cards", "from": "column:9", "to": "waste", "count": 1})") ==
+        "move: from: must name a pile such as \"column:3\"");
+  CHECK(refused(R"({"move": "cards", "from": "waste", "to": 4, "count": 1})") ==
+        "move: to: must name a pile such as \"column:3\"");
+  CHECK(refused(R"({"move": "cards", "from": "waste", "to": "column:1", "count": 1e9})") ==
+        "move: count: must be a number of cards 1..52");
+  CHECK(refused(R"({"move": "cards", "from": "waste", "to": "column:1"})") ==
+        "move: cards: lacks \"count\"");
+}

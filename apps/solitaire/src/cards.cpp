@@ -60,6 +60,38 @@ Pile& pile(State& s, PileRef p) {
   return const_cast<Pile&>(pile(static_cast<const State&>(s), p));
 }
 
+std::string pile_id(PileRef p) {
+  switch (p.kind) {
+    case PileKind::stock:
+      return "stock";
+    case PileKind::waste:
+      return "waste";
+    case PileKind::foundation:
+      if (p.index < 4) return std::string("foundation:") + kSuitLetters[p.index];
+      break;
+    case PileKind::tableau:
+      if (p.index < kColumns) return "column:" + std::to_string(p.index + 1);
+      break;
+  }
+  return "?";
+}
+
+std::optional<PileRef> parse_pile_id(std::string_view id) {
+  if (id == "stock") return stock_pile();
+  if (id == "waste") return waste_pile();
+  constexpr std::string_view kFoundation = "foundation:", kColumn = "column:";
+  if (id.size() == kFoundation.size() + 1 && id.substr(0, kFoundation.size()) == kFoundation) {
+    const std::size_t suit = kSuitLetters.find(id.back());
+    if (suit != std::string_view::npos) return foundation_pile(static_cast<Suit>(suit));
+  }
+  if (id.size() == kColumn.size() + 1 && id.substr(0, kColumn.size()) == kColumn) {
+    const char digit = id.back();
+    if (digit >= '1' && digit <= '7')
+      return column_pile(ColumnIndex{static_cast<std::uint8_t>(digit - '1')});
+  }
+  return std::nullopt;
+}
+
 std::string_view refusal_name(Refusal r) {
   switch (r) {
     case Refusal::empty_pile:

@@ -160,4 +160,66 @@ Result<State, Error> parse_state(std::string_view text) {
   return state_from_json(j);
 }
 
+nlohmann::json move_to_json(const Move& m) {
+  switch (m.kind) {
+    case MoveKind::draw:
+      return {{"move", "draw"}};
+    case MoveKind::turn_over:
+      return {{"move", "turn_over"}, {"column", m.from.index + 1}};
+    case MoveKind::move_cards:
+      break;
+  }
+  return {{"move", "cards"},
+          {"from", pile_id(m.from)},
+          {"to", pile_id(m.to)},
+          {"count", static_cast<int>(m.count)}};
+}
+
+Result<Move, Error> move_from_json(const nlohmann::json& j) {
+  Reader reader;
+  const auto refuse = [&]() { return failure(Error{"move: " + reader.fault}); };
+  if (!j.is_object() || !j.contains("move")) {
+    reader.bad("move", "must be an object with a \"move\" key");
+    return refuse();
+  }
+  const json& kind = j["move"];
+  if (kind == "draw") {
+    if (!reader.keys(j, "draw", {"move"})) return refuse();
+    return draw_move();
+  }
+  if (kind == "turn_over") {
+    if (!reader.keys(j, "turn_over", {"move", "column"})) return refuse();
+    const json& column = j["column"];
+    const std::optional<ColumnIndex> c =
+        column.is_number_integer() ? ColumnIndex::make(column.get<int>() - 1) : std::nullopt;
+    if (!c) {
+      reader.bad("column", "must be a column number 1..7");
+      return refuse();
+    }
+    return turn_over_move(*c);
+  }
+  if (kind != "cards") {
+    reader.bad("move", "must be \"draw\", \"turn_over\" or \"cards\"");
+    return refuse();
+  }
+  if (!reader.keys(j, "cards", {"move", "from", "to", "count"})) return refuse();
+  const auto pile_at = [&](const char* key) -> std::optional<PileRef> {
+    const json& id = j[key];
+    std::optional<PileRef> p;
+    if (id.is_string()) p = parse_pile_id(id.get_ref<const std::string&>());
+    if (!p) reader.bad(key, "must name a pile such as \"column:3\"");
+    return p;
+  };
+  const std::optional<PileRef> from = pile_at("from");
+  const std::optional<PileRef> to = from ? pile_at("to") : std::nullopt;
+  if (!from || !to) return refuse();
+  const json& count = j["count"];
+  if (!count.is_number_integer() || count.get<long long>() < 1 ||
+      count.get<long long>() > kDeckSize) {
+    reader.bad("count", "must be a number of cards 1..52");
+    return refuse();
+  }
+  return cards_move(*from, *to, count.get<int>());
+}
+
 }  // namespace construe::solitaire

@@ -115,6 +115,11 @@ inline PileRef column_pile(ColumnIndex c) {
   return {PileKind::tableau, c.value};
 }
 
+// The pile's identifier in data files: "stock", "waste", "foundation:H" (the suit letter),
+// "column:3" (columns numbered 1..7 as the pictures number them).
+std::string pile_id(PileRef p);
+std::optional<PileRef> parse_pile_id(std::string_view id);
+
 enum class DrawCount : std::uint8_t { one = 1, three = 3 };
 
 using Pile = std::vector<PlacedCard>;  // bottom first: back() is the top card
