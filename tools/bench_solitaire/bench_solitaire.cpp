@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
   const std::vector<State> states = layouts(seed, 200);
   const std::vector<std::pair<const char*, std::function<std::size_t(const State&)>>> ops = {
       {"legal_moves", [](const State& s) { return legal_moves(s).size(); }},
-      {"apply",
+      {"legal_moves+apply",
        [](const State& s) { return apply(s, legal_moves(s).back()).value().waste.size(); }},
       {"snapshot+restore",
        [](const State& s) { return restore(snapshot(s)).value().stock.size(); }},
