@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "construe/analyzer/analyzer.hpp"
+#include "construe/bench/stats.hpp"
 #include "construe/corpus/corpus.hpp"
 #include "construe/table/table.hpp"
 #include "construe/text/strings.hpp"
@@ -66,13 +67,6 @@ Result<std::vector<std::string>, construe::Error> read_sentences(const std::stri
     if (!construe::text::trim(line).empty()) out.emplace_back(construe::text::trim(line));
   }
   return out;
-}
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  auto i = static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5);
-  return v[std::min(i, v.size() - 1)];
 }
 
 int usage() {
@@ -151,19 +145,21 @@ int main(int argc, char** argv) {
               argv[1], s.size(), argv[2], complete, partial, failed);
   std::printf("runs       %d warm-up + %d timed passes, %zu analyses\n", warmup, reps, all.size());
   std::printf("median     %.1f us per sentence\np95        %.1f us\np99        %.1f us\n",
-              percentile(all, 0.5), percentile(all, 0.95), percentile(all, 0.99));
-  std::printf("max        %.1f us\nmean       %.1f us\n", percentile(all, 1.0),
+              construe::bench::quantile(all, 0.5), construe::bench::quantile(all, 0.95),
+              construe::bench::quantile(all, 0.99));
+  std::printf("max        %.1f us\nmean       %.1f us\n", construe::bench::quantile(all, 1.0),
               total_us / static_cast<double>(all.size()));
   std::printf("throughput %.0f sentences per second\npeak RSS   %.1f MB\n",
               1e6 * static_cast<double>(all.size()) / total_us,
               static_cast<double>(ru.ru_maxrss) / 1024.0);
   if (!figure.empty()) {
-    std::printf("figure\t%s\t%.4g\t%.4g\t%.4g\tus\tlower\n", figure.c_str(), percentile(all, 0.5),
-                percentile(all, 0.1), percentile(all, 0.9));
+    std::printf("figure\t%s\t%.4g\t%.4g\t%.4g\tus\tlower\n", figure.c_str(),
+                construe::bench::quantile(all, 0.5), construe::bench::quantile(all, 0.1),
+                construe::bench::quantile(all, 0.9));
   }
   if (each) {
     for (std::size_t i = 0; i < s.size(); ++i)
-      std::printf("%10.1f us  %s\n", percentile(per[i], 0.5), s[i].c_str());
+      std::printf("%10.1f us  %s\n", construe::bench::quantile(per[i], 0.5), s[i].c_str());
   }
   return 0;
 }

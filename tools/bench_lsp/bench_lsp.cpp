@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "construe/bench/stats.hpp"
 #include "text.hpp"
 #include "workspace.hpp"
 
@@ -23,11 +24,6 @@ double cpu_ms() {
   timespec ts{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) * 1000.0 + static_cast<double>(ts.tv_nsec) / 1e6;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[v.size() / 2];
 }
 
 double worst(const std::vector<double>& v) {
@@ -94,11 +90,11 @@ int main(int argc, char** argv) {
   std::printf("edited %s (%zu bytes) %d times, %zu diagnostics at the end\n", path.c_str(),
               original.size(), edits, project->diags.items().size());
   std::printf("  phase      median ms   worst ms   (wall clock)\n");
-  std::printf("  parse      %9.2f  %9.2f\n", median(parse), worst(parse));
-  std::printf("  resolve    %9.2f  %9.2f\n", median(resolve), worst(resolve));
-  std::printf("  index      %9.2f  %9.2f\n", median(index), worst(index));
-  std::printf("  total      %9.2f  %9.2f\n", median(total), worst(total));
-  std::printf("  processor  %9.2f  %9.2f   (the whole update, processor time)\n", median(cpu),
-              worst(cpu));
+  std::printf("  parse      %9.2f  %9.2f\n", construe::bench::median(parse), worst(parse));
+  std::printf("  resolve    %9.2f  %9.2f\n", construe::bench::median(resolve), worst(resolve));
+  std::printf("  index      %9.2f  %9.2f\n", construe::bench::median(index), worst(index));
+  std::printf("  total      %9.2f  %9.2f\n", construe::bench::median(total), worst(total));
+  std::printf("  processor  %9.2f  %9.2f   (the whole update, processor time)\n",
+              construe::bench::median(cpu), worst(cpu));
   return 0;
 }

@@ -19,21 +19,13 @@
 #include <string>
 #include <vector>
 
+#include "construe/bench/stats.hpp"
 #include "construe/process/process.hpp"
 
 namespace {
 
-struct Spread {
-  double median = 0, p10 = 0, p90 = 0;
-};
-
-Spread spread(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  auto at = [&](double p) {
-    return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5)];
-  };
-  return {at(0.5), at(0.1), at(0.9)};
-}
+using construe::bench::Spread;
+using construe::bench::spread;
 
 double children_cpu_seconds() {
   rusage ru{};

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "construe/bench/stats.hpp"
 #include "construe/solitaire/klondike.hpp"
 #include "construe/solitaire/picture.hpp"
 #include "construe/solitaire/state_json.hpp"
@@ -40,11 +41,6 @@ double pass(const std::vector<State>& states, const std::function<std::size_t(co
     sink += op(s);
   const std::chrono::duration<double, std::micro> took = std::chrono::steady_clock::now() - t0;
   return took.count() / static_cast<double>(states.size());
-}
-
-double percentile(std::vector<double> v, double p) {
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
 }
 
 }  // namespace
@@ -75,8 +71,8 @@ int main(int argc, char** argv) {
     std::vector<double> us;
     for (int r = 0; r < repeats; ++r)
       us.push_back(pass(states, op, sink));
-    std::printf("%-20s %8.2f [%8.2f, %8.2f]\n", name, percentile(us, 0.5), percentile(us, 0.1),
-                percentile(us, 0.9));
+    std::printf("%-20s %8.2f [%8.2f, %8.2f]\n", name, construe::bench::quantile(us, 0.5),
+                construe::bench::quantile(us, 0.1), construe::bench::quantile(us, 0.9));
   }
   std::printf("(checksum %zu)\n", sink);
   return 0;

@@ -11,19 +11,12 @@
 #include <vector>
 
 #include "construe/analyzer/analyzer.hpp"
+#include "construe/bench/stats.hpp"
 #include "construe/corpus/corpus.hpp"
 #include "construe/specializer/discourse.hpp"
 #include "construe/specializer/specializer.hpp"
 
-namespace {
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
-}
-
-}  // namespace
+namespace {}  // namespace
 
 int main(int argc, char** argv) {
   std::string table_path, lang = "en";
@@ -85,7 +78,7 @@ int main(int argc, char** argv) {
       times.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
       checksum += n.size();
     }
-    per_utterance.push_back(percentile(times, 0.5));
+    per_utterance.push_back(construe::bench::quantile(times, 0.5));
   }
   double total = 0;
   for (double t : per_utterance)
@@ -95,8 +88,8 @@ int main(int argc, char** argv) {
       table_path.c_str(), per_utterance.size(), repeats);
   std::printf(
       "  median %.2f us, p95 %.2f us, max %.2f us, mean %.2f us, %.0f utterances/s (check %zu)\n",
-      percentile(per_utterance, 0.5), percentile(per_utterance, 0.95),
-      percentile(per_utterance, 1.0),
+      construe::bench::quantile(per_utterance, 0.5), construe::bench::quantile(per_utterance, 0.95),
+      construe::bench::quantile(per_utterance, 1.0),
       per_utterance.empty() ? 0.0 : total / static_cast<double>(per_utterance.size()),
       per_utterance.empty() ? 0.0 : 1e6 * static_cast<double>(per_utterance.size()) / total,
       checksum);

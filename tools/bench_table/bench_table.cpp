@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "construe/bench/stats.hpp"
 #include "construe/process/process.hpp"
 #include "construe/table/table.hpp"
 
@@ -37,13 +38,6 @@ struct Options {
 
 double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
-// The q-quantile (0..1) of `v`, nearest rank; sorts `v`.
-double quantile(std::vector<double>& v, double q) {
-  std::sort(v.begin(), v.end());
-  auto i = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5);
-  return v[std::min(i, v.size() - 1)];
 }
 
 bool parse(int argc, char** argv, Options& o) {
@@ -126,8 +120,8 @@ void time_parts(const std::string& path, int n, double& map_ms, double& hash_ms)
     ::munmap(p, size);
   }
   ::close(fd);
-  map_ms = quantile(maps, 0.5);
-  hash_ms = quantile(hashes, 0.5);
+  map_ms = construe::bench::quantile(maps, 0.5);
+  hash_ms = construe::bench::quantile(hashes, 0.5);
 }
 
 // Drops the file's pages from the page cache; returns the fraction still resident.
@@ -184,7 +178,7 @@ int main(int argc, char** argv) {
   if (!print_table(o)) return 1;
   double build_min = *std::min_element(builds.begin(), builds.end());
   std::printf("build     median %.1f ms, min %.1f ms over %d runs of ecgc build\n",
-              quantile(builds, 0.5), build_min, o.builds);
+              construe::bench::quantile(builds, 0.5), build_min, o.builds);
 
   time_opens(o.table, 50);  // warm the page cache and the allocator
   std::vector<double> warm_cpu;
@@ -192,10 +186,11 @@ int main(int argc, char** argv) {
   if (warm.empty()) return 1;
   double map_ms = 0, hash_ms = 0;
   time_parts(o.table, 200, map_ms, hash_ms);
-  double p50 = quantile(warm, 0.5), p95 = quantile(warm, 0.95);
+  double p50 = construe::bench::quantile(warm, 0.5), p95 = construe::bench::quantile(warm, 0.95);
   std::printf("open warm median %.3f ms, p95 %.3f ms, max %.3f ms over %d opens (wall time)\n", p50,
-              p95, warm.back(), o.opens);
-  double cpu50 = quantile(warm_cpu, 0.5), cpu95 = quantile(warm_cpu, 0.95);
+              p95, *std::max_element(warm.begin(), warm.end()), o.opens);
+  double cpu50 = construe::bench::quantile(warm_cpu, 0.5),
+         cpu95 = construe::bench::quantile(warm_cpu, 0.95);
   std::printf("          median %.3f ms, p95 %.3f ms (CPU time of the opening thread)\n", cpu50,
               cpu95);
   std::printf(
@@ -210,10 +205,10 @@ int main(int argc, char** argv) {
     if (one.empty()) return 1;
     cold.push_back(one[0]);
   }
-  double cold50 = quantile(cold, 0.5);
+  double cold50 = construe::bench::quantile(cold, 0.5);
   std::printf(
       "open cold median %.3f ms, max %.3f ms over %d opens (at most %.0f%% of the pages "
       "were still cached before an open)\n",
-      cold50, cold.back(), o.cold, resident * 100);
+      cold50, *std::max_element(cold.begin(), cold.end()), o.cold, resident * 100);
   return 0;
 }

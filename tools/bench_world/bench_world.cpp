@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "construe/bench/stats.hpp"
 #include "construe/solver/solver.hpp"
 #include "construe/world/sim_world.hpp"
 #include "construe/world/world_file.hpp"
@@ -73,11 +74,6 @@ double run_solver_once(const construe::world::WorldSpec& spec) {
   return w.time() / seconds_since(t0);
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -107,9 +103,10 @@ int main(int argc, char** argv) {
   }
   std::printf("world: %s\nrepeats: %d\n", world_file.c_str(), repeats);
   std::printf("scene: %.1f simulated s, median %.1fx real time (%.1f simulated s per CPU s)\n",
-              last.simulated, median(scene), median(scene_cpu));
-  std::printf("push alone: median %.1fx real time\n", median(push));
-  std::printf("solver, push n-tuple (planning included): median %.1fx real time\n", median(solver));
+              last.simulated, construe::bench::median(scene), construe::bench::median(scene_cpu));
+  std::printf("push alone: median %.1fx real time\n", construe::bench::median(push));
+  std::printf("solver, push n-tuple (planning included): median %.1fx real time\n",
+              construe::bench::median(solver));
   std::printf("box4 after the push: (%.6f, %.6f), yaw %.4f deg\n", last.box4.x, last.box4.y,
               construe::world::degrees(last.box4.yaw));
   return 0;
