@@ -16,8 +16,10 @@ namespace {
 
 bp::environment child_environment(const Options& options) {
   bp::environment env = boost::this_process::environment();
+  // set(), not operator[]: Boost 1.74's environment lookup compares the name with every
+  // entry over the name's length and so reads past the end of shorter entries.
   for (const auto& [name, value] : options.environment)
-    env[name] = value;
+    env.set(name, value);
   return env;
 }
 
