@@ -32,7 +32,10 @@ target_compile_options(construe_warnings INTERFACE
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 if(CONSTRUE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+  # -O1 (after the build type's level, so it wins) is what ASan's authors recommend; it
+  # compiles in about half the time of -O3 with sanitizers, which keeps the sanitized suite
+  # within CI's budget. -g1 gives the reports file:line for little cost.
+  add_compile_options(-O1 -g1 -fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
