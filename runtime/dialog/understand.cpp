@@ -1,6 +1,7 @@
 #include "construe/dialog/understand.hpp"
 
 #include <chrono>
+#include <utility>
 
 namespace construe::dialog {
 
@@ -22,16 +23,18 @@ Understood understand(Analyzer& analyzer, const Specializer& specializer, Discou
   u.analysis_us = micros_since(t0);
   const auto t1 = Clock::now();
   if (u.analysis.ok && !u.analysis.analyses.empty()) {
-    u.ntuple = discourse.resolve(
+    Resolved r = discourse.read(
         specializer.specialize(u.analysis.analyses.front().semspec, sentence), world);
+    u.ntuple = std::move(r.ntuple);
+    u.request = std::move(r.request);
   } else {
     // What was missing: the unknown words, the analyzer's error, else a whole analysis.
     std::vector<std::string> missing = unknown_word_messages(u.analysis);
     if (!u.analysis.error.empty() && !u.analysis.uncovered) missing.push_back(u.analysis.error);
     if (missing.empty()) missing.emplace_back("a complete analysis of the utterance");
     u.ntuple = Specializer::not_understood(sentence, std::move(missing));
+    u.request = request::from_json(u.ntuple, specializer.task().units);
   }
-  u.request = request::from_json(u.ntuple, specializer.task().units);
   u.specialization_us = micros_since(t1);
   return u;
 }

@@ -25,10 +25,22 @@ bool too_deep(const std::string& pointer) {
   return std::count(pointer.begin(), pointer.end(), '/') > kMaxDepth;
 }
 
-std::optional<Error> only_known(const json& j, const std::string& at,
+// How an n-tuple is read: in the contract's form, or in the specializer's, where a descriptor
+// may name no category yet and the fields whose names start with '_' are internal.
+struct Form {
+  const Units& units;
+  bool specialized = false;
+};
+
+bool internal(const Form& f, std::string_view key) {
+  return f.specialized && !key.empty() && key.front() == '_';
+}
+
+std::optional<Error> only_known(const json& j, const std::string& at, const Form& f,
                                 std::initializer_list<std::string_view> known) {
   if (!j.is_object()) return error_at(at, "must be an object");
   for (const auto& [key, value] : j.items()) {
+    if (internal(f, key)) continue;
     if (std::find(known.begin(), known.end(), key) == known.end()) {
       std::string message = "unknown field '";
       message.append(key).append("'");
@@ -65,8 +77,10 @@ Parsed<double> number_field(const json& j, const std::string& at, const char* ke
   return v.get<double>();
 }
 
-Parsed<LocationDescriptor> parse_location(const json& j, const std::string& at) {
-  if (auto e = only_known(j, at, {"relation", "object", "second_object", "x", "y"}))
+Parsed<ObjectDescriptor> read_object(const json& j, const std::string& at, const Form& f);
+
+Parsed<LocationDescriptor> parse_location(const json& j, const std::string& at, const Form& f) {
+  if (auto e = only_known(j, at, f, {"relation", "object", "second_object", "x", "y"}))
     return failure(*e);
   if (!j.contains("relation")) return failure(error_at(at + "/relation", "missing relation"));
   LocationDescriptor loc;
@@ -86,7 +100,7 @@ Parsed<LocationDescriptor> parse_location(const json& j, const std::string& at) 
   }
   for (const char* key : {"object", "second_object"}) {
     if (!j.contains(key)) continue;
-    auto o = object_from_json(j.at(key), at + "/" + key);
+    auto o = read_object(j.at(key), at + "/" + key, f);
     if (!o) return failure(o.error());
     loc.landmarks.push_back(o.value());
   }
@@ -103,26 +117,26 @@ Parsed<LocationDescriptor> parse_location(const json& j, const std::string& at) 
   return loc;
 }
 
-Parsed<Distance> parse_distance(const json& j, const std::string& at, const Units& units) {
-  if (auto e = only_known(j, at, {"value", "units"})) return failure(*e);
+Parsed<Distance> parse_distance(const json& j, const std::string& at, const Form& f) {
+  if (auto e = only_known(j, at, f, {"value", "units"})) return failure(*e);
   if (!j.contains("value") || !j.contains("units"))
     return failure(error_at(at, "a distance needs value and units"));
   auto v = number_field(j, at, "value");
   if (!v) return failure(v.error());
   auto u = string_field(j, at, "units");
   if (!u) return failure(u.error());
-  for (const Unit& unit : units) {
+  for (const Unit& unit : f.units) {
     if (unit.name == u.value()) return Distance{v.value(), u.value(), v.value() * unit.metres};
   }
   return failure(error_at(at + "/units", "'" + u.value() + "' is not a known unit"));
 }
 
-Parsed<Predication> parse_predication(const json& j, const std::string& at);
+Parsed<Predication> parse_predication(const json& j, const std::string& at, const Form& f);
 
-Parsed<Process> parse_process(const json& j, const std::string& at, const Units& units) {
+Parsed<Process> parse_process(const json& j, const std::string& at, const Form& f) {
   if (too_deep(at)) return failure(error_at(at, "nested too deeply"));
   if (auto e = only_known(
-          j, at,
+          j, at, f,
           {"kind", "action", "protagonist", "acted_upon", "heading", "distance", "speed", "goal",
            "rotation", "facing", "control_state", "processes", "condition", "process"})) {
     return failure(*e);
@@ -139,7 +153,7 @@ Parsed<Process> parse_process(const json& j, const std::string& at, const Units&
     p.action = a.value();
   }
   if (j.contains("protagonist")) {
-    auto o = object_from_json(j.at("protagonist"), at + "/protagonist");
+    auto o = read_object(j.at("protagonist"), at + "/protagonist", f);
     if (!o) return failure(o.error());
     p.protagonist = o.value();
   }
@@ -151,7 +165,7 @@ Parsed<Process> parse_process(const json& j, const std::string& at, const Units&
       return failure(error_at(at + "/acted_upon", "a group of objects needs members"));
     for (std::size_t i = 0; i < (group ? moved.size() : 1); ++i) {
       const std::string where = at + "/acted_upon" + (group ? "/" + std::to_string(i) : "");
-      auto o = object_from_json(group ? moved.at(i) : moved, where);
+      auto o = read_object(group ? moved.at(i) : moved, where, f);
       if (!o) return failure(o.error());
       p.acted_upon.push_back(o.value());
     }
@@ -162,7 +176,7 @@ Parsed<Process> parse_process(const json& j, const std::string& at, const Units&
     p.heading = h.value();
   }
   if (j.contains("distance")) {
-    auto d = parse_distance(j.at("distance"), at + "/distance", units);
+    auto d = parse_distance(j.at("distance"), at + "/distance", f);
     if (!d) return failure(d.error());
     if (d.value().value < 0.0)
       return failure(error_at(at + "/distance", "a distance is not negative"));
@@ -176,7 +190,7 @@ Parsed<Process> parse_process(const json& j, const std::string& at, const Units&
     p.speed = s.value();
   }
   if (j.contains("goal")) {
-    auto g = parse_location(j.at("goal"), at + "/goal");
+    auto g = parse_location(j.at("goal"), at + "/goal", f);
     if (!g) return failure(g.error());
     p.goal = g.value();
   }
@@ -186,7 +200,7 @@ Parsed<Process> parse_process(const json& j, const std::string& at, const Units&
     p.rotation = r.value();
   }
   if (j.contains("facing")) {
-    auto o = object_from_json(j.at("facing"), at + "/facing");
+    auto o = read_object(j.at("facing"), at + "/facing", f);
     if (!o) return failure(o.error());
     p.facing = o.value();
   }
@@ -205,7 +219,7 @@ Parsed<Process> parse_process(const json& j, const std::string& at, const Units&
     if (!steps.is_array() || steps.empty())
       return failure(error_at(at + "/processes", "must be a non-empty array"));
     for (std::size_t i = 0; i < steps.size(); ++i) {
-      auto s = parse_process(steps.at(i), at + "/processes/" + std::to_string(i), units);
+      auto s = parse_process(steps.at(i), at + "/processes/" + std::to_string(i), f);
       if (!s) return failure(s.error());
       p.steps.push_back(s.value());
     }
@@ -219,14 +233,14 @@ Parsed<Process> parse_process(const json& j, const std::string& at, const Units&
       return failure(error_at(at + "/process", "a conditional process needs a process"));
   }
   if (j.contains("condition")) {
-    auto c = parse_predication(j.at("condition"), at + "/condition");
+    auto c = parse_predication(j.at("condition"), at + "/condition", f);
     if (!c) return failure(c.error());
     p.condition = std::make_shared<const Predication>(c.value());
   }
   if (p.kind == ProcessKind::refrain && !j.contains("process"))
     return failure(error_at(at + "/process", "a process to refrain from is needed"));
   if (j.contains("process")) {
-    auto then = parse_process(j.at("process"), at + "/process", units);
+    auto then = parse_process(j.at("process"), at + "/process", f);
     if (!then) return failure(then.error());
     auto inner = std::make_shared<const Process>(then.value());
     (p.kind == ProcessKind::refrain ? p.refrained : p.consequence) = std::move(inner);
@@ -234,8 +248,8 @@ Parsed<Process> parse_process(const json& j, const std::string& at, const Units&
   return p;
 }
 
-Parsed<Property> parse_property(const json& j, const std::string& at) {
-  if (auto e = only_known(j, at, {"name", "value", "degree"})) return failure(*e);
+Parsed<Property> parse_property(const json& j, const std::string& at, const Form& f) {
+  if (auto e = only_known(j, at, f, {"name", "value", "degree"})) return failure(*e);
   if (!j.contains("name")) return failure(error_at(at + "/name", "missing name"));
   Property p;
   auto name = string_field(j, at, "name");
@@ -259,8 +273,8 @@ Parsed<Property> parse_property(const json& j, const std::string& at) {
   return p;
 }
 
-Parsed<Comparison> parse_comparison(const json& j, const std::string& at) {
-  if (auto e = only_known(j, at, {"property", "direction", "object"})) return failure(*e);
+Parsed<Comparison> parse_comparison(const json& j, const std::string& at, const Form& f) {
+  if (auto e = only_known(j, at, f, {"property", "direction", "object"})) return failure(*e);
   if (!j.contains("object")) return failure(error_at(at + "/object", "missing object"));
   Comparison c;
   if (j.contains("property")) {
@@ -275,40 +289,40 @@ Parsed<Comparison> parse_comparison(const json& j, const std::string& at) {
       return failure(error_at(at + "/direction", "must be more or less"));
     c.more = d.value() == "more";
   }
-  auto o = object_from_json(j.at("object"), at + "/object");
+  auto o = read_object(j.at("object"), at + "/object", f);
   if (!o) return failure(o.error());
   c.object = o.value();
   return c;
 }
 
-Parsed<Predication> parse_predication(const json& j, const std::string& at) {
+Parsed<Predication> parse_predication(const json& j, const std::string& at, const Form& f) {
   if (auto e = only_known(
-          j, at, {"protagonist", "property", "relation", "comparison", "category", "negated"}))
+          j, at, f, {"protagonist", "property", "relation", "comparison", "category", "negated"}))
     return failure(*e);
   if (!j.contains("protagonist"))
     return failure(error_at(at + "/protagonist", "missing protagonist"));
   Predication p;
   p.pointer = at;
-  auto who = object_from_json(j.at("protagonist"), at + "/protagonist");
+  auto who = read_object(j.at("protagonist"), at + "/protagonist", f);
   if (!who) return failure(who.error());
   p.protagonist = who.value();
   if (j.contains("property")) {
-    auto v = parse_property(j.at("property"), at + "/property");
+    auto v = parse_property(j.at("property"), at + "/property", f);
     if (!v) return failure(v.error());
     p.property = v.value();
   }
   if (j.contains("relation")) {
-    auto v = parse_location(j.at("relation"), at + "/relation");
+    auto v = parse_location(j.at("relation"), at + "/relation", f);
     if (!v) return failure(v.error());
     p.relation = v.value();
   }
   if (j.contains("comparison")) {
-    auto v = parse_comparison(j.at("comparison"), at + "/comparison");
+    auto v = parse_comparison(j.at("comparison"), at + "/comparison", f);
     if (!v) return failure(v.error());
     p.comparison = v.value();
   }
   if (j.contains("category")) {
-    auto v = object_from_json(j.at("category"), at + "/category");
+    auto v = read_object(j.at("category"), at + "/category", f);
     if (!v) return failure(v.error());
     p.category = v.value();
   }
@@ -320,8 +334,8 @@ Parsed<Predication> parse_predication(const json& j, const std::string& at) {
   return p;
 }
 
-Parsed<Query> parse_query(const json& j, const std::string& at) {
-  if (auto e = only_known(j, at, {"specific_wh", "asked_property", "predication"}))
+Parsed<Query> parse_query(const json& j, const std::string& at, const Form& f) {
+  if (auto e = only_known(j, at, f, {"specific_wh", "asked_property", "predication"}))
     return failure(*e);
   if (!j.contains("predication"))
     return failure(error_at(at + "/predication", "missing predication"));
@@ -338,24 +352,24 @@ Parsed<Query> parse_query(const json& j, const std::string& at) {
       return failure(error_at(at + "/asked_property", "must be color, size or location"));
     q.asked_property = a.value();
   }
-  auto p = parse_predication(j.at("predication"), at + "/predication");
+  auto p = parse_predication(j.at("predication"), at + "/predication", f);
   if (!p) return failure(p.error());
   q.predication = p.value();
   return q;
 }
 
-Parsed<std::vector<ObjectDescriptor>> parse_addressees(const json& j) {
+Parsed<std::vector<ObjectDescriptor>> parse_addressees(const json& j, const Form& f) {
   std::vector<ObjectDescriptor> out;
   if (j.is_array()) {
     if (j.empty()) return failure(error_at("/addressee", "an addressee list is not empty"));
     for (std::size_t i = 0; i < j.size(); ++i) {
-      auto o = object_from_json(j.at(i), "/addressee/" + std::to_string(i));
+      auto o = read_object(j.at(i), "/addressee/" + std::to_string(i), f);
       if (!o) return failure(o.error());
       out.push_back(o.value());
     }
     return out;
   }
-  auto o = object_from_json(j, "/addressee");
+  auto o = read_object(j, "/addressee", f);
   if (!o) return failure(o.error());
   out.push_back(o.value());
   return out;
@@ -396,21 +410,22 @@ std::optional<Error> check_required_parts(const Request& r) {
   return std::nullopt;
 }
 
-}  // namespace
-
-Parsed<ObjectDescriptor> object_from_json(const json& j, const std::string& at) {
+Parsed<ObjectDescriptor> read_object(const json& j, const std::string& at, const Form& f) {
   if (too_deep(at)) return failure(error_at(at, "nested too deeply"));
-  if (auto e = only_known(j, at,
+  if (auto e = only_known(j, at, f,
                           {"type", "givenness", "number", "referent", "color", "size", "degree",
                            "location", "pronoun", "anaphoric_one", "hearer"})) {
     return failure(*e);
   }
-  if (!j.contains("type")) return failure(error_at(at + "/type", "missing type"));
   ObjectDescriptor d;
   d.pointer = at;
-  auto type = string_field(j, at, "type");
-  if (!type) return failure(type.error());
-  d.type = type.value();
+  if (j.contains("type")) {
+    auto type = string_field(j, at, "type");
+    if (!type) return failure(type.error());
+    d.type = type.value();
+  } else if (!f.specialized) {
+    return failure(error_at(at + "/type", "missing type"));
+  }
   if (j.contains("givenness")) {
     auto g = enum_field<Givenness>(j, at, "givenness");
     if (!g) return failure(g.error());
@@ -442,7 +457,7 @@ Parsed<ObjectDescriptor> object_from_json(const json& j, const std::string& at) 
     d.stated.degree = true;
   }
   if (j.contains("location")) {
-    auto l = parse_location(j.at("location"), at + "/location");
+    auto l = parse_location(j.at("location"), at + "/location", f);
     if (!l) return failure(l.error());
     d.location = std::make_shared<const LocationDescriptor>(l.value());
   }
@@ -461,12 +476,21 @@ Parsed<ObjectDescriptor> object_from_json(const json& j, const std::string& at) 
     if (!hearer) return failure(hearer.error());
     d.hearer = hearer.value();
   }
+  if (f.specialized) {
+    for (const auto& [key, slot] :
+         {std::pair{"_gender", &d.gender}, std::pair{"_accepts", &d.accepts}}) {
+      if (!j.contains(key)) continue;
+      auto s = string_field(j, at, key);
+      if (!s) return failure(s.error());
+      *slot = s.value();
+    }
+  }
   return d;
 }
 
-Parsed<Request> from_json(const json& j, const Units& units) {
+Parsed<Request> read_request(const json& j, const Form& f) {
   if (auto e = only_known(
-          j, "",
+          j, "", f,
           {"version", "predicate_type", "return_type", "utterance", "addressee", "process",
            "condition", "query", "assertion", "fragment", "missing", "reason"})) {
     return failure(*e);
@@ -499,19 +523,22 @@ Parsed<Request> from_json(const json& j, const Units& units) {
     r.utterance = u.value();
   }
   if (j.contains("addressee")) {
-    auto a = parse_addressees(j.at("addressee"));
+    auto a = parse_addressees(j.at("addressee"), f);
     if (!a) return failure(a.error());
     r.addressees = a.value();
     r.addressee_group = j.at("addressee").is_array();
   }
-  const auto process = [&units](const json& p, const std::string& at) {
-    return parse_process(p, at, units);
+  // Each part read in the same form.
+  const auto in_form = [&f](auto parse) {
+    return [&f, parse](const json& part, const std::string& at) { return parse(part, at, f); };
   };
-  if (auto e = optional_member(j, "process", process, r.process)) return failure(*e);
-  if (auto e = optional_member(j, "condition", parse_predication, r.condition)) return failure(*e);
-  if (auto e = optional_member(j, "assertion", parse_predication, r.assertion)) return failure(*e);
-  if (auto e = optional_member(j, "query", parse_query, r.query)) return failure(*e);
-  if (auto e = optional_member(j, "fragment", object_from_json, r.fragment)) return failure(*e);
+  if (auto e = optional_member(j, "process", in_form(parse_process), r.process)) return failure(*e);
+  if (auto e = optional_member(j, "condition", in_form(parse_predication), r.condition))
+    return failure(*e);
+  if (auto e = optional_member(j, "assertion", in_form(parse_predication), r.assertion))
+    return failure(*e);
+  if (auto e = optional_member(j, "query", in_form(parse_query), r.query)) return failure(*e);
+  if (auto e = optional_member(j, "fragment", in_form(read_object), r.fragment)) return failure(*e);
   if (j.contains("missing")) {
     const json& m = j.at("missing");
     if (!m.is_array()) return failure(error_at("/missing", "must be an array of strings"));
@@ -527,6 +554,20 @@ Parsed<Request> from_json(const json& j, const Units& units) {
   }
   if (auto e = check_required_parts(r)) return failure(*e);
   return r;
+}
+
+}  // namespace
+
+Parsed<ObjectDescriptor> object_from_json(const json& j, const std::string& pointer) {
+  return read_object(j, pointer, Form{{}, false});
+}
+
+Parsed<Request> from_json(const json& j, const Units& units) {
+  return read_request(j, Form{units, false});
+}
+
+Parsed<Request> read_specialized(const json& j, const Units& units) {
+  return read_request(j, Form{units, true});
 }
 
 }  // namespace construe::request

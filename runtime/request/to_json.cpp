@@ -52,6 +52,10 @@ constexpr Table<Rotation, 3> kRotations{
     {{"left", Rotation::left}, {"right", Rotation::right}, {"around", Rotation::around}}};
 constexpr Table<Wh, 4> kWh{
     {{"where", Wh::where}, {"which", Wh::which}, {"what", Wh::what}, {"how_many", Wh::how_many}}};
+constexpr Table<Qualifier, 4> kQualifiers{{{"color", Qualifier::color},
+                                           {"size", Qualifier::size},
+                                           {"location", Qualifier::location},
+                                           {"degree", Qualifier::degree}}};
 constexpr Table<Unmatched, 4> kUnmatched{{{"no_analysis", Unmatched::no_analysis},
                                           {"no_meaning", Unmatched::no_meaning},
                                           {"no_template", Unmatched::no_template},
@@ -182,6 +186,10 @@ std::span<const Named<Wh>> names() {
   return kWh;
 }
 template <>
+std::span<const Named<Qualifier>> names() {
+  return kQualifiers;
+}
+template <>
 std::span<const Named<Unmatched>> names() {
   return kUnmatched;
 }
@@ -191,7 +199,8 @@ std::span<const Named<Relation>> names() {
 }
 
 json to_json(const ObjectDescriptor& d) {
-  json j{{"type", d.type}};
+  json j = json::object();
+  if (!d.type.empty()) j["type"] = d.type;
   if (d.stated.givenness || d.givenness != Givenness::unspecified)
     j["givenness"] = name(d.givenness);
   if (d.stated.number || d.number != Number::singular) j["number"] = name(d.number);

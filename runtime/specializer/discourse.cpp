@@ -1,61 +1,273 @@
 #include "construe/specializer/discourse.hpp"
 
 #include <algorithm>
+#include <memory>
+#include <utility>
 
 #include "construe/specializer/specializer.hpp"
 
 namespace construe {
 
 using nlohmann::json;
+using request::Givenness;
+using request::LocationDescriptor;
+using request::Number;
+using request::ObjectDescriptor;
+using request::Predication;
+using request::Process;
+using request::Qualifier;
+using request::Request;
 
 namespace {
 
 constexpr std::size_t kMaxReferents = 64;
 
-// The objects a descriptor (stripped of internal fields) fits in the world; none when it
-// does not read as a descriptor.
-std::size_t fits(const ReferenceQuery& world, const json& probe) {
-  auto d = request::object_from_json(probe, "");
-  return d ? world(d.value()).size() : 0;
+// The objects a descriptor fits in the world, as the world is asked: without what only the
+// discourse reads.
+std::size_t fits(const ReferenceQuery& world, ObjectDescriptor probe) {
+  probe.anaphoric_one = false;
+  probe.gender.reset();
+  probe.accepts.reset();
+  return world(probe).size();
 }
 
-bool number_agrees(const json& a, const json& b) {
-  if (!a.contains("number") || !b.contains("number")) return true;
-  return a["number"] == b["number"];
+// Whether the descriptor says its number (the default, singular, may go unsaid).
+bool says_number(const ObjectDescriptor& d) {
+  return d.stated.number || d.number != Number::singular;
+}
+
+bool number_agrees(const ObjectDescriptor& a, const ObjectDescriptor& b) {
+  return !says_number(a) || !says_number(b) || a.number == b.number;
+}
+
+bool has(const ObjectDescriptor& d, Qualifier q) {
+  switch (q) {
+    case Qualifier::color:
+      return d.color.has_value();
+    case Qualifier::size:
+      return d.size.has_value();
+    case Qualifier::location:
+      return d.location != nullptr;
+    case Qualifier::degree:
+      return d.stated.degree || d.degree != request::Degree::positive;
+  }
+  return false;
+}
+
+void take(ObjectDescriptor& to, const ObjectDescriptor& from, Qualifier q) {
+  switch (q) {
+    case Qualifier::color:
+      to.color = from.color;
+      break;
+    case Qualifier::size:
+      to.size = from.size;
+      break;
+    case Qualifier::location:
+      to.location = from.location;
+      break;
+    case Qualifier::degree:
+      to.degree = from.degree;
+      to.stated.degree = true;
+      break;
+  }
+}
+
+// A pronoun's antecedent found in the world earlier stands for that object: it keeps what
+// the object is (category, number, colour, size, gender) but not where it was (a location
+// or a superlative that may no longer fit once things have moved), and is definite.
+Referent as_grounded(const Referent& antecedent, const ObjectDescriptor& pronoun) {
+  if (!antecedent.object) {
+    Referent resolved = antecedent;
+    resolved.descriptor.pronoun = pronoun.pronoun;
+    return resolved;
+  }
+  const ObjectDescriptor& a = antecedent.descriptor;
+  ObjectDescriptor d;
+  d.type = a.type;
+  d.number = a.number;
+  d.stated.number = says_number(a);
+  d.color = a.color;
+  d.size = a.size;
+  d.gender = a.gender;
+  d.givenness = Givenness::definite;
+  d.stated.givenness = true;
+  d.referent = antecedent.object;
+  d.pronoun = pronoun.pronoun;
+  return Referent{std::move(d), antecedent.object, {}};
+}
+
+template <class T>
+std::shared_ptr<const T> edited(const std::shared_ptr<const T>& p, auto edit) {
+  T copy = *p;
+  edit(copy);
+  return std::make_shared<const T>(std::move(copy));
 }
 
 }  // namespace
 
-bool is_descriptor(const json& j) {
-  return j.is_object() && (j.contains("type") || j.contains("referent") || j.contains("pronoun") ||
-                           j.contains("anaphoric_one"));
+// One pass over a request's descriptors in the order of the n-tuple's JSON fields (by name),
+// landmarks before the description they are part of. `resolve`: pronouns and "one" are
+// resolved; `record`: descriptors become referents. Every pass sets the descriptors'
+// pointers and gives those without a category the task's general type.
+struct Discourse::Walk {
+  Discourse& d;
+  const ReferenceQuery* world;
+  bool resolve;
+  bool record;
+  std::optional<request::Error> fault;
+
+  void fail(std::string pointer, std::string message) {
+    if (!fault) fault = request::Error{std::move(pointer), std::move(message)};
+  }
+
+  void request(Request& r) {
+    if (!r.addressees.empty()) slot(r.addressees, r.addressee_group, "/addressee", true);
+    if (r.assertion) predication(*r.assertion, "/assertion");
+    if (r.condition) predication(*r.condition, "/condition");
+    if (r.fragment) single(*r.fragment, "/fragment", false);
+    if (r.process) process(*r.process, "/process");
+    if (r.query) predication(r.query->predication, "/query/predication");
+  }
+
+  // The protagonist of a commanded process is the one spoken to.
+  void process(Process& p, const std::string& at) {
+    p.pointer = at;
+    if (!p.acted_upon.empty()) slot(p.acted_upon, p.acted_upon_group, at + "/acted_upon", false);
+    if (p.condition)
+      p.condition = edited(p.condition, [&](Predication& c) { predication(c, at + "/condition"); });
+    if (p.facing) single(*p.facing, at + "/facing", false);
+    if (p.goal) location(*p.goal, at + "/goal");
+    for (auto* inner : {&p.consequence, &p.refrained}) {
+      if (*inner) *inner = edited(*inner, [&](Process& q) { process(q, at + "/process"); });
+    }
+    for (std::size_t i = 0; i < p.steps.size(); ++i)
+      process(p.steps[i], at + "/processes/" + std::to_string(i));
+    if (p.protagonist) single(*p.protagonist, at + "/protagonist", true);
+  }
+
+  void predication(Predication& p, const std::string& at) {
+    p.pointer = at;
+    if (p.category) single(*p.category, at + "/category", false);
+    if (p.comparison) single(p.comparison->object, at + "/comparison/object", false);
+    single(p.protagonist, at + "/protagonist", false);
+    if (p.relation) location(*p.relation, at + "/relation");
+    if (record) d.take_in_answer(p, at);
+  }
+
+  void location(LocationDescriptor& l, const std::string& at) {
+    l.pointer = at;
+    for (std::size_t i = 0; i < l.landmarks.size(); ++i)
+      single(l.landmarks[i], at + (i == 0 ? "/object" : "/second_object"), false);
+  }
+
+  // A place that holds one descriptor or a group of them (the objects moved, the robots
+  // addressed). A group spoken to is spoken to, each one.
+  void slot(std::vector<ObjectDescriptor>& list, bool& group, const std::string& at, bool hearer) {
+    if (!group) {
+      if (auto members = object(list.front(), at, hearer)) {
+        list = std::move(*members);
+        group = true;
+      }
+      return;
+    }
+    for (std::size_t i = 0; i < list.size(); ++i)
+      single(list[i], at + "/" + std::to_string(i), hearer);
+    if (!hearer && record) d.push_group(list, at);
+  }
+
+  // A place for one descriptor only.
+  void single(ObjectDescriptor& o, const std::string& at, bool hearer) {
+    if (object(o, at, hearer)) fail(at, "a group of objects where one object is meant");
+  }
+
+  // `hearer`: the descriptor is the one spoken to (the addressee, or the protagonist of a
+  // commanded process), who is "you", not a third-person referent for "it". The members of
+  // a group when the descriptor is a plural pronoun for one ("them" after "push box1 and
+  // box2").
+  std::optional<std::vector<ObjectDescriptor>> object(ObjectDescriptor& o, const std::string& at,
+                                                      bool hearer) {
+    if (o.location)
+      o.location =
+          edited(o.location, [&](LocationDescriptor& l) { location(l, at + "/location"); });
+    Referent mention{o, std::nullopt, {}};
+    bool replaced = false;
+    if (resolve && o.pronoun) {
+      if (auto a = d.antecedent_for(o)) {
+        if (!a->members.empty()) {
+          if (auto members = d.group_members(*a, o)) {
+            if (!hearer && record) d.push(std::move(*a), at);
+            for (std::size_t i = 0; i < members->size(); ++i)
+              settle((*members)[i], at + "/" + std::to_string(i));
+            return members;
+          }
+        }
+        mention = as_grounded(*a, o);
+        if (o.accepts) mention.descriptor.accepts = o.accepts;
+        replaced = true;
+      }
+    } else if (resolve && o.anaphoric_one) {
+      mention.descriptor = d.resolve_one(o, world);
+      replaced = true;
+    }
+    mention.descriptor.pointer = at;
+    if (!hearer && record) d.push(mention, at);
+    o = std::move(mention.descriptor);
+    if (replaced) {
+      settle(o, at);
+    } else {
+      give_type(o, at);
+    }
+    return std::nullopt;
+  }
+
+  // A descriptor put in place by the discourse: its pointers and categories, its landmarks
+  // neither resolved nor recorded again.
+  void settle(ObjectDescriptor& o, const std::string& at) {
+    Walk quiet{d, nullptr, false, false, std::nullopt};
+    quiet.object(o, at, true);
+    if (quiet.fault) fail(quiet.fault->pointer, quiet.fault->message);
+  }
+
+  // A descriptor still without a category after resolution (a pronoun with no antecedent, a
+  // fragment "the small one") is of the task's most general type, as the contract requires.
+  void give_type(ObjectDescriptor& o, const std::string& at) {
+    o.pointer = at;
+    if (!o.type.empty()) return;
+    if (d.words_->general_type.empty()) return fail(at + "/type", "missing type");
+    o.type = d.words_->general_type;
+  }
+};
+
+Discourse::Discourse(const Table& table, const TaskWords& words) : table_(&table), words_(&words) {
+  // The specializer refuses templates that name another qualifier (Specializer::create).
+  for (const std::string& name : words.one_takes) {
+    if (auto q = request::parse_name<Qualifier>(name)) one_takes_.push_back(*q);
+  }
 }
 
 // The antecedent must agree in number and (where the language marks it) gender, and be of a
 // type the pronoun's role accepts (an object that is pushed must be movable).
-bool Discourse::compatible(const json& antecedent, const json& pronoun) const {
+bool Discourse::compatible(const ObjectDescriptor& antecedent,
+                           const ObjectDescriptor& pronoun) const {
   if (!number_agrees(antecedent, pronoun)) return false;
-  if (antecedent.contains("_gender") && pronoun.contains("_gender") &&
-      antecedent["_gender"] != pronoun["_gender"]) {
-    return false;
-  }
-  if (pronoun.contains("_accepts") && pronoun["_accepts"].is_string()) {
-    std::string accepts = pronoun["_accepts"];
-    if (!accepts.empty() && accepts.front() == '@') accepts.erase(0, 1);
+  if (antecedent.gender && pronoun.gender && *antecedent.gender != *pronoun.gender) return false;
+  if (pronoun.accepts) {
+    std::string_view accepts = *pronoun.accepts;
+    if (!accepts.empty() && accepts.front() == '@') accepts.remove_prefix(1);
     auto super = table_->find_type(format::Lattice::Ontology, accepts);
-    if (!super || !antecedent.contains("type") || !antecedent["type"].is_string()) return false;
-    auto sub = table_->find_type(format::Lattice::Ontology, antecedent["type"].get<std::string>());
+    if (!super || antecedent.type.empty()) return false;
+    auto sub = table_->find_type(format::Lattice::Ontology, antecedent.type);
     if (!sub || !table_->subtype(*sub, *super)) return false;
   }
   return true;
 }
 
-std::optional<json> Discourse::antecedent_for(const json& pronoun) const {
+std::optional<Referent> Discourse::antecedent_for(const ObjectDescriptor& pronoun) const {
   for (auto it = stack_.rbegin(); it != stack_.rend(); ++it) {
-    if (!it->contains("pronoun") && compatible(*it, pronoun)) return *it;
+    if (!it->descriptor.pronoun && compatible(it->descriptor, pronoun)) return *it;
   }
   for (auto it = stack_.rbegin(); it != stack_.rend(); ++it) {  // a pronoun's own resolution
-    if (compatible(*it, pronoun)) return *it;
+    if (compatible(it->descriptor, pronoun)) return *it;
   }
   return std::nullopt;
 }
@@ -65,40 +277,34 @@ std::optional<json> Discourse::antecedent_for(const json& pronoun) const {
 // antecedent is the most recent description that is not a pronoun (a proper name gives its
 // category) and, when the world is known, whose category with the new qualifiers fits
 // something.
-json Discourse::resolve_one(const json& one, const ReferenceQuery* world) const {
-  json bare = one;
-  strip_internal(bare);
-  bare.erase("anaphoric_one");
-  const json* antecedent = nullptr;
+ObjectDescriptor Discourse::resolve_one(const ObjectDescriptor& one,
+                                        const ReferenceQuery* world) const {
+  const std::string& general = words_->general_type;
+  const bool asking = world && *world;
+  const ObjectDescriptor* antecedent = nullptr;
   for (auto it = stack_.rbegin(); it != stack_.rend() && !antecedent; ++it) {
-    if (!it->contains("type") || it->contains("pronoun") || (*it)["type"] == words_->general_type)
-      continue;
-    if (world && *world) {
-      json probe = bare;
-      probe["type"] = (*it)["type"];
-      if (fits(*world, probe) == 0) continue;
+    const ObjectDescriptor& a = it->descriptor;
+    if (a.type.empty() || a.pronoun || a.type == general) continue;
+    if (asking) {
+      ObjectDescriptor probe = one;
+      probe.type = a.type;
+      if (fits(*world, std::move(probe)) == 0) continue;
     }
-    antecedent = &*it;
+    antecedent = &a;
   }
-  json out = one;
+  ObjectDescriptor out = one;
   if (!antecedent) return out;
-  if (!out.contains("type") || out["type"] == words_->general_type)
-    out["type"] = (*antecedent)["type"];
+  if (out.type.empty() || out.type == general) out.type = antecedent->type;
   // The fewest qualifiers that make the description unique win (docs/ntuple.md).
-  for (const std::string& q : words_->one_takes) {
-    if (world && *world) {
-      json probe = out;
-      strip_internal(probe);
-      probe.erase("anaphoric_one");
-      if (fits(*world, probe) == 1) break;
-    }
-    if (!out.contains(q) && antecedent->contains(q)) out[q] = (*antecedent)[q];
+  for (Qualifier q : one_takes_) {
+    if (asking && fits(*world, out) == 1) break;
+    if (!has(out, q) && has(*antecedent, q)) take(out, *antecedent, q);
   }
   return out;
 }
 
-void Discourse::push(json descriptor, const std::string& path) {
-  stack_.push_back(std::move(descriptor));
+void Discourse::push(Referent r, const std::string& path) {
+  stack_.push_back(std::move(r));
   serials_.push_back(next_serial_);
   last_.emplace_back(path, next_serial_++);
   if (stack_.size() > kMaxReferents) {
@@ -120,7 +326,7 @@ std::optional<std::size_t> Discourse::index_of(std::uint64_t serial) const {
   return static_cast<std::size_t>(it - serials_.begin());
 }
 
-json* Discourse::mentioned_at(std::string_view path) {
+Referent* Discourse::mentioned_at(std::string_view path) {
   const auto serial = serial_at(path);
   const auto i = serial ? index_of(*serial) : std::nullopt;
   return i ? &stack_[*i] : nullptr;
@@ -128,153 +334,104 @@ json* Discourse::mentioned_at(std::string_view path) {
 
 // The answer to "which boxes are red?" is the red boxes: a later "them" means the
 // wh-protagonist with what the question said of it, as a definite description.
-void Discourse::take_in_answer(const json& predication, const std::string& path) {
-  json* asked = mentioned_at(path + "/protagonist");
-  if (!asked || asked->value("givenness", "") != "wh") return;
-  if (predication.contains("property") && predication["property"].is_object()) {
-    const json& p = predication["property"];
-    const std::string name = p.value("name", "");
-    if ((name == "color" || name == "size") && p.contains("value")) (*asked)[name] = p["value"];
+void Discourse::take_in_answer(const Predication& p, const std::string& path) {
+  Referent* asked = mentioned_at(path + "/protagonist");
+  if (!asked || asked->descriptor.givenness != Givenness::wh) return;
+  ObjectDescriptor& d = asked->descriptor;
+  if (p.property && !p.property->value.empty()) {
+    const auto q = request::parse_name<Qualifier>(p.property->name);
+    if (q == Qualifier::color) d.color = p.property->value;
+    if (q == Qualifier::size) {
+      if (auto size = request::parse_name<request::SizeWord>(p.property->value)) d.size = *size;
+    }
   }
-  if (predication.contains("relation") && predication["relation"].is_object()) {
-    (*asked)["location"] = predication["relation"];
-  }
-  (*asked)["givenness"] = "definite";
+  if (p.relation) d.location = std::make_shared<const LocationDescriptor>(*p.relation);
+  d.givenness = Givenness::definite;
+  d.stated.givenness = true;
 }
 
 void Discourse::ground(std::string_view pointer, const std::string& object) {
-  if (json* d = mentioned_at(pointer)) (*d)["_object"] = object;
+  if (Referent* r = mentioned_at(pointer)) r->object = object;
 }
-
-namespace {
-
-std::string child_path(const std::string& path, const std::string& key) {
-  return (json::json_pointer(path) / key).to_string();
-}
-
-// A pronoun's antecedent found in the world earlier stands for that object: it keeps what
-// the object is (category, colour, size) but not where it was (a location or a superlative
-// that may no longer fit once things have moved), and is definite.
-json as_grounded(const json& antecedent, const json& pronoun) {
-  if (!antecedent.contains("_object")) {
-    json resolved = antecedent;
-    resolved["pronoun"] = pronoun["pronoun"];
-    return resolved;
-  }
-  json resolved = json::object();
-  for (const char* k : {"type", "number", "color", "size", "_gender"}) {
-    if (antecedent.contains(k)) resolved[k] = antecedent[k];
-  }
-  resolved["givenness"] = "definite";
-  resolved["referent"] = antecedent["_object"];
-  resolved["_object"] = antecedent["_object"];
-  resolved["pronoun"] = pronoun["pronoun"];
-  return resolved;
-}
-
-}  // namespace
 
 // A list of two or more descriptors ("box1 and box2") is also one plural referent, for
 // "them": it names its members by their serials, so that it sees their grounding.
-void Discourse::push_group(const json& list, const std::string& path) {
+void Discourse::push_group(const std::vector<ObjectDescriptor>& list, const std::string& path) {
   if (list.size() < 2) return;
-  json serials = json::array();
+  Referent group;
   std::string type;
   for (std::size_t i = 0; i < list.size(); ++i) {
-    if (!is_descriptor(list[i])) return;
     const auto serial = serial_at(path + "/" + std::to_string(i));
     if (!serial) return;
-    serials.push_back(*serial);
-    const std::string t = list[i].value("type", words_->general_type);
+    group.members.push_back(*serial);
+    const std::string& t = list[i].type.empty() ? words_->general_type : list[i].type;
     type = i == 0 || t == type ? t : words_->general_type;
   }
-  push(json{{"type", type}, {"number", "plural"}, {"_members", std::move(serials)}}, path);
+  group.descriptor.pointer = path;
+  group.descriptor.type = std::move(type);
+  group.descriptor.number = Number::plural;
+  group.descriptor.stated.number = true;
+  push(std::move(group), path);
 }
 
 // The members of a group referent as the pronoun's resolution (each as as_grounded makes
 // it), or nothing when one of them has left the discourse.
-std::optional<json> Discourse::group_members(const json& group, const json& pronoun) const {
-  json out = json::array();
-  for (const json& serial : group["_members"]) {
-    const auto i = index_of(serial.get<std::uint64_t>());
+std::optional<std::vector<ObjectDescriptor>> Discourse::group_members(
+    const Referent& group, const ObjectDescriptor& pronoun) const {
+  std::vector<ObjectDescriptor> out;
+  for (std::uint64_t serial : group.members) {
+    const auto i = index_of(serial);
     if (!i) return std::nullopt;
-    json member = as_grounded(stack_[*i], pronoun);
-    member["number"] = "singular";
-    if (pronoun.contains("_accepts")) member["_accepts"] = pronoun["_accepts"];
+    ObjectDescriptor member = as_grounded(stack_[*i], pronoun).descriptor;
+    member.number = Number::singular;
+    member.stated.number = true;
+    if (pronoun.accepts) member.accepts = pronoun.accepts;
     out.push_back(std::move(member));
   }
   return out;
 }
 
-// `hearer`: the descriptor is the one spoken to (the addressee, or the protagonist of a
-// commanded process), who is "you", not a third-person referent for "it".
-void Discourse::walk(json& j, const std::string& path, bool hearer, const ReferenceQuery* world,
-                     bool resolve) {
-  if (j.is_array()) {
-    for (std::size_t i = 0; i < j.size(); ++i)  // a group spoken to is spoken to, each one
-      walk(j[i], path + "/" + std::to_string(i), hearer, world, resolve);
-    if (!hearer) push_group(j, path);
-    return;
-  }
-  if (!j.is_object()) return;
-  const bool process = j.contains("kind");  // only processes have a kind
-  for (auto& [key, value] : j.items()) {
-    if (!key.empty() && key.front() == '_') continue;
-    const bool spoken_to = key == "addressee" || (process && key == "protagonist");
-    // Nested descriptors (landmarks) first: the head is mentioned last.
-    walk(value, child_path(path, key), spoken_to, world, resolve);
-  }
-  if (j.contains("protagonist") && !process) take_in_answer(j, path);
-  if (!is_descriptor(j)) return;
-  if (resolve && j.contains("pronoun")) {
-    if (auto a = antecedent_for(j)) {
-      if (a->contains("_members")) {
-        if (auto members = group_members(*a, j)) {  // "them" after "push box1 and box2"
-          j = std::move(*members);
-          if (!hearer) push(*a, path);
-          return;
-        }
-      }
-      json resolved = as_grounded(*a, j);
-      if (j.contains("_accepts")) resolved["_accepts"] = j["_accepts"];
-      j = std::move(resolved);
-    }
-  } else if (resolve && j.value("anaphoric_one", false)) {
-    j = resolve_one(j, world);
-  }
-  if (!hearer) push(j, path);
-}
-
-namespace {
-
-// A descriptor still without a category after resolution (a pronoun with no antecedent, a
-// fragment "the small one") is of the task's most general type, as the n-tuple requires one.
-void give_every_descriptor_a_type(json& j, const std::string& general) {
-  if (j.is_array()) {
-    for (json& e : j)
-      give_every_descriptor_a_type(e, general);
-    return;
-  }
-  if (!j.is_object()) return;
-  for (auto& [key, value] : j.items())
-    give_every_descriptor_a_type(value, general);
-  if (is_descriptor(j) && !j.contains("type")) j["type"] = general;
-}
-
-}  // namespace
-
-json Discourse::resolve(json ntuple, const ReferenceQuery* world) {
+std::optional<request::Error> Discourse::resolve(Request& r, const ReferenceQuery* world) {
   last_.clear();
-  if (ntuple.value("predicate_type", "") != "fragment") walk(ntuple, "", false, world, true);
-  strip_internal(ntuple);
-  if (!words_->general_type.empty()) give_every_descriptor_a_type(ntuple, words_->general_type);
-  return ntuple;
+  const bool fragment = r.type == request::PredicateType::fragment;
+  Walk walk{*this, world, !fragment, !fragment, std::nullopt};
+  walk.request(r);
+  return walk.fault;
+}
+
+Resolved Discourse::read(const json& specialized, const ReferenceQuery* world) {
+  auto read = request::read_specialized(specialized, words_->units);
+  if (!read) {
+    json stripped = specialized;
+    strip_internal(stripped);
+    return Resolved{std::move(stripped), failure(read.error())};
+  }
+  Request r = std::move(read).value();
+  const auto fault = resolve(r, world);
+  json ntuple = request::to_json(r);
+  ntuple.erase("version");  // the specializer's n-tuples carry none (docs/ntuple.md)
+  if (fault) return Resolved{std::move(ntuple), failure(*fault)};
+  return Resolved{std::move(ntuple), std::move(r)};
+}
+
+json Discourse::resolve(const json& specialized, const ReferenceQuery* world) {
+  return read(specialized, world).ntuple;
+}
+
+void Discourse::remember(const Request& r) {
+  last_.clear();
+  Request copy = r;
+  Walk walk{*this, nullptr, false, true, std::nullopt};
+  walk.request(copy);
 }
 
 void Discourse::remember(const json& ntuple) {
-  last_.clear();
-  json copy = ntuple;
-  walk(copy, "", false, nullptr, false);
+  auto r = request::read_specialized(ntuple, words_->units);
+  if (r) {
+    remember(r.value());
+  } else {
+    last_.clear();
+  }
 }
 
 }  // namespace construe

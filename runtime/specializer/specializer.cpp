@@ -83,6 +83,11 @@ Result<TaskWords, Error> task_words(const Table& t, const std::vector<Program::M
       } else if (!e.type && e.text == "one_takes" && v.is_array()) {
         for (const json& q : v) {
           if (!q.is_string()) return Error{"the templates' map discourse has a bad one_takes"};
+          // What "one" takes over is a descriptor's qualifier as the request has it.
+          if (!request::parse_name<request::Qualifier>(q.get<std::string>())) {
+            return Error{"the templates' map discourse: one_takes names '" + q.get<std::string>() +
+                         "', which is not a descriptor qualifier"};
+          }
           w.one_takes.push_back(q.get<std::string>());
         }
       } else {

@@ -41,6 +41,10 @@ enum class ProcessKind { motion, caused_motion, serial, conditional, stop, refra
 // A turn to a side of the way the robot faces: a quarter turn left or right, or a half turn.
 enum class Rotation { left, right, around };
 enum class Wh { where, which, what, how_many };
+// The qualifiers of an object descriptor, by their names in the JSON form: what an anaphoric
+// "one" may take over from its antecedent (the templates' `one_takes`), and what a
+// predication may say of its protagonist.
+enum class Qualifier { color, size, location, degree };
 // Why the specializer made no request of an analysis (a not_understood n-tuple's `reason`):
 // it had no SemSpec, nothing at the templates' root, no template fitted, or a template fitted
 // but a required field found nothing. The reply file words each (outcome kinds no_meaning,
@@ -80,6 +84,8 @@ struct LocationDescriptor;
 
 struct ObjectDescriptor {
   std::string pointer;  // JSON pointer of this descriptor in the n-tuple
+  // Empty only in the specializer's n-tuple (read_specialized), before the discourse gives
+  // a descriptor that names no category (a pronoun, "the small one") the task's general type.
   std::string type;
   Givenness givenness = Givenness::unspecified;
   Number number = Number::singular;
@@ -94,6 +100,11 @@ struct ObjectDescriptor {
   bool anaphoric_one = false;
   // The robot spoken to ("you", "tú", "usted"): the addressee, else the default robot.
   bool hearer = false;
+  // What the discourse reads and the n-tuple's JSON form never shows (the specializer's
+  // internal fields `_gender` and `_accepts`, docs/templates.md): the grammatical gender a
+  // pronoun's antecedent must share, and the ontology type ("@movable") its slot accepts.
+  std::optional<std::string> gender;
+  std::optional<std::string> accepts;
   // Which of the fields with a default the n-tuple states: to_json writes them back, and a
   // clarification answer overrides only what it says.
   struct Stated {
@@ -210,10 +221,16 @@ using Parsed = construe::Result<T, Error>;
 Parsed<Request> from_json(const nlohmann::json& ntuple, const Units& units = {});
 // One object descriptor found at `pointer` of an n-tuple (a clarification's descriptor).
 Parsed<ObjectDescriptor> object_from_json(const nlohmann::json& j, const std::string& pointer);
+// The specializer's n-tuple, before the discourse: as from_json, except that a descriptor
+// may name no category yet (its `type` is then empty) and that fields whose names start
+// with '_' are internal: `_gender` and `_accepts` of a descriptor are read into `gender`
+// and `accepts`, any other is passed over.
+Parsed<Request> read_specialized(const nlohmann::json& ntuple, const Units& units = {});
 
 // The JSON form: from_json(to_json(r)) gives r back, and to_json(from_json(j)) is j with
 // "version" added (and a comparison's property and direction spelt out). A descriptor's
-// givenness, number and degree are written when stated or not at their default.
+// givenness, number and degree are written when stated or not at their default; its
+// internal fields (gender, accepts) never, nor an empty type.
 nlohmann::json to_json(const Request& r);
 nlohmann::json to_json(const ObjectDescriptor& d);
 nlohmann::json to_json(const LocationDescriptor& l);

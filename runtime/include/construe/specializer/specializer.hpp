@@ -21,7 +21,8 @@ struct TaskWords {
   // The category of a descriptor that names none ("it" with no antecedent, "the small
   // one"); empty: such a descriptor keeps no type.
   std::string general_type;
-  // The qualifiers an anaphoric "one" may take over from its antecedent, in the order tried.
+  // The qualifiers an anaphoric "one" may take over from its antecedent, in the order tried
+  // (each the JSON name of a request::Qualifier).
   std::vector<std::string> one_takes;
   request::Units units;  // the units of distance the n-tuples name
 };
@@ -37,8 +38,8 @@ class Specializer {
 
   // The n-tuple of one analysis. A SemSpec the templates do not cover gives a
   // `not_understood` n-tuple whose `missing` says what was not found. The result still
-  // carries the templates' internal `_` fields for Discourse::resolve; strip_internal()
-  // removes them.
+  // carries the templates' internal `_` fields for the discourse (request::read_specialized
+  // reads them); strip_internal() removes them.
   nlohmann::json specialize(const SemSpec& semspec, std::string_view utterance = {}) const;
 
   // An n-tuple for an utterance with no analysis at all.
