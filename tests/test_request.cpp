@@ -249,3 +249,36 @@ TEST_CASE("a query and a fragment keep their parts when written", "[request]") {
   REQUIRE(fr.has_value());
   CHECK(to_json(fr.value()).at("fragment") == f.at("fragment"));
 }
+
+TEST_CASE("the specializer's n-tuple reads with its internal fields, which are never written",
+          "[request]") {
+  const json j = json::parse(R"({"predicate_type": "command", "return_type": "error_descriptor",
+    "_note": "passed over",
+    "process": {"kind": "caused_motion", "action": "push",
+                "acted_upon": {"pronoun": "personal", "number": "singular", "_gender": "feminine",
+                               "_accepts": "@movable", "_other": 1}}})");
+  auto r = read_specialized(j, kUnits);
+  REQUIRE(r.has_value());
+  const ObjectDescriptor& it = r.value().process->acted_upon.at(0);
+  CHECK(it.type.empty());  // no category yet: the discourse gives one
+  CHECK(it.gender == "feminine");
+  CHECK(it.accepts == "@movable");
+  const json written = to_json(r.value());
+  CHECK(written["process"]["acted_upon"] == json{{"pronoun", "personal"}, {"number", "singular"}});
+  // The contract's form has no internal fields and no descriptor without a category.
+  auto strict = from_json(j, kUnits);
+  REQUIRE_FALSE(strict.has_value());
+  CHECK(strict.error().pointer == "/_note");
+  json typed = j;
+  typed.erase("_note");
+  typed["process"]["acted_upon"] = {{"pronoun", "personal"}};
+  auto untyped = from_json(typed, kUnits);
+  REQUIRE_FALSE(untyped.has_value());
+  CHECK(untyped.error().pointer == "/process/acted_upon/type");
+  // Internal fields are still checked where they are read.
+  json bad = j;
+  bad["process"]["acted_upon"]["_gender"] = 3;
+  auto b = read_specialized(bad, kUnits);
+  REQUIRE_FALSE(b.has_value());
+  CHECK(b.error().pointer == "/process/acted_upon/_gender");
+}
