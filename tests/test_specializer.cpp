@@ -135,6 +135,8 @@ TEST_CASE("the task's words in the templates are checked when they are loaded", 
       {"map discourse\n  \"general_type\" = 3\n", "unusable entry general_type"},
       {"map discourse\n  \"colour_first\" = true\n", "unusable entry colour_first"},
       {"map units\n  \"yard\" = 0.9144\n", "gives \"yard\" no length"},
+      {"map discourse\n  \"one_takes\" = [\"color\", \"weight\"]\n",
+       "names 'weight', which is not a descriptor qualifier"},
   };
   for (const auto& [extra, message] : cases) {
     const std::string path =
