@@ -227,6 +227,23 @@ TEST_CASE("ecg chat --svg and --html write the pictures and the page", "[dialog]
   fs::remove_all(dir);
 }
 
+TEST_CASE("ecg chat --lang es says in Spanish what it wrote", "[dialog][cli]") {
+  const fs::path dir = temp("imagenes"), page = dir / "t.html";
+  fs::remove_all(dir);
+  const Ran r = chat("--lang es --svg " + dir.string() + " --html " + page.string(),
+                     "Robot1, empuja la caja azul al este!\n");
+  REQUIRE(r.status == 0);
+  CHECK(r.err.find("ecg chat: 2 imágenes en " + dir.string()) != std::string::npos);
+  CHECK(r.err.find("la transcripción con los análisis está en " + page.string()) !=
+        std::string::npos);
+  CHECK(r.err.find("pictures") == std::string::npos);
+  // A page that cannot be written is said so in the same words.
+  const Ran folder = chat("--lang es --html " + dir.string(), "");
+  CHECK(folder.status == 2);
+  CHECK(folder.err.find(dir.string() + " es una carpeta") != std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST_CASE("ecg chat: unusable arguments are refused clearly", "[dialog][cli]") {
   Ran r = chat("-w /nonexistent/world.json");
   CHECK(r.status == 2);

@@ -105,12 +105,21 @@ int run_chat(Args args) {
     std::cerr << "ecg chat: --lang must be en or es (or give a table with -t)\n";
     return 2;
   }
+  // The script is opened before any table is loaded: that it cannot be is a diagnostic of
+  // the tool, like a bad option.
+  std::ifstream file;
+  if (!a.script.empty() && a.script != "-") {
+    file.open(a.script, std::ios::binary);
+    if (!file) {
+      std::cerr << "ecg chat: cannot open the script " << a.script << '\n';
+      return 2;
+    }
+  }
   auto chat = dialog::Chat::create(std::move(config));
   if (!chat) {
     std::cerr << "ecg chat: " << chat.error().message << '\n';
     return 2;
   }
-  std::ifstream file;
   std::unique_ptr<dialog::LineReader> reader;
   const bool interactive = a.script.empty() && isatty(0) && isatty(1);
   if (interactive) {
@@ -118,11 +127,6 @@ int run_chat(Args args) {
   } else if (a.script.empty() || a.script == "-") {
     reader = dialog::stream_reader(std::cin);
   } else {
-    file.open(a.script, std::ios::binary);
-    if (!file) {
-      std::cerr << "ecg chat: cannot open the script " << a.script << '\n';
-      return 2;
-    }
     reader = dialog::stream_reader(file);
   }
   const int rc = talk(chat.value(), *reader, interactive, a.json);
@@ -130,11 +134,17 @@ int run_chat(Args args) {
     std::cerr << "ecg chat: " << chat.value().write_error() << '\n';
     return 1;
   }
+  // What was written, in the words of the language spoken last.
+  const reply::Replies& words = chat.value().session().replies();
   if (!a.svg.empty()) {
-    std::cerr << "ecg chat: " << chat.value().pictures().size() << " pictures in " << a.svg << '\n';
+    const std::string count = std::to_string(chat.value().pictures().size());
+    std::cerr << "ecg chat: "
+              << dialog::chat_text(words, "pictures_written", {{"count", count}, {"folder", a.svg}})
+              << '\n';
   }
   if (!a.html.empty())
-    std::cerr << "ecg chat: the transcript with analyses is in " << a.html << '\n';
+    std::cerr << "ecg chat: " << dialog::chat_text(words, "page_written", {{"file", a.html}})
+              << '\n';
   return rc;
 }
 

@@ -1,9 +1,11 @@
 #include "construe/dialog/chat.hpp"
 
+#include <cerrno>
 #include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <system_error>
 
 #include "construe/dialog/explain.hpp"
 #include "construe/dialog/recorder.hpp"
@@ -57,24 +59,29 @@ std::string pos_text(const reply::Replies& replies, double x, double y) {
 }
 
 // Writes a file whole, through a temporary name so that a reader never sees half of it.
-// Returns "" or why it could not; a failed write leaves no temporary file behind.
-std::string write_file(const std::filesystem::path& path, const std::string& text) {
+// Returns "" or why it could not, in the words of `replies` (the system's reason inside);
+// a failed write leaves no temporary file behind.
+std::string write_file(const reply::Replies& replies, const std::filesystem::path& path,
+                       const std::string& text) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) return path.string() + " is a folder";
+  if (std::filesystem::is_directory(path, ec))
+    return chat_text(replies, "is_folder", {{"file", path.string()}});
   const std::filesystem::path tmp = path.string() + ".tmp";
   bool written = false;
+  int error = 0;
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (out) {
       out << text;
       written = static_cast<bool>(out.flush());
     }
+    if (!written) error = errno != 0 ? errno : EIO;
   }
   if (written) std::filesystem::rename(tmp, path, ec);
   if (written && !ec) return "";
-  const std::string why = written ? ec.message() : "cannot write " + tmp.string();
+  const std::string why = written ? ec.message() : std::generic_category().message(error);
   std::filesystem::remove(tmp, ec);
-  return "cannot write " + path.string() + ": " + why;
+  return chat_text(replies, "cannot_write_file", {{"file", path.string()}, {"why", why}});
 }
 
 }  // namespace
@@ -168,7 +175,7 @@ std::string picture(State& s, const std::string& name, const SceneText& text, Ch
   std::string svg = scene_svg(w.room(), w.objects(), s.recorder->tracks(), with_legend);
   if (!s.config.svg_dir.empty()) {
     const std::filesystem::path file = s.config.svg_dir / (name + ".svg");
-    if (std::string e = write_file(file, svg); e.empty()) {
+    if (std::string e = write_file(s.session->replies(), file, svg); e.empty()) {
       s.pictures.push_back(file);
       if (ev) ev->picture = file.string();
     } else if (s.write_error.empty()) {
@@ -186,7 +193,7 @@ std::string turn_name(int turn, const char* suffix = "") {
 
 void save_html(State& s) {
   if (!s.html || s.config.html_file.empty()) return;
-  if (std::string e = write_file(s.config.html_file, s.html->page());
+  if (std::string e = write_file(s.session->replies(), s.config.html_file, s.html->page());
       !e.empty() && s.write_error.empty()) {
     s.write_error = e;
   }
@@ -283,7 +290,7 @@ ChatEvent command(State& s, const std::string& line) {
   } else if (name == ":save") {
     if (arg.empty()) {
       ev.text = said(s, K::chat_which_file);
-    } else if (write_file(arg, script_of(s)).empty()) {
+    } else if (write_file(s.session->replies(), arg, script_of(s)).empty()) {
       ev.text = said(s, K::chat_saved, arg);
     } else {
       ev.text = said(s, K::chat_cannot_write, arg);
