@@ -237,6 +237,9 @@ TEST_CASE("ecg chat --lang es says in Spanish what it wrote", "[dialog][cli]") {
   CHECK(r.err.find("la transcripción con los análisis está en " + page.string()) !=
         std::string::npos);
   CHECK(r.err.find("pictures") == std::string::npos);
+  const std::string svg = slurp(dir / "scene-000.svg");  // the axes in the same words
+  CHECK(svg.find("x (m), este →") != std::string::npos);
+  CHECK(svg.find("y (m), norte ↑") != std::string::npos);
   // A page that cannot be written is said so in the same words.
   const Ran folder = chat("--lang es --html " + dir.string(), "");
   CHECK(folder.status == 2);

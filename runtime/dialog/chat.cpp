@@ -172,6 +172,7 @@ std::string picture(State& s, const std::string& name, const SceneText& text, Ch
   world::RobotApi& w = s.session->world();
   SceneText with_legend = text;
   with_legend.legend = scene_legend(s.session->replies());
+  with_legend.axes = scene_axes(s.session->replies());
   std::string svg = scene_svg(w.room(), w.objects(), s.recorder->tracks(), with_legend);
   if (!s.config.svg_dir.empty()) {
     const std::filesystem::path file = s.config.svg_dir / (name + ".svg");

@@ -186,6 +186,11 @@ std::vector<std::string> scene_legend(const reply::Replies& replies) {
           chat_text(replies, "legend_robot"), chat_text(replies, "legend_grid")};
 }
 
+std::vector<std::string> scene_axes(const reply::Replies& replies) {
+  return {chat_text(replies, "axis_x"), chat_text(replies, "axis_y"),
+          chat_text(replies, "compass_north")};
+}
+
 std::string world_table(const std::vector<world::ObjectInfo>& objects,
                         const reply::Replies& replies) {
   constexpr std::size_t kWidths[] = {10, 8, 8, 7, 8, 8};

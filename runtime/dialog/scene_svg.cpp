@@ -85,7 +85,7 @@ double grid_step(double scale) {
   return 20.0;
 }
 
-void grid(std::ostream& o, const Frame& f) {
+void grid(std::ostream& o, const Frame& f, const std::vector<std::string>& axes) {
   const world::Room& r = f.room;
   o << "<g class=\"grid\" stroke=\"#e3e3e3\" stroke-width=\"1\">\n";
   for (double x = std::ceil(r.min_x); x <= r.max_x; x += 1.0) {
@@ -116,22 +116,25 @@ void grid(std::ostream& o, const Frame& f) {
     o << "<text x=\"" << num(f.px(r.min_x) - 8) << "\" y=\"" << num(f.py(y) + 3.5)
       << "\" text-anchor=\"end\">" << num(y) << "</text>\n";
   }
-  o << "<text x=\"" << num(f.px(r.max_x)) << "\" y=\"" << num(f.py(r.min_y) + 30)
-    << "\" text-anchor=\"end\">x (m), east →</text>\n";
-  o << "<text x=\"" << num(f.px(r.min_x) - 8) << "\" y=\"" << num(f.py(r.max_y) - 8)
-    << "\" text-anchor=\"start\">y (m), north ↑</text>\n</g>\n";
+  if (axes.size() >= 2) {
+    o << "<text x=\"" << num(f.px(r.max_x)) << "\" y=\"" << num(f.py(r.min_y) + 30)
+      << "\" text-anchor=\"end\">" << escape_markup(axes[0]) << "</text>\n";
+    o << "<text x=\"" << num(f.px(r.min_x) - 8) << "\" y=\"" << num(f.py(r.max_y) - 8)
+      << "\" text-anchor=\"start\">" << escape_markup(axes[1]) << "</text>\n";
+  }
+  o << "</g>\n";
   o << "<rect class=\"walls\" x=\"" << num(f.px(r.min_x)) << "\" y=\"" << num(f.py(r.max_y))
     << "\" width=\"" << num(f.width()) << "\" height=\"" << num(f.height())
     << "\" fill=\"none\" stroke=\"#3a3a3a\" stroke-width=\"4\"/>\n";
 }
 
-void compass(std::ostream& o, const Frame& f) {
+void compass(std::ostream& o, const Frame& f, const std::vector<std::string>& axes) {
   const double x = f.px(f.room.max_x) + 28, y = f.py(f.room.max_y) + 10;
   o << "<g class=\"compass\" font-size=\"13\" font-weight=\"bold\" fill=\"#333\">"
     << "<polygon points=\"" << num(x) << "," << num(y) << " " << num(x - 7) << "," << num(y + 22)
     << " " << num(x) << "," << num(y + 17) << " " << num(x + 7) << "," << num(y + 22) << "\"/>"
-    << "<text x=\"" << num(x) << "\" y=\"" << num(y + 38) << "\" text-anchor=\"middle\">N</text>"
-    << "</g>\n";
+    << "<text x=\"" << num(x) << "\" y=\"" << num(y + 38) << "\" text-anchor=\"middle\">"
+    << (axes.size() >= 3 ? escape_markup(axes[2]) : std::string()) << "</text></g>\n";
 }
 
 // A square footprint: the group carries the object's name and position in metres.
@@ -397,8 +400,8 @@ std::string scene_svg(const world::Room& room, const std::vector<world::ObjectIn
       << "\" font-size=\"13\" fill=\"#2a5d2a\">" << escape_markup(line) << "</text>\n";
     y += 19.0;
   }
-  grid(o, f);
-  compass(o, f);
+  grid(o, f, text.axes);
+  compass(o, f, text.axes);
   auto info = [&](const std::string& name) -> const world::ObjectInfo* {
     for (const world::ObjectInfo& obj : objects) {
       if (obj.name == name) return &obj;

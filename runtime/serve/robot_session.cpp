@@ -89,7 +89,8 @@ nlohmann::json RobotSession::world_json() const {
 
 std::string RobotSession::scene() const {
   const world::RobotApi& w = *dialog_->world;
-  dialog::SceneText text{title_, "", dialog::scene_legend(dialog_->session.replies())};
+  const reply::Replies& words = dialog_->session.replies();
+  dialog::SceneText text{title_, "", dialog::scene_legend(words), dialog::scene_axes(words)};
   return dialog::scene_svg(w.room(), w.objects(), dialog_->tracks, text);
 }
 

@@ -30,6 +30,8 @@ std::string chat_text(const reply::Replies& replies, std::string_view key,
                       const TextFields& fields = {});
 // The scene legend's texts (SceneText::legend) in the words of `replies`.
 std::vector<std::string> scene_legend(const reply::Replies& replies);
+// The pictures' axis labels and the compass's north (SceneText::axes) in the reply file's words.
+std::vector<std::string> scene_axes(const reply::Replies& replies);
 // JSON text that never throws: bytes that are not UTF-8 (a user can type anything) become
 // U+FFFD.
 std::string json_text(const nlohmann::json& j, int indent = -1);

@@ -20,6 +20,9 @@ struct SceneText {
   // The legend's four texts (a robot's path, a pushed box, a robot, the grid), in the
   // dialog's language (dialog::scene_legend); fewer: no legend.
   std::vector<std::string> legend;
+  // The x axis's label, the y axis's and the compass's letter for north, in the dialog's
+  // language (dialog::scene_axes); fewer: the axes and the compass are unlabelled.
+  std::vector<std::string> axes = {};
 };
 
 std::string scene_svg(const world::Room& room, const std::vector<world::ObjectInfo>& objects,
