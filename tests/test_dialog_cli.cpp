@@ -247,6 +247,15 @@ TEST_CASE("ecg chat --lang es says in Spanish what it wrote", "[dialog][cli]") {
   fs::remove_all(dir);
 }
 
+TEST_CASE("ecg chat --lang es explains an analysis in Spanish", "[dialog][cli]") {
+  const Ran r = chat("--lang es", "empuja la caja frobnica\n:why\n");
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("palabra desconocida 'frobnica' en la posición 4") != std::string::npos);
+  CHECK(r.out.find("(omitido: ") != std::string::npos);
+  CHECK(r.out.find("unknown word") == std::string::npos);
+  CHECK(r.out.find("left out") == std::string::npos);
+}
+
 TEST_CASE("ecg chat: unusable arguments are refused clearly", "[dialog][cli]") {
   Ran r = chat("-w /nonexistent/world.json");
   CHECK(r.status == 2);

@@ -16,8 +16,8 @@ std::string words_of(const AnalysisResult& r, std::uint32_t begin, std::uint32_t
   return w;
 }
 
-void tree_lines(std::ostream& o, const Table& t, const AnalysisResult& r, const Analysis& a,
-                std::uint32_t node, int depth) {
+void tree_lines(std::ostream& o, const Table& t, const reply::Replies& words,
+                const AnalysisResult& r, const Analysis& a, std::uint32_t node, int depth) {
   const ConstructNode& n = a.tree[node];
   o << std::string(2 * static_cast<std::size_t>(depth) + 2, ' ');
   if (!n.role.empty()) o << n.role << ": ";
@@ -25,18 +25,18 @@ void tree_lines(std::ostream& o, const Table& t, const AnalysisResult& r, const 
     << words_of(r, n.begin, n.end) << '"';
   if (n.candidate >= 0) {
     const LexicalCandidate& c = r.candidates[static_cast<std::size_t>(n.candidate)];
-    if (c.unknown) o << " (unknown word)";
+    if (c.unknown) o << ' ' << chat_text(words, "tree_unknown_word");
     if (!c.value.empty()) o << " = " << c.value;
   }
   if (!n.omitted.empty()) {
-    o << " (left out:";
+    std::string omitted;
     for (const std::string& s : n.omitted)
-      o << ' ' << s;
-    o << ')';
+      omitted += (omitted.empty() ? "" : " ") + s;
+    o << ' ' << chat_text(words, "tree_left_out", {{"words", omitted}});
   }
   o << '\n';
   for (std::uint32_t c : n.children)
-    tree_lines(o, t, r, a, c, depth + 1);
+    tree_lines(o, t, words, r, a, c, depth + 1);
 }
 
 std::string fixed(double v, int digits) {
@@ -111,12 +111,12 @@ void meaning_lines(std::ostream& o, const SemSpec& s, std::uint32_t n, int depth
 
 }  // namespace
 
-std::string tree_text(const Table& table, const AnalysisResult& r) {
-  if (r.analyses.empty()) return "  (no analysis)\n";
+std::string tree_text(const Table& table, const AnalysisResult& r, const reply::Replies& words) {
+  if (r.analyses.empty()) return "  " + chat_text(words, "tree_none") + "\n";
   const Analysis& best = r.analyses.front();
   std::ostringstream o;
   for (std::uint32_t root : best.roots)
-    tree_lines(o, table, r, best, root, 0);
+    tree_lines(o, table, words, r, best, root, 0);
   return o.str();
 }
 
@@ -141,11 +141,13 @@ std::string why_text(const Table& table, const Turn& turn) {
   if (!r.analyses.empty())
     o << chat_text(words, "why_cost", {{"cost", fixed(r.analyses.front().cost, 2)}});
   o << '\n';
-  for (const std::string& m : unknown_word_messages(r))
-    o << "  " << m << '\n';
+  for (std::uint32_t p : r.unknown_words) {
+    const TextFields at{{"word", r.tokens[p].text}, {"position", std::to_string(p + 1)}};
+    o << "  " << chat_text(words, "why_unknown_word", at) << '\n';
+  }
   if (!r.error.empty()) o << "  " << r.error << '\n';
   if (!r.analyses.empty()) {
-    o << chat_text(words, "why_tree") << '\n' << tree_text(table, r);
+    o << chat_text(words, "why_tree") << '\n' << tree_text(table, r, words);
     o << chat_text(words, "why_semspec") << '\n' << semspec_text(r.analyses.front().semspec);
   }
   const nlohmann::json& nt = turn.outcome.ntuple.is_object() ? turn.outcome.ntuple : turn.ntuple;

@@ -112,7 +112,7 @@ void HtmlTranscript::add_turn(const Table& table, const Turn& turn, const reply:
   } else {
     const SemSpec& semspec = turn.analysis.analyses.front().semspec;
     s << "<p>" << h(chat_text(words, "why_tree")) << "</p><pre>"
-      << h(tree_text(table, turn.analysis)) << "</pre><p>SemSpec:</p>";
+      << h(tree_text(table, turn.analysis, words)) << "</pre><p>SemSpec:</p>";
     std::optional<std::string> graph = dot_ ? dot_to_svg(semspec.to_dot(turn.input)) : std::nullopt;
     if (graph) {
       s << "<div class=\"graph\">" << *graph << "</div>";

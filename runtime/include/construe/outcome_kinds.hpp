@@ -366,15 +366,15 @@ inline constexpr std::array<std::string_view, 3> kLists{"and", "or", "then"};
 // The texts of `ecg chat` itself a reply file must give (docs/replies.md, "The chat's
 // texts"): its banner, help, language name, the :world table's headings, the captions of
 // its pictures and page, and what it says of the files it writes.
-inline constexpr std::array<std::string_view, 36> kChatTexts{
-    "banner",       "robot_line",        "object_line",   "hint",          "help",
-    "language",     "columns",           "page_title",    "start_caption", "start_scene",
-    "turn_caption", "after_turn",        "reset_scene",   "why_analysis",  "why_complete",
-    "why_partial",  "why_none",          "why_cost",      "why_tree",      "why_semspec",
-    "why_ntuple",   "legend_path",       "legend_pushed", "legend_robot",  "legend_grid",
-    "you",          "picture",           "analysis",      "no_dot",        "pictures_written",
-    "page_written", "cannot_write_file", "is_folder",     "axis_x",        "axis_y",
-    "compass_north"};
+inline constexpr std::array<std::string_view, 40> kChatTexts{
+    "banner",        "robot_line",        "object_line",   "hint",          "help",
+    "language",      "columns",           "page_title",    "start_caption", "start_scene",
+    "turn_caption",  "after_turn",        "reset_scene",   "why_analysis",  "why_complete",
+    "why_partial",   "why_none",          "why_cost",      "why_tree",      "why_semspec",
+    "why_ntuple",    "legend_path",       "legend_pushed", "legend_robot",  "legend_grid",
+    "you",           "picture",           "analysis",      "no_dot",        "pictures_written",
+    "page_written",  "cannot_write_file", "is_folder",     "axis_x",        "axis_y",
+    "compass_north", "tree_unknown_word", "tree_left_out", "tree_none",     "why_unknown_word"};
 // The word classes of a reply file; a class is only added at the end (tables hold indices).
 // "say KIND" gives a wording; "setting", "list" and "chat" the settings, lists and texts above.
 inline constexpr std::array<std::string_view, 13> kEntryClasses{

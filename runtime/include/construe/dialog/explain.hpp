@@ -10,8 +10,9 @@
 namespace construe::dialog {
 
 // The construction tree of the best analysis: one line per construction with its role in
-// the parent, its token span [begin, end) and its words, indented by depth.
-std::string tree_text(const Table& table, const AnalysisResult& r);
+// the parent, its token span [begin, end) and its words, indented by depth; its notes (an
+// unknown word, constituents left out) in the words of `words`.
+std::string tree_text(const Table& table, const AnalysisResult& r, const reply::Replies& words);
 // The SemSpec's meaning as an indented tree from the root: schema instances and the role
 // fillers that say something (a string, or a type more specific than the role declares);
 // constructions are left out (they are the form, shown by the tree).
