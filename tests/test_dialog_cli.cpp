@@ -252,7 +252,8 @@ TEST_CASE("ecg chat --lang es explains an analysis in Spanish", "[dialog][cli]")
   REQUIRE(r.status == 0);
   CHECK(r.out.find("palabra desconocida 'frobnica' en la posición 4") != std::string::npos);
   CHECK(r.out.find("(omitido: ") != std::string::npos);
-  CHECK(r.out.find("unknown word") == std::string::npos);
+  // (The n-tuple's `missing` keeps the analyzer's own message: it is data, not a reply.)
+  CHECK(r.out.find("\n  unknown word") == std::string::npos);
   CHECK(r.out.find("left out") == std::string::npos);
 }
 
