@@ -227,6 +227,36 @@ TEST_CASE("ecg chat --svg and --html write the pictures and the page", "[dialog]
   fs::remove_all(dir);
 }
 
+TEST_CASE("ecg chat --lang es says in Spanish what it wrote", "[dialog][cli]") {
+  const fs::path dir = temp("imagenes"), page = dir / "t.html";
+  fs::remove_all(dir);
+  const Ran r = chat("--lang es --svg " + dir.string() + " --html " + page.string(),
+                     "Robot1, empuja la caja azul al este!\n");
+  REQUIRE(r.status == 0);
+  CHECK(r.err.find("ecg chat: 2 imágenes en " + dir.string()) != std::string::npos);
+  CHECK(r.err.find("la transcripción con los análisis está en " + page.string()) !=
+        std::string::npos);
+  CHECK(r.err.find("pictures") == std::string::npos);
+  const std::string svg = slurp(dir / "scene-000.svg");  // the axes in the same words
+  CHECK(svg.find("x (m), este →") != std::string::npos);
+  CHECK(svg.find("y (m), norte ↑") != std::string::npos);
+  // A page that cannot be written is said so in the same words.
+  const Ran folder = chat("--lang es --html " + dir.string(), "");
+  CHECK(folder.status == 2);
+  CHECK(folder.err.find(dir.string() + " es una carpeta") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("ecg chat --lang es explains an analysis in Spanish", "[dialog][cli]") {
+  const Ran r = chat("--lang es", "empuja la caja frobnica\n:why\n");
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("palabra desconocida 'frobnica' en la posición 4") != std::string::npos);
+  CHECK(r.out.find("(omitido: ") != std::string::npos);
+  // (The n-tuple's `missing` keeps the analyzer's own message: it is data, not a reply.)
+  CHECK(r.out.find("\n  unknown word") == std::string::npos);
+  CHECK(r.out.find("left out") == std::string::npos);
+}
+
 TEST_CASE("ecg chat: unusable arguments are refused clearly", "[dialog][cli]") {
   Ran r = chat("-w /nonexistent/world.json");
   CHECK(r.status == 2);

@@ -58,6 +58,10 @@ constexpr Table<Wh, 5> kWh{{{"where", Wh::where},
                             {"how_far", Wh::how_far}}};
 constexpr Table<Activity, 2> kActivities{
     {{"completed", Activity::completed}, {"ongoing", Activity::ongoing}}};
+constexpr Table<Qualifier, 4> kQualifiers{{{"color", Qualifier::color},
+                                           {"size", Qualifier::size},
+                                           {"location", Qualifier::location},
+                                           {"degree", Qualifier::degree}}};
 constexpr Table<Unmatched, 4> kUnmatched{{{"no_analysis", Unmatched::no_analysis},
                                           {"no_meaning", Unmatched::no_meaning},
                                           {"no_template", Unmatched::no_template},
@@ -196,6 +200,10 @@ std::span<const Named<Activity>> names() {
   return kActivities;
 }
 template <>
+std::span<const Named<Qualifier>> names() {
+  return kQualifiers;
+}
+template <>
 std::span<const Named<Unmatched>> names() {
   return kUnmatched;
 }
@@ -205,7 +213,8 @@ std::span<const Named<Relation>> names() {
 }
 
 json to_json(const ObjectDescriptor& d) {
-  json j{{"type", d.type}};
+  json j = json::object();
+  if (!d.type.empty()) j["type"] = d.type;
   if (d.stated.givenness || d.givenness != Givenness::unspecified)
     j["givenness"] = name(d.givenness);
   if (d.stated.number || d.number != Number::singular) j["number"] = name(d.number);
