@@ -37,6 +37,10 @@ if(CONSTRUE_SANITIZE)
   # within CI's budget. -g1 gives the reports file:line for little cost.
   add_compile_options(-O1 -g1 -fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
+  # GCC warns of "maybe uninitialized" values inside libstdc++ and Boost once ASan
+  # instruments them (std::regex, Beast's parser): noise only. After -Wall, so it holds.
+  target_compile_options(construe_warnings INTERFACE
+                         $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
