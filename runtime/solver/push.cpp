@@ -217,6 +217,14 @@ Verdict push_to_goal(const ObjectInfo& box, const Mention& mention, const Locati
     if (auto* v = std::get_if<Verdict>(&meant)) return *v;
     marks.push_back(std::get<std::vector<ObjectInfo>>(meant).front());
   }
+  // A description can name the pushed object as its own goal ("the biggest blue box to
+  // box1" where that box is box1): no push can bring it there.
+  for (const ObjectInfo& mark : marks) {
+    if (mark.name != box.name) continue;
+    Phrase same = push_phrase(outcome::Kind::push_onto_itself, mention);
+    same.place = goal;
+    return refused(std::move(same));
+  }
   const Scene scene = ctx.scene();
   const ObjectInfo robot = ctx.robot_info();
   const std::vector<Footprint> obs = obstacles(scene, {box.name, robot.name});

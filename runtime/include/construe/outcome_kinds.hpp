@@ -204,6 +204,8 @@ enum class Kind : std::uint32_t {
   did_nothing,        // I haven't done anything yet.
   doing_nothing,      // Nothing now; before this, {parts}.
   doing_nothing_yet,  // Nothing now; I haven't done anything yet.
+  // ---- a push whose goal is the object itself, continued
+  push_onto_itself,  // I can't push {object} {place}: they are the same object.
 };
 
 struct KindInfo {
@@ -346,8 +348,9 @@ inline constexpr std::array kKinds{
     KindInfo{"did_nothing", slots()},
     KindInfo{"doing_nothing", slots(S::parts)},
     KindInfo{"doing_nothing_yet", slots()},
+    KindInfo{"push_onto_itself", slots(S::object, S::place)},
 };
-inline constexpr std::uint32_t kKindCount = static_cast<std::uint32_t>(Kind::doing_nothing_yet) + 1;
+inline constexpr std::uint32_t kKindCount = static_cast<std::uint32_t>(Kind::push_onto_itself) + 1;
 static_assert(kKinds.size() == kKindCount, "one KindInfo per Kind, in order");
 
 constexpr const KindInfo& info(Kind k) {
