@@ -9,18 +9,14 @@
 #include "construe/world/sim_world.hpp"
 #include "construe/world/world_file.hpp"
 #include "test_reply_support.hpp"
+#include "test_world_support.hpp"
 
 using namespace construe;
 using nlohmann::json;
 
 namespace {
 
-world::SimWorld default_world() {
-  auto spec =
-      world::load_world(std::filesystem::path(CONSTRUE_SOURCE_DIR) / "corpora/worlds/default.json");
-  REQUIRE(spec.has_value());
-  return world::SimWorld::create(spec.value()).value();
-}
+using construe::testing::default_world;
 
 json ntuple(const std::string& name) {
   std::ifstream in(std::filesystem::path(CONSTRUE_SOURCE_DIR) / "tests/data/ntuples" /

@@ -5,19 +5,13 @@
 
 #include "construe/world/sim_world.hpp"
 #include "construe/world/world_file.hpp"
+#include "test_world_support.hpp"
 
 using namespace construe::world;
 
 namespace {
 
-SimWorld default_world() {
-  auto spec =
-      load_world(std::filesystem::path(CONSTRUE_SOURCE_DIR) / "corpora/worlds/default.json");
-  REQUIRE(spec.has_value());
-  auto w = SimWorld::create(spec.value());
-  REQUIRE(w.has_value());
-  return std::move(w).value();
-}
+using construe::testing::default_world;
 
 // robot1 drives around box2's east side to box4's north face, then pushes it south.
 void push_box4_south(SimWorld& w, double distance) {
