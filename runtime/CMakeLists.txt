@@ -25,7 +25,7 @@ configure_file(include/construe/build_info.hpp.in
 target_include_directories(construe_format INTERFACE ${CMAKE_BINARY_DIR}/generated)
 
 # Lower stages first; a stage links only stages above it in this list.
-set(CONSTRUE_STAGES text request process options table lexicon semspec analyzer specializer world solver reply
+set(CONSTRUE_STAGES text request process options table lexicon semspec analyzer specializer world solver reply app
     dialog corpus store eval coverage serve)
 foreach(stage ${CONSTRUE_STAGES})
   add_subdirectory(${stage})

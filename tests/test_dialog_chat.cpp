@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "construe/dialog/chat.hpp"
+#include "construe/robot/robot_app.hpp"
 #include "support/files.hpp"
 
 using namespace construe;
@@ -28,7 +29,11 @@ dialog::ChatConfig config() {
   c.default_table = [](const std::string& lang) {
     return (fs::path(CONSTRUE_BINARY_DIR) / "share" / (lang + "-robot.ecgt")).string();
   };
-  c.world = small_world();
+  auto factory = robot::factory(small_world());
+  REQUIRE(factory);
+  c.application = std::move(factory).value();
+  c.state_file = small_world();
+  c.default_state = false;
   return c;
 }
 
@@ -39,7 +44,9 @@ dialog::Chat open_chat(dialog::ChatConfig c = config()) {
 }
 
 double x_of(dialog::Chat& chat, const std::string& name) {
-  auto o = chat.session().world().object(name);
+  auto* robot = dynamic_cast<robot::RobotApplication*>(&chat.session().application());
+  REQUIRE(robot);
+  auto o = robot->world().object(name);
   REQUIRE(o);
   return o->pose.x;
 }

@@ -273,3 +273,21 @@ TEST_CASE("ecg chat: unusable arguments are refused clearly", "[dialog][cli]") {
   CHECK(r.status == 0);
   CHECK(r.out.find("--svg") != std::string::npos);
 }
+
+TEST_CASE("ecg chat, run, ntuple and eval refuse an unknown task with the known ones",
+          "[dialog][cli]") {
+  const fs::path exe = test_support::binary("ecg");
+  for (const std::string& command :
+       {std::string("chat"), std::string("run \"push it\""), std::string("ntuple \"push it\""),
+        std::string("analyze \"push it\""), std::string("eval corpora/en-robot --db :memory:")}) {
+    INFO(command);
+    const Ran r = test_support::run_line(exe, command + " --task chess", "");
+    CHECK(r.status == 2);
+    CHECK(r.err.find("unknown task 'chess' (known: robot)") != std::string::npos);
+  }
+  // The default task, named: the same records as without --task.
+  const Ran named = chat("--task robot --json", "Robot1, push the blue box East!\n");
+  const Ran plain = chat("--json", "Robot1, push the blue box East!\n");
+  REQUIRE(named.status == 0);
+  CHECK(named.out == plain.out);
+}

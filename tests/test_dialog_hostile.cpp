@@ -9,7 +9,7 @@
 
 #include "construe/dialog/session.hpp"
 #include "construe/process/process.hpp"
-#include "construe/world/sim_world.hpp"
+#include "construe/robot/robot_app.hpp"
 #include "construe/world/world_file.hpp"
 #include "test_hostile_support.hpp"
 
@@ -43,12 +43,11 @@ TEST_CASE("a sentence cut short by the timeout is answered: I ran out of time",
   REQUIRE(table);
   auto spec = world::load_world(kWorld);
   REQUIRE(spec);
-  auto sim = world::SimWorld::create(spec.value());
-  REQUIRE(sim);
+  auto robot = robot::RobotApplication::create(spec.value());
+  REQUIRE(robot);
   dialog::Options options;
   options.analyzer.timeout_ms = 0;  // every search is over before it starts
-  auto session = dialog::Session::create(
-      table.value(), std::make_unique<world::SimWorld>(std::move(sim).value()), options);
+  auto session = dialog::Session::create(table.value(), std::move(robot).value(), options);
   REQUIRE(session);
   const dialog::Turn turn = session.value().say("Robot1, push the blue box East!");
   CHECK(turn.outcome.reply == "Sorry, I ran out of time on that sentence.");

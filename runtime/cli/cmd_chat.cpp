@@ -1,10 +1,10 @@
-// `ecg chat`: talk to the robot. On a terminal the lines are read with libedit (editing,
-// history); otherwise (a pipe, --script FILE) the dialog is replayed and printed as a
-// transcript, or as one JSON record per line with --json. The loop itself is
+// `ecg chat`: talk to a task's application (the robot by default). On a terminal the lines are read
+// with libedit (editing, history); otherwise (a pipe, --script FILE) the dialog is replayed and
+// printed as a transcript, or as one JSON record per line with --json. The loop itself is
 // dialog::Chat; this file is options and printing.
 //
-//   ecg chat [-t TABLE|--lang en|es] [-w WORLD] [--seed N] [--script FILE] [--json]
-//            [--svg DIR] [--html FILE]
+//   ecg chat [-t TABLE|--lang en|es] [--task NAME] [-w WORLD] [--seed N] [--script FILE]
+//            [--json] [--svg DIR] [--html FILE]
 #include <unistd.h>
 
 #include <fstream>
@@ -14,7 +14,7 @@
 #include "construe/dialog/chat.hpp"
 #include "construe/dialog/explain.hpp"
 #include "construe/dialog/line_reader.hpp"
-#include "construe/world/world_file.hpp"
+#include "tasks.hpp"
 
 namespace construe::cli {
 namespace po = boost::program_options;
@@ -41,7 +41,8 @@ void print_event(const dialog::ChatEvent& ev, const std::string& you, const repl
     // The line and the reply (which may quote the user's words) reach a terminal: control
     // characters are shown as escapes, never sent as they are.
     if (echo) std::cout << you << ": " << terminal_text(ev.line) << '\n';
-    if (ev.kind == Kind::turn) std::cout << terminal_text(ev.speaker) << ": ";
+    if (ev.kind == Kind::turn && !ev.speaker.empty())
+      std::cout << terminal_text(ev.speaker) << ": ";
     std::cout << terminal_text(ev.text);
     if (ev.text.empty() || ev.text.back() != '\n') std::cout << '\n';
     // At the terminal, say where the picture went; a transcript stays the dialog alone.
@@ -82,22 +83,28 @@ int run_chat(Args args) {
       "write an HTML transcript with analyses and pictures");
   std::vector<std::string> positional;
   const char* usage =
-      "ecg chat [-t TABLE|--lang en|es] [-w WORLD] [--seed N] [--script FILE] [--json]\n"
-      "                [--svg DIR] [--html FILE]\n"
-      "Talk to the robot (:help inside lists the commands). Without a terminal, or with\n"
-      "--script, the lines are replayed and printed as a transcript.";
+      "ecg chat [-t TABLE|--lang en|es] [--task NAME] [-w WORLD] [--seed N] [--script FILE]\n"
+      "                [--json] [--svg DIR] [--html FILE]\n"
+      "Talk to the task, the robot by default (:help inside lists the commands). Without a\n"
+      "terminal, or with --script, the lines are replayed and printed as a transcript.";
   if (int rc = parse_args(args, opts, positional, usage); rc >= 0) return rc;
   if (!positional.empty()) {
     std::cerr << "ecg chat: unexpected argument '" << positional.front()
               << "' (a dialog goes in a script: --script FILE)\n";
     return 2;
   }
+  if (!check_task(a.table, "chat")) return 2;
+  const Task& task = *find_task(a.table.task).value();
   dialog::ChatConfig config;
   config.lang = a.table.lang;
   config.table = a.table.table;
-  config.default_table = default_table_path;
-  config.world = a.world.empty() ? world::default_world_path(executable_dir())
-                                 : std::filesystem::path(a.world);
+  config.default_table = [task = task.name](const std::string& lang) {
+    return default_table_path(lang, task);
+  };
+  const std::filesystem::path default_state = task.default_state(executable_dir());
+  config.state_file = a.world.empty() ? default_state : std::filesystem::path(a.world);
+  config.default_state = config.state_file.filename() == default_state.filename();
+  if (task.name != kDefaultTask) config.task = task.name;
   config.seed = a.seed;
   config.svg_dir = a.svg;
   config.html_file = a.html;
@@ -115,6 +122,12 @@ int run_chat(Args args) {
       return 2;
     }
   }
+  auto factory = task.open(config.state_file, a.seed);
+  if (!factory) {
+    std::cerr << "ecg chat: " << factory.error().message << '\n';
+    return 2;
+  }
+  config.application = std::move(factory).value();
   auto chat = dialog::Chat::create(std::move(config));
   if (!chat) {
     std::cerr << "ecg chat: " << chat.error().message << '\n';

@@ -67,7 +67,8 @@ int run_coverage(Args args) {
     title += (title.empty() ? "" : ", ") + c;
   if (use_examples) title += std::string(title.empty() ? "" : " and ") + "the example sentences";
   report.title = title;
-  report.table = table_opts.table.empty() ? default_table_path(table_opts.lang) : table_opts.table;
+  report.table = table_opts.table.empty() ? default_table_path(table_opts.lang, table_opts.task)
+                                          : table_opts.table;
   std::cout << coverage::format_text(report, all);
   if (!html.empty()) {
     std::ofstream out(html, std::ios::binary | std::ios::trunc);

@@ -149,6 +149,8 @@ int parse(Args args, Plan& p) {
       "all: every item does")("seed", po::value(&p.sel.seed)->default_value(1),
                               "the solver's generator for indefinite descriptions");
   if (int rc = parse_args(args, opts, p.sel.corpora, kUsage); rc >= 0) return rc;
+  // The runner's world checks are the robot's (eval/check.hpp): the robot is the one task.
+  if (!check_task(table_opts, "eval")) return 2;
   p.sel.tags = split_tags(tags);
   if (p.sel.world_for != "all" && p.sel.world_for != "needed") {
     std::cerr << "ecg eval: --world-for is all or needed\n";
@@ -176,7 +178,8 @@ int parse(Args args, Plan& p) {
   for (std::string& c : p.sel.corpora)
     c = fs::absolute(c).lexically_normal().string();
   if (p.resume.empty()) {
-    p.sel.table = table_opts.table.empty() ? default_table_path(table_opts.lang) : table_opts.table;
+    p.sel.table = table_opts.table.empty() ? default_table_path(table_opts.lang, table_opts.task)
+                                           : table_opts.table;
     p.sel.table = fs::absolute(p.sel.table).lexically_normal().string();
     if (!p.sel.world.empty()) p.sel.world = fs::absolute(p.sel.world).lexically_normal().string();
   }

@@ -1,13 +1,16 @@
-// `ecg run`: runs requests against a box world and prints one JSON record per request
-// (reply, status, ntuple, actions, world). The requests are sentences or n-tuples:
+// `ecg run`: runs requests against a task's state (the robot's: a box world) and prints one
+// JSON record per request (reply, status, ntuple, and the task's details: the robot's
+// actions and world). The requests are sentences or n-tuples:
 //
-//   ecg run [-t TABLE|--lang en|es] [-w WORLD.json] [--seed N] [--pretty] [SENTENCE ...]
+//   ecg run [-t TABLE|--lang en|es] [--task NAME] [-w WORLD.json] [--seed N] [--pretty]
+//           [SENTENCE ...]
 //   ecg run [-w WORLD.json] [--seed N] [--pretty] --ntuple FILE.json
 //
 // Sentences come from the arguments or one per line of standard input; they go through a
-// dialog session (analyzer, specializer, solver), so a clarification question is answered
-// by the next line. FILE holds one n-tuple, a JSON array of them, or JSON lines ("-" reads
-// stdin), run in order against one world, a fragment answering a clarification.
+// dialog session (analyzer, specializer, the task's application), so a clarification
+// question is answered by the next line. N-tuples go to the robot's solver directly. FILE holds one
+// n-tuple, a JSON array of them, or JSON lines ("-" reads stdin), run in order against one world, a
+// fragment answering a clarification.
 #include <boost/program_options.hpp>
 #include <filesystem>
 #include <fstream>
@@ -22,6 +25,7 @@
 #include "construe/world/located_json.hpp"
 #include "construe/world/sim_world.hpp"
 #include "construe/world/world_file.hpp"
+#include "tasks.hpp"
 
 namespace construe::cli {
 
@@ -64,8 +68,9 @@ std::optional<world::SimWorld> open_world(const std::string& file) {
 }
 
 void print_usage(std::ostream& out, const po::options_description& opts) {
-  out << "usage: ecg run [-t TABLE|--lang en|es] [-w WORLD.json] [--seed N] [--pretty] [SENTENCE "
-         "...]\n"
+  out << "usage: ecg run [-t TABLE|--lang en|es] [--task NAME] [-w WORLD.json] [--seed N] "
+         "[--pretty]\n"
+      << "               [SENTENCE ...]\n"
       << "       ecg run [-w WORLD.json] [--seed N] [--pretty] --ntuple FILE.json\n\n"
       << "Runs sentences (the arguments, or one per line of standard input) or n-tuples (one,\n"
       << "a JSON array, or JSON lines; '-' for stdin) in order against one box world and\n"
@@ -75,14 +80,17 @@ void print_usage(std::ostream& out, const po::options_description& opts) {
 
 }  // namespace
 
-// Sentences through a dialog session; one record each.
+// Sentences through a dialog session with the task's application; one record each.
 int run_sentences(const std::vector<std::string>& sentences, const TableOptions& table_opts,
-                  std::unique_ptr<world::SimWorld> sim, std::uint64_t seed, int indent) {
+                  const app::Factory& make_application, int indent) {
   auto table = open_table(table_opts, "run");
   if (!table) return 2;
-  dialog::Options options;
-  options.seed = seed;
-  auto session = dialog::Session::create(*table, std::move(sim), options);
+  auto application = make_application();
+  if (!application) {
+    std::cerr << "ecg run: " << application.error().message << '\n';
+    return 2;
+  }
+  auto session = dialog::Session::create(*table, std::move(application).value());
   if (!session) {
     std::cerr << "ecg run: " << session.error().message << '\n';
     return 2;
@@ -124,11 +132,18 @@ int run_run(Args args) {
     print_usage(std::cout, opts);
     return 0;
   }
-  auto sim = open_world(vm["world"].as<std::string>());
-  if (!sim) return 2;
   const int indent = vm.count("pretty") ? 2 : -1;
   const std::uint64_t seed = vm["seed"].as<std::uint64_t>();
   if (!vm.count("ntuple")) {
+    if (!check_task(table_opts, "run")) return 2;
+    const Task& task = *find_task(table_opts.task).value();
+    const std::string file = vm["world"].as<std::string>();
+    auto factory = task.open(
+        file.empty() ? task.default_state(executable_dir()) : std::filesystem::path(file), seed);
+    if (!factory) {
+      std::cerr << factory.error().message << '\n';
+      return 2;
+    }
     std::vector<std::string> given;
     if (vm.count("sentence")) given = vm["sentence"].as<std::vector<std::string>>();
     std::vector<std::string> sentences = read_sentences(given, std::cin);
@@ -137,9 +152,10 @@ int run_run(Args args) {
                    "standard input, or --ntuple FILE\n";
       return 2;
     }
-    return run_sentences(sentences, table_opts, std::make_unique<world::SimWorld>(std::move(*sim)),
-                         seed, indent);
+    return run_sentences(sentences, table_opts, factory.value(), indent);
   }
+  auto sim = open_world(vm["world"].as<std::string>());
+  if (!sim) return 2;
   const std::string file = vm["ntuple"].as<std::string>();
   std::string text;
   if (std::string why = read_text(file, text); !why.empty()) {

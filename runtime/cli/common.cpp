@@ -7,6 +7,7 @@
 
 #include "construe/options/options.hpp"
 #include "construe/text/utf8.hpp"
+#include "tasks.hpp"
 
 namespace construe::cli {
 namespace po = boost::program_options;
@@ -21,23 +22,33 @@ void add_table_options(po::options_description& opts, TableOptions& t) {
   opts.add_options()("table,t", po::value<std::string>(&t.table),
                      "the construction table (.ecgt) to use")(
       "lang", po::value<std::string>(&t.lang)->default_value("en"),
-      "en or es: the default robot grammar of that language");
+      "en or es: the default grammar of that language for the task")(
+      "task", po::value<std::string>(&t.task)->default_value(std::string(kDefaultTask)),
+      "the task the dialog is for (robot)");
 }
 
-std::string default_table_path(const std::string& lang) {
-  return (std::filesystem::path(executable_dir()) / ".." / "share" / (lang + "-robot.ecgt"))
+std::string default_table_path(const std::string& lang, std::string_view task) {
+  const std::string file = lang + "-" + std::string(task) + ".ecgt";
+  return (std::filesystem::path(executable_dir()) / ".." / "share" / file)
       .lexically_normal()
       .string();
 }
 
+bool check_task(const TableOptions& t, std::string_view command) {
+  auto task = find_task(t.task);
+  if (!task) std::cerr << "ecg " << command << ": " << task.error().message << '\n';
+  return static_cast<bool>(task);
+}
+
 std::optional<Table> open_table(const TableOptions& t, std::string_view command) {
+  if (!check_task(t, command)) return std::nullopt;
   std::string path = t.table;
   if (path.empty()) {
     if (t.lang != "en" && t.lang != "es") {
       std::cerr << "ecg " << command << ": --lang must be en or es (or give a table with -t)\n";
       return std::nullopt;
     }
-    path = default_table_path(t.lang);
+    path = default_table_path(t.lang, t.task);
   }
   auto table = Table::open(path);
   if (!table) {

@@ -19,15 +19,19 @@
 
 namespace construe::cli {
 
-// -t TABLE / --lang en|es, resolved to a path: an explicit -t wins; otherwise the table the
-// build installed for the language, next to the executable (build/share/<lang>-robot.ecgt).
+// -t TABLE / --lang en|es / --task NAME, resolved to a path: an explicit -t wins; otherwise
+// the table the build installed for the task and language, next to the executable
+// (build/share/<lang>-<task>.ecgt). The task is one of cli/tasks.hpp's.
 struct TableOptions {
   std::string table;
   std::string lang = "en";
+  std::string task = "robot";
 };
 void add_table_options(boost::program_options::options_description& opts, TableOptions& t);
-std::string default_table_path(const std::string& lang);
-// Opens the table; on failure prints the reason and returns nothing.
+std::string default_table_path(const std::string& lang, std::string_view task = "robot");
+// Whether the task is known; if not, prints why (with the known ones) and returns false.
+bool check_task(const TableOptions& t, std::string_view command);
+// Opens the table (after check_task); on failure prints the reason and returns nothing.
 std::optional<Table> open_table(const TableOptions& t, std::string_view command);
 
 // Parses `args` (options plus free positional words collected in `positional`). Returns -1

@@ -8,12 +8,8 @@
 #include <system_error>
 
 #include "construe/dialog/explain.hpp"
-#include "construe/dialog/recorder.hpp"
-#include "construe/dialog/scene_svg.hpp"
 #include "construe/reply/reply.hpp"
 #include "construe/text/strings.hpp"
-#include "construe/world/sim_world.hpp"
-#include "construe/world/world_file.hpp"
 #include "html.hpp"
 
 namespace construe::dialog {
@@ -23,40 +19,6 @@ using construe::text::trim;
 using nlohmann::json;
 
 namespace {
-
-// "red box", "caja roja": a world object's type and colour in the reply file's words.
-std::string object_words(const reply::Replies& replies, const world::ObjectInfo& obj) {
-  solver::ObjectDescriptor d;
-  d.type = obj.type;
-  if (!obj.color.empty()) d.color = obj.color;
-  return reply::describe(replies, d);
-}
-
-// A number with one decimal, a point and a length as the reply file's settings write them.
-std::string number_text(const reply::Replies& replies, double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", v);
-  std::string text = buf;
-  const std::string decimal = reply::word(replies, "setting", "decimal");
-  if (const std::size_t dot = text.find('.'); dot != std::string::npos && !decimal.empty())
-    text.replace(dot, 1, decimal);
-  return text;
-}
-std::string setting_text(const reply::Replies& replies, std::string_view setting,
-                         std::string_view plain, const TextFields& fields) {
-  std::string text = reply::word(replies, "setting", setting);
-  if (text.empty()) text = plain;
-  for (const auto& [name, value] : fields) {
-    const std::string slot = "{" + std::string(name) + "}";
-    if (const std::size_t at = text.find(slot); at != std::string::npos)
-      text.replace(at, slot.size(), value);
-  }
-  return text;
-}
-std::string pos_text(const reply::Replies& replies, double x, double y) {
-  return setting_text(replies, "point", "({x}, {y})",
-                      {{"x", number_text(replies, x)}, {"y", number_text(replies, y)}});
-}
 
 // Writes a file whole, through a temporary name so that a reader never sees half of it.
 // Returns "" or why it could not, in the words of `replies` (the system's reason inside);
@@ -88,12 +50,10 @@ std::string write_file(const reply::Replies& replies, const std::filesystem::pat
 
 struct Chat::State {
   ChatConfig config;
-  world::WorldSpec spec;
   std::map<std::string, std::unique_ptr<Table>> tables;  // by path; sessions refer to them
   std::string lang;
   const Table* table = nullptr;
   std::optional<Session> session;
-  RecordingWorld* recorder = nullptr;  // the session's world
   std::optional<Turn> last;
   const Table* last_table = nullptr;
   std::vector<std::string> script;
@@ -127,53 +87,30 @@ Result<const Table*, Error> table_for(State& s, const std::string& lang) {
   return t;
 }
 
-// A new session in `table`; the world starts from the file, or from `keep` when given.
-Result<bool, Error> start_session(State& s, const Table* table, const world::Snapshot* keep) {
-  auto sim = world::SimWorld::create(s.spec);
-  if (!sim) return Error{sim.error().pointer + ": " + sim.error().message};
-  auto inner = std::make_unique<world::SimWorld>(std::move(sim).value());
-  if (keep) inner->restore(*keep);
-  auto recording = std::make_unique<RecordingWorld>(std::move(inner));
-  RecordingWorld* recorder = recording.get();
-  Options options;
-  options.seed = s.config.seed;
-  auto session = Session::create(*table, std::move(recording), options);
+// A new session in `table`; the application starts afresh, or from `keep` when given.
+Result<bool, Error> start_session(State& s, const Table* table, const app::Snapshot* keep) {
+  if (!s.config.application) return Error{"a chat needs an application"};
+  auto application = s.config.application();
+  if (!application) return application.error();
+  if (keep) application.value()->restore(*keep);
+  auto session = Session::create(*table, std::move(application).value());
   if (!session) return session.error();
   s.session.emplace(std::move(session).value());
-  s.recorder = recorder;
   s.table = table;
   return true;
 }
 
-std::string default_robot(world::RobotApi& w) {
-  for (const world::ObjectInfo& o : w.objects()) {
-    if (o.body == world::BodyKind::robot) return o.name;
-  }
-  return "robot";
-}
-
-// Who answers: the robot the request addressed, else the one that acted, else the first.
-std::string speaker_of(const Turn& t, world::RobotApi& w) {
+// Who answers, as the application says, for the request acted on.
+std::string speaker_of(const Turn& t, const app::Application& a) {
   const json& nt = t.outcome.ntuple.is_object() ? t.outcome.ntuple : t.ntuple;
-  if (nt.is_object() && nt.contains("addressee")) {
-    const json& a = nt["addressee"];
-    if (a.is_object() && a.contains("referent") && a["referent"].is_string()) {
-      std::string name = a["referent"].get<std::string>();
-      if (w.object(name)) return name;
-    }
-  }
-  if (!t.outcome.actions.empty()) return t.outcome.actions.front().robot;
-  return default_robot(w);
+  return a.speaker(t.outcome, nt);
 }
 
-// Draws the world now with the recorded tracks; writes it when --svg is on.
-std::string picture(State& s, const std::string& name, const SceneText& text, ChatEvent* ev) {
+// The application's picture of its state now; written when --svg is on.
+std::string picture(State& s, const std::string& name, const app::PictureText& text,
+                    ChatEvent* ev) {
   if (s.config.svg_dir.empty() && s.config.html_file.empty()) return {};
-  world::RobotApi& w = s.session->world();
-  SceneText with_legend = text;
-  with_legend.legend = scene_legend(s.session->replies());
-  with_legend.axes = scene_axes(s.session->replies());
-  std::string svg = scene_svg(w.room(), w.objects(), s.recorder->tracks(), with_legend);
+  std::string svg = s.session->application().picture(s.session->replies(), text);
   if (!s.config.svg_dir.empty()) {
     const std::filesystem::path file = s.config.svg_dir / (name + ".svg");
     if (std::string e = write_file(s.session->replies(), file, svg); e.empty()) {
@@ -204,18 +141,17 @@ ChatEvent say(State& s, const std::string& line) {
   ChatEvent ev;
   ev.kind = ChatEvent::Kind::turn;
   ev.line = line;
-  s.recorder->begin_turn();
   Turn turn = s.session->say(line);
   ++s.turns;
-  ev.speaker = speaker_of(turn, s.session->world());
+  ev.speaker = speaker_of(turn, s.session->application());
   ev.text = turn.outcome.reply;
   ev.record = turn.record();
   std::string svg;
-  if (turn.outcome.status == solver::Status::done) {
-    SceneText text{chat_text(s.session->replies(), "turn_caption",
-                             {{"n", std::to_string(s.turns)}, {"line", line}}),
-                   ev.speaker + ": " + ev.text,
-                   {}};
+  if (turn.outcome.status == app::Status::done) {
+    const std::string who = ev.speaker.empty() ? "" : ev.speaker + ": ";
+    app::PictureText text{chat_text(s.session->replies(), "turn_caption",
+                                    {{"n", std::to_string(s.turns)}, {"line", line}}),
+                          who + ev.text};
     svg = picture(s, turn_name(s.turns), text, &ev);
   }
   if (s.html) s.html->add_turn(*s.table, turn, s.session->replies(), ev.speaker, svg);
@@ -224,11 +160,11 @@ ChatEvent say(State& s, const std::string& line) {
   return ev;
 }
 
-// A change of the world that is not a turn (:undo, :reset): a picture of the result.
-void world_changed(State& s, ChatEvent& ev, const char* suffix, const std::string& what) {
+// A change of the state that is not a turn (:undo, :reset): a picture of the result.
+void state_changed(State& s, ChatEvent& ev, const char* suffix, const std::string& what) {
   const std::string caption = chat_text(s.session->replies(), "after_turn",
                                         {{"n", std::to_string(s.turns)}, {"what", what}});
-  std::string svg = picture(s, turn_name(s.turns, suffix), {caption, "", {}}, &ev);
+  std::string svg = picture(s, turn_name(s.turns, suffix), {caption, ""}, &ev);
   if (s.html) s.html->add_command(s.session->replies(), ev.line, ev.text);
   if (s.html && !svg.empty()) s.html->add_scene(what, svg);
 }
@@ -236,7 +172,8 @@ void world_changed(State& s, ChatEvent& ev, const char* suffix, const std::strin
 // What the chat says to one of its commands, in the words of the session's table.
 std::string said(const State& s, outcome::Kind k, std::string detail = "",
                  std::vector<std::string> names = {}) {
-  solver::Phrase p = solver::phrase(k);
+  app::Phrase p;
+  p.kind = k;
   p.detail = std::move(detail);
   p.names = std::move(names);
   return reply::render(s.session->replies(), {p});
@@ -246,7 +183,7 @@ std::string said(const State& s, outcome::Kind k, std::string detail = "",
 std::string do_lang(State& s, const std::string& lang) {
   auto table = table_for(s, lang);
   if (!table) return said(s, outcome::Kind::chat_cannot_switch, table.error().message, {lang});
-  const world::Snapshot now = s.session->world().snapshot();
+  const app::Snapshot now = s.session->application().snapshot();
   auto started = start_session(s, table.value(), &now);
   if (!started) return said(s, outcome::Kind::chat_cannot_switch, started.error().message, {lang});
   s.lang = lang;
@@ -255,7 +192,8 @@ std::string do_lang(State& s, const std::string& lang) {
 
 std::string script_of(const State& s) {
   std::string out = "# ecg chat script (replay: ecg chat --script FILE";
-  if (s.config.world.filename() != "default.json") out += " -w " + s.config.world.string();
+  if (!s.config.task.empty()) out += " --task " + s.config.task;
+  if (!s.config.default_state) out += " -w " + s.config.state_file.string();
   if (!s.config.table.empty()) out += " -t " + s.config.table;
   if (s.config.seed != 1) out += " --seed " + std::to_string(s.config.seed);
   out += ")\n";
@@ -279,11 +217,11 @@ ChatEvent command(State& s, const std::string& line) {
   if (name == ":why") {
     ev.text = s.last ? why_text(*s.last_table, *s.last) : said(s, K::chat_nothing_said);
   } else if (name == ":world") {
-    ev.text = world_table(s.session->world().objects(), s.session->replies());
+    ev.text = s.session->application().state_table(s.session->replies());
   } else if (name == ":undo") {
     if (s.session->undo()) {
       ev.text = said(s, K::chat_undone);
-      world_changed(s, ev, "-undo", "undone");
+      state_changed(s, ev, "-undo", "undone");
       html_done = true;
     } else {
       ev.text = said(s, K::chat_nothing_to_undo);
@@ -308,7 +246,7 @@ ChatEvent command(State& s, const std::string& line) {
     ev.text =
         started ? said(s, K::chat_reset) : said(s, K::chat_cannot_reset, started.error().message);
     if (started) {
-      world_changed(s, ev, "-reset", chat_text(s.session->replies(), "reset_scene"));
+      state_changed(s, ev, "-reset", chat_text(s.session->replies(), "reset_scene"));
       html_done = true;
     }
   } else {
@@ -330,9 +268,6 @@ Result<Chat, Error> Chat::create(ChatConfig config) {
   auto s = std::make_unique<State>();
   s->config = std::move(config);
   s->lang = s->config.lang;
-  auto spec = world::load_world(s->config.world);
-  if (!spec) return Error{spec.error().text()};
-  s->spec = std::move(spec).value();
   auto table = table_for(*s, s->lang);
   if (!table) return table.error();
   if (auto started = start_session(*s, table.value(), nullptr); !started) return started.error();
@@ -343,9 +278,9 @@ Result<Chat, Error> Chat::create(ChatConfig config) {
       return Error{"cannot make the folder " + s->config.svg_dir.string() + ": " + ec.message()};
   }
   const reply::Replies& words = s->session->replies();
-  const TextFields world{{"world", s->config.world.filename().string()}};
-  if (!s->config.html_file.empty()) s->html.emplace(chat_text(words, "page_title", world));
-  SceneText start{chat_text(words, "start_caption", world), "", {}};
+  const TextFields state{{"world", s->config.state_file.filename().string()}};
+  if (!s->config.html_file.empty()) s->html.emplace(chat_text(words, "page_title", state));
+  app::PictureText start{chat_text(words, "start_caption", state), ""};
   std::string svg = picture(*s, "scene-000", start, nullptr);
   if (s->html && !svg.empty()) s->html->add_scene(chat_text(words, "start_scene"), svg);
   save_html(*s);
@@ -392,21 +327,12 @@ std::string Chat::banner() const {
   const State& s = *state_;
   const reply::Replies& words = s.session->replies();
   std::ostringstream o;
-  o << chat_text(words, "banner",
-                 {{"language", chat_text(words, "language")}, {"world", s.config.world.string()}})
+  o << chat_text(
+           words, "banner",
+           {{"language", chat_text(words, "language")}, {"world", s.config.state_file.string()}})
     << '\n';
-  for (const world::ObjectInfo& obj : s.recorder->objects()) {
-    TextFields fields{{"name", obj.name}, {"position", pos_text(words, obj.pose.x, obj.pose.y)}};
-    if (obj.body == world::BodyKind::robot) {
-      fields.emplace_back("heading", heading_text(obj.pose.yaw, words));
-      o << chat_text(words, "robot_line", fields) << '\n';
-    } else {
-      fields.emplace_back(
-          "size", setting_text(words, "metres", "{n} m", {{"n", number_text(words, obj.size)}}));
-      fields.emplace_back("description", object_words(words, obj));
-      o << chat_text(words, "object_line", fields) << '\n';
-    }
-  }
+  for (const std::string& line : s.session->application().banner_lines(words))
+    o << line << '\n';
   o << chat_text(words, "hint") << '\n';
   return o.str();
 }

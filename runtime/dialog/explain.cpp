@@ -46,15 +46,6 @@ std::string fixed(double v, int digits) {
   return buf;
 }
 
-std::string pad(std::string s, std::size_t width) {
-  // Column widths count characters, not bytes (names may hold accented letters).
-  std::size_t chars = 0;
-  for (unsigned char c : s)
-    chars += (c & 0xC0) != 0x80;
-  if (chars < width) s.append(width - chars, ' ');
-  return s;
-}
-
 // The type a schema declares for one of its roles, if it declares one.
 std::optional<TypeId> declared_type(const SemSpec& s, std::uint32_t node, StringId role) {
   const TypeId t = s.node(node).type;
@@ -159,14 +150,6 @@ std::string json_text(const nlohmann::json& j, int indent) {
   return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
-std::string heading_text(double yaw, const reply::Replies& replies) {
-  double deg = std::fmod(world::degrees(yaw), 360.0);
-  if (deg < 0) deg += 360.0;
-  const int point = static_cast<int>(std::lround(deg / 45.0)) % 8;
-  const std::string name = reply::word(replies, "heading", std::to_string(point * 45));
-  return fixed(deg, 0) + "°" + (name.empty() ? "" : " (" + name + ")");
-}
-
 std::string chat_text(const reply::Replies& replies, std::string_view key,
                       const TextFields& fields) {
   std::string text = reply::word(replies, "chat", key);
@@ -181,40 +164,6 @@ std::string chat_text(const reply::Replies& replies, std::string_view key,
     }
   }
   return text;
-}
-
-std::vector<std::string> scene_legend(const reply::Replies& replies) {
-  return {chat_text(replies, "legend_path"), chat_text(replies, "legend_pushed"),
-          chat_text(replies, "legend_robot"), chat_text(replies, "legend_grid")};
-}
-
-std::vector<std::string> scene_axes(const reply::Replies& replies) {
-  return {chat_text(replies, "axis_x"), chat_text(replies, "axis_y"),
-          chat_text(replies, "compass_north")};
-}
-
-std::string world_table(const std::vector<world::ObjectInfo>& objects,
-                        const reply::Replies& replies) {
-  constexpr std::size_t kWidths[] = {10, 8, 8, 7, 8, 8};
-  std::istringstream names(chat_text(replies, "columns"));
-  std::string headings, heading;
-  for (std::size_t i = 0; names >> heading; ++i)
-    headings += i < std::size(kWidths) ? pad(heading, kWidths[i]) : heading + " ";
-  while (!headings.empty() && headings.back() == ' ')
-    headings.pop_back();
-  std::ostringstream o;
-  o << headings << '\n';
-  for (const world::ObjectInfo& obj : objects) {
-    // The world file's type and colour names, in the reply file's words where it has them.
-    std::string type = reply::word(replies, "noun", obj.type);
-    std::string colour = obj.color.empty() ? "-" : reply::word(replies, "adjective", obj.color);
-    if (type.empty()) type = obj.type;
-    if (colour.empty()) colour = obj.color;
-    o << pad(obj.name, 10) << pad(type, 8) << pad(colour, 8) << pad(fixed(obj.size, 2), 7)
-      << pad(fixed(obj.pose.x, 2), 8) << pad(fixed(obj.pose.y, 2), 8)
-      << heading_text(obj.pose.yaw, replies) << '\n';
-  }
-  return o.str();
 }
 
 }  // namespace construe::dialog

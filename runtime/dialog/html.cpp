@@ -4,7 +4,6 @@
 #include <sstream>
 
 #include "construe/dialog/explain.hpp"
-#include "construe/dialog/scene_svg.hpp"
 #include "construe/process/process.hpp"
 #include "construe/text/markup.hpp"
 
@@ -21,7 +20,7 @@ h1 { font-size: 1.5em; }
 .comment { color: #666; font-style: italic; margin: 1.5em 0 0.5em; }
 .turn, .command, .scene { border-top: 1px solid #ddd; padding: 0.6em 0; }
 .you b { color: #1d4f91; }
-.robot b { color: #2a6b2a; }
+.answerer b { color: #2a6b2a; }
 .status { font-size: 0.8em; color: #888; margin-left: 0.5em; }
 pre { background: #f6f6f3; padding: 0.6em; overflow-x: auto; font-size: 0.85em; }
 details { margin: 0.3em 0; }
@@ -105,7 +104,7 @@ void HtmlTranscript::add_turn(const Table& table, const Turn& turn, const reply:
                               std::string_view speaker, std::string_view scene) {
   std::ostringstream s;
   s << "<div class=\"turn\">" << speaker_line(chat_text(words, "you"), turn.input, "you")
-    << speaker_line(speaker, turn.outcome.reply, "robot", solver::to_string(turn.outcome.status));
+    << speaker_line(speaker, turn.outcome.reply, "answerer", app::to_string(turn.outcome.status));
   s << "<details><summary>" << h(chat_text(words, "analysis")) << "</summary>";
   if (turn.analysis.analyses.empty()) {
     s << "<pre>" << h(why_text(table, turn)) << "</pre>";

@@ -5,7 +5,6 @@
 
 #include "construe/dialog/understand.hpp"
 #include "construe/reply/reply.hpp"
-#include "construe/solver/reference_query.hpp"
 #include "construe/specializer/discourse.hpp"
 #include "construe/specializer/specializer.hpp"
 
@@ -27,39 +26,43 @@ std::vector<std::string> words_at(const AnalysisResult& r,
   return words;
 }
 
-solver::Phrase with_detail(outcome::Kind k, std::string detail) {
-  solver::Phrase p = solver::phrase(k);
+app::Phrase phrase(outcome::Kind k) {
+  app::Phrase p;
+  p.kind = k;
+  return p;
+}
+
+app::Phrase with_detail(outcome::Kind k, std::string detail) {
+  app::Phrase p = phrase(k);
   p.detail = std::move(detail);
   return p;
 }
 
 // What to say of an utterance the language side could not turn into a request.
-solver::Phrase not_understood(const AnalysisResult& r, std::string_view input) {
+app::Phrase not_understood(const AnalysisResult& r, std::string_view input) {
   using K = outcome::Kind;
-  if (input.find_first_not_of(" \t\r\n") == std::string_view::npos)
-    return solver::phrase(K::say_something);
+  if (input.find_first_not_of(" \t\r\n") == std::string_view::npos) return phrase(K::say_something);
   if (!r.error.empty() && r.tokens.empty()) return with_detail(K::unreadable, r.error);
   // A search cut short by a limit: the sentence may well be fine, so say what happened.
-  if (!r.ok && r.stopped_by == "timeout") return solver::phrase(K::out_of_time);
+  if (!r.ok && r.stopped_by == "timeout") return phrase(K::out_of_time);
   if (!r.ok && !r.stopped_by.empty()) return with_detail(K::limit_stopped, r.stopped_by);
   if (!r.unknown_words.empty()) {
-    solver::Phrase p =
-        solver::phrase(r.unknown_words.size() > 1 ? K::unknown_words : K::unknown_word);
+    app::Phrase p = phrase(r.unknown_words.size() > 1 ? K::unknown_words : K::unknown_word);
     p.names = words_at(r, r.unknown_words);
     return p;
   }
   if (!r.error.empty() && !r.uncovered) return with_detail(K::analysis_failed, r.error);
   if (r.partial && !r.left_out.empty()) {
-    solver::Phrase p = solver::phrase(K::understood_part);
+    app::Phrase p = phrase(K::understood_part);
     p.names = words_at(r, r.left_out);
     return p;
   }
-  return solver::phrase(K::not_understood);
+  return phrase(K::not_understood);
 }
 
 }  // namespace
 
-solver::TypeOracle make_oracle(const Table& t) {
+app::TypeOracle make_oracle(const Table& t) {
   auto names = std::make_shared<std::unordered_map<std::string, TypeId>>();
   const format::LatticeRecord& l = t.lattice(format::Lattice::Ontology);
   for (TypeId id = l.first_type; id < l.first_type + l.count; ++id) {
@@ -84,26 +87,24 @@ AnalyzerOptions best_meaning_only(AnalyzerOptions o) {
 }  // namespace
 
 struct Session::State {
-  State(const Table& t, std::unique_ptr<world::RobotApi> w, Options o, Specializer s)
+  State(const Table& t, std::unique_ptr<app::Application> a, Options o, Specializer s)
       : table(t),
-        world(std::move(w)),
+        application(std::move(a)),
         options(o),
         analyzer(t, best_meaning_only(o.analyzer)),
         specializer(std::move(s)),
         discourse(t, specializer.task()),
         oracle(make_oracle(t)),
-        replies(reply::load_replies(t)),
-        solver_session(o.seed) {}
+        replies(reply::load_replies(t)) {}
   const Table& table;
-  std::unique_ptr<world::RobotApi> world;
+  std::unique_ptr<app::Application> application;
   Options options;
   Analyzer analyzer;
   Specializer specializer;
   Discourse discourse;
-  solver::TypeOracle oracle;
+  app::TypeOracle oracle;
   reply::Replies replies;
-  solver::Session solver_session;
-  std::vector<world::Snapshot> undo;
+  std::vector<app::Snapshot> undo;
 };
 
 Session::Session(std::unique_ptr<State> s) : state_(std::move(s)) {}
@@ -111,23 +112,27 @@ Session::~Session() = default;
 Session::Session(Session&&) noexcept = default;
 Session& Session::operator=(Session&&) noexcept = default;
 
-Result<Session, Error> Session::create(const Table& table, std::unique_ptr<world::RobotApi> world,
+Result<Session, Error> Session::create(const Table& table,
+                                       std::unique_ptr<app::Application> application,
                                        Options options) {
-  if (!world) return Error{"a dialog needs a world"};
+  if (!application) return Error{"a dialog needs an application"};
   auto specializer = Specializer::create(table);
   if (!specializer) return specializer.error();
-  auto state =
-      std::make_unique<State>(table, std::move(world), options, std::move(specializer).value());
+  auto state = std::make_unique<State>(table, std::move(application), options,
+                                       std::move(specializer).value());
   return Session(std::move(state));
 }
 
-world::RobotApi& Session::world() {
-  return *state_->world;
+app::Application& Session::application() {
+  return *state_->application;
+}
+const app::Application& Session::application() const {
+  return *state_->application;
 }
 const Table& Session::table() const {
   return state_->table;
 }
-const solver::TypeOracle& Session::type_oracle() const {
+const app::TypeOracle& Session::type_oracle() const {
   return state_->oracle;
 }
 const reply::Replies& Session::replies() const {
@@ -138,32 +143,38 @@ Turn Session::say(std::string_view utterance) {
   State& s = *state_;
   Turn turn;
   turn.input = std::string(utterance);
-  const ReferenceQuery refs = solver::make_reference_query(*s.world, s.oracle);
+  app::Application& a = *s.application;
+  a.begin_turn();
+  const ReferenceQuery refs = a.reference_query(s.oracle);
   Understood u = understand(s.analyzer, s.specializer, s.discourse, utterance, &refs);
   turn.analysis = std::move(u.analysis);
   turn.ntuple = std::move(u.ntuple);
   turn.analysis_us = u.analysis_us;
   turn.specialization_us = u.specialization_us;
   auto t2 = std::chrono::steady_clock::now();
-  world::Snapshot before = s.world->snapshot();
-  turn.outcome = u.request ? solver::solve(u.request.value(), *s.world, s.solver_session, s.oracle)
-                           : solver::refused_ntuple(u.request.error(), *s.world);
+  app::Snapshot before = a.snapshot();
+  turn.outcome =
+      u.request ? a.carry_out(u.request.value(), s.oracle) : a.refused_ntuple(u.request.error());
   const auto is = [&u](request::PredicateType t) {
     return u.request && u.request.value().type == t;
   };
-  if (is(request::PredicateType::not_understood))
+  // What the language side did not understand the engine refuses in its own words, whatever
+  // the application made of it (it was told, so that it can drop an open question).
+  if (is(request::PredicateType::not_understood)) {
+    turn.outcome.status = app::Status::error;
     turn.outcome.said = {not_understood(turn.analysis, utterance)};
+  }
   turn.outcome.reply = reply::render(s.replies, turn.outcome.said);
-  if (turn.outcome.status == solver::Status::done) {
+  if (turn.outcome.status == app::Status::done) {
     s.undo.push_back(std::move(before));
     if (s.undo.size() > s.options.undo_depth) s.undo.erase(s.undo.begin());
   }
-  // A clarification answered through the solver completes the pending request: its
+  // A clarification answered by the application completes the pending request: its
   // descriptors become referents for what follows.
   if (is(request::PredicateType::fragment) && turn.outcome.ntuple.is_object()) {
     s.discourse.remember(turn.outcome.ntuple);
   }
-  for (const solver::Grounding& g : turn.outcome.grounded)
+  for (const app::Grounding& g : turn.outcome.grounded)
     s.discourse.ground(g.pointer, g.object);
   turn.solving_us = micros_since(t2);
   return turn;
@@ -172,13 +183,13 @@ Turn Session::say(std::string_view utterance) {
 bool Session::undo() {
   State& s = *state_;
   if (s.undo.empty()) return false;
-  s.world->restore(s.undo.back());
+  s.application->restore(s.undo.back());
   s.undo.pop_back();
   return true;
 }
 
 json Turn::record() const {
-  json j = solver::to_json(outcome);
+  json j = app::to_json(outcome);
   j["input"] = input;
   j["ntuple"] = outcome.ntuple.is_object() ? outcome.ntuple : ntuple;
   json a{{"ok", analysis.ok}, {"partial", analysis.partial}};

@@ -16,7 +16,7 @@ double micros_since(Clock::time_point t0) {
 }  // namespace
 
 Understood understand(Analyzer& analyzer, const Specializer& specializer, Discourse& discourse,
-                      std::string_view sentence, const ReferenceQuery* world) {
+                      std::string_view sentence, const ReferenceQuery* objects) {
   Understood u;
   const auto t0 = Clock::now();
   u.analysis = analyzer.analyze(sentence);
@@ -24,7 +24,7 @@ Understood understand(Analyzer& analyzer, const Specializer& specializer, Discou
   const auto t1 = Clock::now();
   if (u.analysis.ok && !u.analysis.analyses.empty()) {
     Resolved r = discourse.read(
-        specializer.specialize(u.analysis.analyses.front().semspec, sentence), world);
+        specializer.specialize(u.analysis.analyses.front().semspec, sentence), objects);
     u.ntuple = std::move(r.ntuple);
     u.request = std::move(r.request);
   } else {

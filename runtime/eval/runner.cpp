@@ -11,11 +11,10 @@
 
 #include "construe/dialog/session.hpp"
 #include "construe/dialog/understand.hpp"
-#include "construe/solver/reference_query.hpp"
+#include "construe/robot/robot_app.hpp"
 #include "construe/solver/solver.hpp"
 #include "construe/specializer/discourse.hpp"
 #include "construe/specializer/specializer.hpp"
-#include "construe/world/sim_world.hpp"
 
 namespace construe::eval {
 namespace {
@@ -33,16 +32,16 @@ double micros_since(Clock::time_point t0) {
 // as no earlier turn of it changed the world (items with several turns have solver
 // expectations and run in full).
 struct LanguageOnly {
-  LanguageOnly(const Table& t, Specializer s, world::SimWorld w)
+  LanguageOnly(const Table& t, Specializer s, std::unique_ptr<app::Application> a)
       : analyzer(t),
         specializer(std::move(s)),
         discourse(t, specializer.task()),
-        world(std::make_unique<world::SimWorld>(std::move(w))),
-        refs(solver::make_reference_query(*world, dialog::make_oracle(t))) {}
+        application(std::move(a)),
+        refs(application->reference_query(dialog::make_oracle(t))) {}
   Analyzer analyzer;
   Specializer specializer;
   Discourse discourse;
-  std::unique_ptr<world::SimWorld> world;
+  std::unique_ptr<app::Application> application;
   ReferenceQuery refs;
 
   Observation say(const std::string& utterance) {
@@ -56,13 +55,16 @@ struct LanguageOnly {
   }
 };
 
-Observation observe(dialog::Session& session, const std::string& utterance) {
+// A turn through the session; the world around it from the robot application the session
+// holds (the world checks are the robot's).
+Observation observe(dialog::Session& session, const world::RobotApi& world,
+                    const std::string& utterance) {
   Observation o;
-  o.before = session.world().objects();
+  o.before = world.objects();
   dialog::Turn turn = session.say(utterance);
-  o.after = session.world().objects();
+  o.after = world.objects();
   o.solved = true;
-  o.status = std::string(solver::to_string(turn.outcome.status));
+  o.status = std::string(app::to_string(turn.outcome.status));
   o.reply = turn.outcome.reply;
   o.record = turn.record();
   o.analysis_us = turn.analysis_us;
@@ -83,25 +85,23 @@ Result<std::vector<Observation>, Error> run_turns(const Config& config, const co
     if (!lang || &lang->analyzer.table() != config.table) {
       auto spec = Specializer::create(*config.table);
       if (!spec) return spec.error();
-      auto sim = world::SimWorld::create(config.world);
-      if (!sim) return Error{"the world: " + sim.error().pointer + ": " + sim.error().message};
+      auto robot = robot::RobotApplication::create(config.world, config.seed);
+      if (!robot) return Error{"the world: " + robot.error().message};
       lang = std::make_unique<LanguageOnly>(*config.table, std::move(spec).value(),
-                                            std::move(sim).value());
+                                            std::move(robot).value());
     }
     lang->discourse.clear();  // each item is a dialog of its own
     for (const corpus::Turn& t : item.turns)
       out.push_back(lang->say(t.utterance));
     return out;
   }
-  auto sim = world::SimWorld::create(config.world);
-  if (!sim) return Error{"the world: " + sim.error().pointer + ": " + sim.error().message};
-  dialog::Options options;
-  options.seed = config.seed;
-  auto session = dialog::Session::create(
-      *config.table, std::make_unique<world::SimWorld>(std::move(sim).value()), options);
+  auto robot = robot::RobotApplication::create(config.world, config.seed);
+  if (!robot) return Error{"the world: " + robot.error().message};
+  const world::RobotApi& world = robot.value()->world();
+  auto session = dialog::Session::create(*config.table, std::move(robot).value());
   if (!session) return session.error();
   for (const corpus::Turn& t : item.turns)
-    out.push_back(observe(session.value(), t.utterance));
+    out.push_back(observe(session.value(), world, t.utterance));
   return out;
 }
 

@@ -7,7 +7,7 @@ add_library(construe_serve STATIC api.cpp api_dialog.cpp api_grammar.cpp builder
                                   workbench.cpp)
 target_include_directories(construe_serve PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(construe_serve PUBLIC construe_format construe_analyzer construe_world
-                      Boost::headers PRIVATE construe_dialog construe_eval construe_coverage
+                      Boost::headers PRIVATE construe_dialog construe_robot_app construe_eval construe_coverage
                       construe_corpus construe_process nlohmann_json::nlohmann_json
                       Threads::Threads construe_warnings)
 

@@ -1,12 +1,11 @@
 #include "robot_session.hpp"
 
 #include "construe/analyzer/analysis_json.hpp"
-#include "construe/dialog/explain.hpp"
-#include "construe/dialog/recorder.hpp"
-#include "construe/dialog/scene_svg.hpp"
 #include "construe/dialog/session.hpp"
+#include "construe/robot/robot_app.hpp"
+#include "construe/robot/scene_svg.hpp"
+#include "construe/robot/world_views.hpp"
 #include "construe/solver/solver.hpp"
-#include "construe/world/sim_world.hpp"
 
 namespace construe::serve {
 
@@ -15,18 +14,18 @@ constexpr std::size_t kKeptTurns = 100;
 }
 
 struct RobotSession::Dialog {
-  dialog::RecordingWorld* world = nullptr;  // owned by the session
+  robot::RobotApplication* robot = nullptr;  // owned by the session
   dialog::Session session;
-  std::vector<dialog::Track> tracks;  // of the last turn
+  std::vector<robot::Track> tracks;  // of the last turn
 };
 
 namespace {
 
-Result<std::unique_ptr<dialog::RecordingWorld>, Error> make_world(const world::WorldSpec& spec) {
-  auto sim = world::SimWorld::create(spec);
-  if (!sim) return Error{"world " + sim.error().pointer + ": " + sim.error().message};
-  return std::make_unique<dialog::RecordingWorld>(
-      std::make_unique<world::SimWorld>(std::move(sim).value()));
+Result<std::unique_ptr<robot::RobotApplication>, Error> make_robot(const world::WorldSpec& spec,
+                                                                   std::uint64_t seed) {
+  auto made = robot::RobotApplication::create(spec, seed);
+  if (!made) return Error{"world " + made.error().message};
+  return made;
 }
 
 }  // namespace
@@ -41,22 +40,20 @@ Result<std::unique_ptr<RobotSession>, Error> RobotSession::create(
   s->spec_ = world;
   s->seed_ = seed;
   s->analyzer_ = analyzer;
-  auto w = make_world(world);
-  if (!w) return w.error();
-  auto* recording = w.value().get();
+  auto r = make_robot(world, seed);
+  if (!r) return r.error();
+  auto* robot = r.value().get();
   dialog::Options options;
-  options.seed = seed;
   options.analyzer = analyzer;
-  auto session = dialog::Session::create(*s->table_, std::move(w).value(), options);
+  auto session = dialog::Session::create(*s->table_, std::move(r).value(), options);
   if (!session) return session.error();
-  s->dialog_.reset(new Dialog{recording, std::move(session).value(), {}});
+  s->dialog_.reset(new Dialog{robot, std::move(session).value(), {}});
   return s;
 }
 
 const TurnView& RobotSession::say(std::string_view utterance) {
-  dialog_->world->begin_turn();
   dialog::Turn turn = dialog_->session.say(utterance);
-  dialog_->tracks = dialog_->world->tracks();
+  dialog_->tracks = dialog_->robot->tracks();
   TurnView view;
   view.record = turn.record();
   view.record["turn"] = turns() + 1;
@@ -78,7 +75,7 @@ bool RobotSession::undo() {
 }
 
 nlohmann::json RobotSession::world_json() const {
-  const world::RobotApi& w = *dialog_->world;
+  const world::RobotApi& w = dialog_->robot->world();
   const world::Room& room = w.room();
   nlohmann::json j = solver::world_to_json(w.objects());
   j["room"] = {
@@ -88,10 +85,10 @@ nlohmann::json RobotSession::world_json() const {
 }
 
 std::string RobotSession::scene() const {
-  const world::RobotApi& w = *dialog_->world;
+  const world::RobotApi& w = dialog_->robot->world();
   const reply::Replies& words = dialog_->session.replies();
-  dialog::SceneText text{title_, "", dialog::scene_legend(words), dialog::scene_axes(words)};
-  return dialog::scene_svg(w.room(), w.objects(), dialog_->tracks, text);
+  robot::SceneText text{title_, "", robot::scene_legend(words), robot::scene_axes(words)};
+  return robot::scene_svg(w.room(), w.objects(), dialog_->tracks, text);
 }
 
 const TurnView* RobotSession::turn(std::size_t n) const {
@@ -100,17 +97,16 @@ const TurnView* RobotSession::turn(std::size_t n) const {
 }
 
 Result<void, Error> RobotSession::adopt(std::shared_ptr<const Table> table) {
-  auto w = make_world(spec_);
-  if (!w) return w.error();
-  w.value()->restore(dialog_->world->snapshot());
-  auto* recording = w.value().get();
+  auto r = make_robot(spec_, seed_);
+  if (!r) return r.error();
+  r.value()->restore(dialog_->robot->snapshot());
+  auto* robot = r.value().get();
   dialog::Options options;
-  options.seed = seed_;
   options.analyzer = analyzer_;
-  auto session = dialog::Session::create(*table, std::move(w).value(), options);
+  auto session = dialog::Session::create(*table, std::move(r).value(), options);
   if (!session) return session.error();
   // The old dialog refers to the old table: it goes first.
-  dialog_.reset(new Dialog{recording, std::move(session).value(), {}});
+  dialog_.reset(new Dialog{robot, std::move(session).value(), {}});
   table_ = std::move(table);
   return boost::outcome_v2::success();
 }

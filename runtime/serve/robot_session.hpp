@@ -1,7 +1,8 @@
 // One dialog with the robot as the server keeps it: a dialog session (analyzer, specializer
 // with its discourse state, solver) on a table, in its own world, recording where things went
 // during each turn for the scene picture, and the last turns for the page to look at again.
-// This is the only file of the server that talks to the dialog session's API.
+// This is the only file of the server that talks to the dialog session's API and the robot
+// application (apps/robot) behind it.
 #pragma once
 
 #include <cstdint>

@@ -1,9 +1,9 @@
-# The dialog loop, its pictures and `ecg chat` (runtime/dialog, runtime/cli/cmd_chat.cpp).
-# The in-process tests open the default tables the build puts in build/share;
-# test_dialog_cli runs build/bin/ecg itself.
+# The dialog loop and `ecg chat` (runtime/dialog, runtime/cli/cmd_chat.cpp), with the robot's
+# pictures (apps/robot). The in-process tests open the default tables the build puts in
+# build/share; test_dialog_cli runs build/bin/ecg itself.
 construe_add_test(test_dialog
-  SOURCES test_dialog_scene.cpp test_dialog_chat.cpp
-  LIBS construe_dialog construe_world
+  SOURCES test_robot_scene.cpp test_dialog_chat.cpp
+  LIBS construe_dialog construe_robot_app construe_world
   INTERNALS dialog)
 add_dependencies(test_dialog grammar_en-robot grammar_es-robot)
 construe_add_test(test_dialog_cli
@@ -21,5 +21,5 @@ set_tests_properties(dialog_tmux_chat PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
 # control characters in a script (in process and through build/bin/ecg).
 construe_add_test(test_dialog_hostile
   SOURCES test_dialog_hostile.cpp
-  LIBS construe_dialog construe_world)
+  LIBS construe_dialog construe_robot_app construe_world)
 add_dependencies(test_dialog_hostile ecg grammar_en-robot)

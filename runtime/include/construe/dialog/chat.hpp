@@ -1,6 +1,6 @@
 // The dialog loop behind `ecg chat`, without the terminal: one line in (an utterance, a
 // `:command` or a `# comment`), one event out with what to show. It keeps the session,
-// the tables by language, the world file it started from, the script so far (for
+// the tables by language, the application's starting state, the script so far (for
 // `:save`), and writes the pictures (--svg) and the HTML transcript (--html) as it goes.
 // corpora/demo/README.md describes the commands and the script format.
 #pragma once
@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "construe/app/application.hpp"
 #include "construe/dialog/session.hpp"
 
 namespace construe::dialog {
@@ -21,17 +22,21 @@ struct ChatConfig {
   std::string table;        // a table file for it instead of the default ("" none)
   // The default table of a language (en, es); the CLI knows where the build put them.
   std::function<std::string(const std::string& lang)> default_table;
-  std::filesystem::path world;  // the world file
-  std::uint64_t seed = 1;
-  std::filesystem::path svg_dir;    // write a picture after each command ("" none)
-  std::filesystem::path html_file;  // write an HTML transcript ("" none)
+  // A fresh application in the task's starting state (at the start, :reset, :lang).
+  app::Factory application;
+  std::string task;  // the task's name when not the default one, for the replay line
+  std::filesystem::path state_file;  // the file the starting state is read from
+  bool default_state = true;         // the task's own starting state: the replay line omits it
+  std::uint64_t seed = 1;            // the seed the factory was made with, for the replay line
+  std::filesystem::path svg_dir;     // write a picture after each command ("" none)
+  std::filesystem::path html_file;   // write an HTML transcript ("" none)
 };
 
 struct ChatEvent {
   enum class Kind { turn, command, comment };
   Kind kind = Kind::turn;
   std::string line;       // as given
-  std::string speaker;    // turns: the robot that answers
+  std::string speaker;    // turns: who answers ("" nobody: the application has no speaker)
   std::string text;       // turns: the reply; commands: what they print; comments: the line
   nlohmann::json record;  // turns: Turn::record(); commands: {"command", "output"}
   std::string picture;    // the SVG file written after this line, if any
@@ -49,7 +54,7 @@ class Chat {
   // The lines so far that replay this dialog: a header comment, then every line except
   // :save, :quit and :help.
   std::string script() const;
-  // A greeting for people at a terminal: language, world, objects, how to get help.
+  // A greeting for people at a terminal: language, state file, objects, how to get help.
   std::string banner() const;
   // The pictures written so far.
   const std::vector<std::filesystem::path>& pictures() const;

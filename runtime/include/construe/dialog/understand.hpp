@@ -25,8 +25,8 @@ struct Understood {
 };
 
 // The best analysis, specialized and resolved against the discourse (which it updates);
-// `world`, when given, answers which objects a description fits ("the small one").
+// `objects`, when given, answers which objects a description fits ("the small one").
 Understood understand(Analyzer& analyzer, const Specializer& specializer, Discourse& discourse,
-                      std::string_view sentence, const ReferenceQuery* world = nullptr);
+                      std::string_view sentence, const ReferenceQuery* objects = nullptr);
 
 }  // namespace construe::dialog

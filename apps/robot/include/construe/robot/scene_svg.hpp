@@ -9,19 +9,19 @@
 #include <string>
 #include <vector>
 
-#include "construe/dialog/recorder.hpp"
+#include "construe/robot/recorder.hpp"
 #include "construe/world/world.hpp"
 
-namespace construe::dialog {
+namespace construe::robot {
 
 struct SceneText {
   std::string title;    // above the room, e.g. "3 · Robot1, push the blue box East!"
   std::string caption;  // below it, e.g. the robot's reply
   // The legend's four texts (a robot's path, a pushed box, a robot, the grid), in the
-  // dialog's language (dialog::scene_legend); fewer: no legend.
+  // dialog's language (robot::scene_legend); fewer: no legend.
   std::vector<std::string> legend;
   // The x axis's label, the y axis's and the compass's letter for north, in the dialog's
-  // language (dialog::scene_axes); fewer: the axes and the compass are unlabelled.
+  // language (robot::scene_axes); fewer: the axes and the compass are unlabelled.
   std::vector<std::string> axes = {};
 };
 
@@ -31,4 +31,4 @@ std::string scene_svg(const world::Room& room, const std::vector<world::ObjectIn
 // A fill colour for a colour word (unknown words get a neutral grey).
 std::string fill_colour(std::string_view colour_word);
 
-}  // namespace construe::dialog
+}  // namespace construe::robot

@@ -1,4 +1,4 @@
-// Pictures of the room (dialog/scene_svg) and the tracks they draw (dialog/recorder): the
+// Pictures of the room (apps/robot scene_svg) and the tracks they draw (robot/recorder): the
 // SVG of a known world is well-formed XML with one element per object where the object is,
 // north up; tracks follow what the world did, including the solver's restores.
 #include <catch2/catch.hpp>
@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <sstream>
 
-#include "construe/dialog/explain.hpp"
-#include "construe/dialog/recorder.hpp"
-#include "construe/dialog/scene_svg.hpp"
+#include "construe/robot/recorder.hpp"
+#include "construe/robot/scene_svg.hpp"
+#include "construe/robot/world_views.hpp"
 #include "construe/world/sim_world.hpp"
 #include "construe/world/world_file.hpp"
 #include "test_reply_support.hpp"
@@ -84,10 +84,10 @@ Walls walls_of(const pt::ptree& svg) {
 }  // namespace
 
 TEST_CASE("scene SVG: well-formed XML with one element per object at its place, north up",
-          "[dialog][svg]") {
+          "[robot][svg]") {
   auto w = small_world();
   const std::string svg =
-      dialog::scene_svg(w->room(), w->objects(), {}, {"Turn 1 · you: <push> & \"go\"", "ok", {}});
+      robot::scene_svg(w->room(), w->objects(), {}, {"Turn 1 · you: <push> & \"go\"", "ok", {}});
   const pt::ptree tree = parse(svg);
   const Walls walls = walls_of(tree);
   const world::Room& room = w->room();
@@ -117,9 +117,9 @@ TEST_CASE("scene SVG: well-formed XML with one element per object at its place, 
     CHECK(std::stod(attr(rect, "width")) == Approx(o.size * scale).margin(0.1));
   }
   // Colours: the colour word picks the fill, an unknown word a neutral one.
-  CHECK(attr(objects[1]->get_child("rect"), "fill") == dialog::fill_colour("blue"));
-  CHECK(attr(objects[3]->get_child("rect"), "fill") == dialog::fill_colour("no-such-colour"));
-  CHECK(dialog::fill_colour("blue") != dialog::fill_colour("red"));
+  CHECK(attr(objects[1]->get_child("rect"), "fill") == robot::fill_colour("blue"));
+  CHECK(attr(objects[3]->get_child("rect"), "fill") == robot::fill_colour("no-such-colour"));
+  CHECK(robot::fill_colour("blue") != robot::fill_colour("red"));
   // The title is escaped, not markup.
   CHECK(svg.find("&lt;push&gt; &amp; &quot;go&quot;") != std::string::npos);
   // Every object is labelled with its name.
@@ -133,12 +133,12 @@ TEST_CASE("scene SVG: well-formed XML with one element per object at its place, 
   }
 }
 
-TEST_CASE("recorder: tracks of what moved, restores undo what they undo", "[dialog][svg]") {
-  dialog::RecordingWorld rec(small_world());
+TEST_CASE("recorder: tracks of what moved, restores undo what they undo", "[robot][svg]") {
+  robot::RecordingWorld rec(small_world());
   CHECK(rec.tracks().empty());
   const world::Snapshot start = rec.snapshot();
   REQUIRE(rec.drive("robot1", 1.0, 0.5).status == world::MotionStatus::reached);
-  std::vector<dialog::Track> tracks = rec.tracks();
+  std::vector<robot::Track> tracks = rec.tracks();
   REQUIRE(tracks.size() == 1);
   CHECK(tracks[0].name == "robot1");
   CHECK(tracks[0].robot);
@@ -160,7 +160,7 @@ TEST_CASE("recorder: tracks of what moved, restores undo what they undo", "[dial
   // The picture draws the path of what moved, and only that.
   rec.begin_turn();
   rec.drive("robot1", 0.8, 0.5);
-  const std::string svg = dialog::scene_svg(rec.room(), rec.objects(), rec.tracks(), {});
+  const std::string svg = robot::scene_svg(rec.room(), rec.objects(), rec.tracks(), {});
   const pt::ptree tree = parse(svg);
   std::vector<const pt::ptree*> lines;
   collect(tree, "polyline", lines);
@@ -169,15 +169,15 @@ TEST_CASE("recorder: tracks of what moved, restores undo what they undo", "[dial
   CHECK(attr(*lines[0], "data-name") == "robot1");
 }
 
-TEST_CASE("world table and headings", "[dialog]") {
+TEST_CASE("world table and headings", "[robot]") {
   auto w = small_world();
-  const std::string table = dialog::world_table(w->objects(), testing::english());
+  const std::string table = robot::world_table(w->objects(), testing::english());
   CHECK(table.find("box2      box     yellow  0.40   1.50    3.00    30° (northeast)") !=
         std::string::npos);
   CHECK(table.find("robot1    robot   grey    0.50   0.00    1.00    90° (north)") !=
         std::string::npos);
-  CHECK(dialog::heading_text(world::radians(-90), testing::english()) == "270° (south)");
-  CHECK(dialog::heading_text(world::radians(181), testing::english()) == "181° (west)");
-  CHECK(dialog::heading_text(world::radians(40), testing::spanish()) == "40° (noreste)");
-  CHECK(dialog::heading_text(world::radians(40), reply::Replies{}) == "40°");
+  CHECK(robot::heading_text(world::radians(-90), testing::english()) == "270° (south)");
+  CHECK(robot::heading_text(world::radians(181), testing::english()) == "181° (west)");
+  CHECK(robot::heading_text(world::radians(40), testing::spanish()) == "40° (noreste)");
+  CHECK(robot::heading_text(world::radians(40), reply::Replies{}) == "40°");
 }

@@ -1,6 +1,6 @@
-#include "construe/dialog/recorder.hpp"
+#include "construe/robot/recorder.hpp"
 
-namespace construe::dialog {
+namespace construe::robot {
 
 namespace {
 
@@ -94,4 +94,4 @@ std::vector<Track> RecordingWorld::tracks(double min_length) const {
   return out;
 }
 
-}  // namespace construe::dialog
+}  // namespace construe::robot

@@ -11,7 +11,7 @@
 
 #include "construe/world/world.hpp"
 
-namespace construe::dialog {
+namespace construe::robot {
 
 // Every object's pose at one moment, in the world's object order.
 struct Sample {
@@ -62,4 +62,4 @@ class RecordingWorld final : public world::RobotApi {
   std::vector<Sample> samples_;
 };
 
-}  // namespace construe::dialog
+}  // namespace construe::robot

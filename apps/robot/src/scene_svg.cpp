@@ -1,4 +1,4 @@
-#include "construe/dialog/scene_svg.hpp"
+#include "construe/robot/scene_svg.hpp"
 #include "construe/text/markup.hpp"
 
 #include <algorithm>
@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
-namespace construe::dialog {
+namespace construe::robot {
 
 using text::escape_markup;
 
@@ -428,4 +428,4 @@ std::string scene_svg(const world::Room& room, const std::vector<world::ObjectIn
   return o.str();
 }
 
-}  // namespace construe::dialog
+}  // namespace construe::robot

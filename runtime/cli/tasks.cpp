@@ -1,0 +1,27 @@
+#include "tasks.hpp"
+
+#include "construe/robot/robot_app.hpp"
+#include "construe/world/world_file.hpp"
+
+namespace construe::cli {
+
+const std::vector<Task>& tasks() {
+  static const std::vector<Task> known{
+      {"robot", [](const std::filesystem::path& exe) { return world::default_world_path(exe); },
+       [](const std::filesystem::path& state, std::uint64_t seed) {
+         return robot::factory(state, seed);
+       }},
+  };
+  return known;
+}
+
+Result<const Task*, Error> find_task(std::string_view name) {
+  std::string known;
+  for (const Task& t : tasks()) {
+    if (t.name == name) return &t;
+    known += (known.empty() ? "" : ", ") + t.name;
+  }
+  return Error{"unknown task '" + std::string(name) + "' (known: " + known + ")"};
+}
+
+}  // namespace construe::cli

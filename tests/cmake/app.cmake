@@ -1,0 +1,6 @@
+# The application interface (runtime/app) from both sides: the box world through it
+# (apps/robot), and the dialog engine driving a test-only task that is not the robot.
+construe_add_test(test_app
+  SOURCES test_app_robot.cpp test_app_fake.cpp
+  LIBS construe_dialog construe_robot_app construe_eval construe_world)
+add_dependencies(test_app grammar_en-robot)
