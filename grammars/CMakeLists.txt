@@ -19,9 +19,16 @@ function(construe_grammar name prefs)
   add_custom_target(grammar_${name} ALL DEPENDS ${out})
 endfunction()
 
-foreach(g en-robot es-robot)
+# A robot grammar reads its own folder, the general package of its language
+# (grammars/<lang>-general), the language-independent grammars/general and grammars/robot,
+# and the token files of both (grammars/README.md).
+foreach(lang en es)
+  set(g ${lang}-robot)
   construe_grammar(${g} ${CMAKE_CURRENT_SOURCE_DIR}/${g}/${g}.prefs
                    ${CMAKE_CURRENT_SOURCE_DIR}/${g}/*
+                   ${CMAKE_CURRENT_SOURCE_DIR}/${lang}-general/*
+                   ${CMAKE_CURRENT_SOURCE_DIR}/general/*
                    ${CMAKE_CURRENT_SOURCE_DIR}/robot/*
-                   ${CMAKE_SOURCE_DIR}/tokens/${g}*)
+                   ${CMAKE_SOURCE_DIR}/tokens/${g}*
+                   ${CMAKE_SOURCE_DIR}/tokens/${lang}-general*)
 endforeach()

@@ -89,17 +89,14 @@ TEST_CASE("ecg eval: the English and Spanish corpora pass end to end and are sto
 TEST_CASE("ecg compare: a grammar without one construction breaks exactly its items",
           "[eval][compare]") {
   TempDir dir("broken");
-  // The layout en-robot.prefs expects: grammars/en-robot/, grammars/robot/ (the shared
-  // ontology, meaning schemas and templates), tokens/en-robot.tokens (../../tokens/...).
+  // The layout en-robot.prefs expects: grammars/ (en-robot/, the general package it imports,
+  // robot/) and tokens/ (../../tokens/...).
   const fs::path grammars = dir.path() / "grammars";
-  fs::create_directories(grammars);
-  fs::create_directories(dir.path() / "tokens");
-  fs::copy(source("grammars/en-robot"), grammars / "en-robot", fs::copy_options::recursive);
-  fs::copy(source("grammars/robot"), grammars / "robot", fs::copy_options::recursive);
-  fs::copy_file(source("tokens/en-robot.tokens"), dir.path() / "tokens/en-robot.tokens");
+  fs::copy(source("grammars"), grammars, fs::copy_options::recursive);
+  fs::copy(source("tokens"), dir.path() / "tokens", fs::copy_options::recursive);
   // Remove BetweenPhrase ("between the red box and the blue box"): its header line and its
   // indented body.
-  const fs::path grm = grammars / "en-robot/general/prepositions.grm";
+  const fs::path grm = grammars / "en-general/prepositions.grm";
   std::string kept;
   bool removing = false, removed = false;
   for (const std::string& l : lines_of(slurp(grm))) {

@@ -49,20 +49,17 @@ Run ecgc(const std::string& args, const fs::path& log) {
   return Run{ran.status, ran.merged()};
 }
 
-// A private copy of grammars/NAME, grammars/robot (the files both robot grammars share) and
-// tokens/NAME.tokens, laid out as in the source tree (the prefs file names ../robot/... and
+// A private copy of grammars/ (NAME, the general package it imports, grammars/robot) and
+// tokens/, laid out as in the source tree (the prefs file names ../robot/... and
 // ../../tokens/NAME.tokens).
 class GrammarCopy {
  public:
   explicit GrammarCopy(const std::string& name) : name_(name) {
     root_ = fs::temp_directory_path() / ("construe-extend-" + name + "-" + unique_suffix());
     fs::remove_all(root_);
-    fs::create_directories(root_ / "grammars");
-    fs::create_directories(root_ / "tokens");
-    fs::copy(kSource / "grammars" / name, root_ / "grammars" / name, fs::copy_options::recursive);
-    fs::copy(kSource / "grammars" / "robot", root_ / "grammars" / "robot",
-             fs::copy_options::recursive);
-    fs::copy_file(kSource / "tokens" / (name + ".tokens"), tokens());
+    fs::create_directories(root_);
+    fs::copy(kSource / "grammars", root_ / "grammars", fs::copy_options::recursive);
+    fs::copy(kSource / "tokens", root_ / "tokens", fs::copy_options::recursive);
   }
   ~GrammarCopy() {
     std::error_code ec;

@@ -101,7 +101,7 @@ TEST_CASE("lsp hostile: a Content-Length that lies", "[lsp][hostile]") {
 }
 
 TEST_CASE("lsp hostile: a 10 MB document is refused with a log message", "[lsp][hostile]") {
-  fs::path nominal = kSource / "grammars/en-robot/general/nominal.grm";
+  fs::path nominal = kSource / "grammars/en-general/nominal.grm";
   std::string uri = uri_of(nominal);
   Script s;
   s.initialize();

@@ -31,7 +31,7 @@ TEST_CASE("lsp neovim: diagnostics and a go-to-definition jump in a real client"
     return;
   }
   fs::path result = fs::temp_directory_path() / ("construe-nvim-" + std::to_string(getpid()));
-  fs::path grm = kSource / "grammars/en-robot/general/nominal.grm";
+  fs::path grm = kSource / "grammars/en-general/nominal.grm";
   std::string script = (kSource / "tests/lsp_neovim.lua").string();
   Run run =
       run_process({nvim->string(), "--headless", "--clean", "-c", "luafile " + script}, "", 120,

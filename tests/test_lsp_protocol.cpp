@@ -11,8 +11,7 @@ using namespace lsp_test;
 
 namespace {
 
-const fs::path kRobot = kSource / "grammars/en-robot";
-const fs::path kNominal = kRobot / "general/nominal.grm";
+const fs::path kNominal = kSource / "grammars/en-general/nominal.grm";
 const fs::path kMeaning = kSource / "grammars/robot/robot-meaning.grm";
 
 bool has_label(const json& items, const std::string& label) {

@@ -95,7 +95,7 @@ TEST_CASE("serve: a saved file is picked up, and errors keep the last good table
   CHECK(said.at("turn") == 2);
 
   // A construction with an error: the diagnostics are shown, the last good table serves on.
-  const fs::path verbs = dir.path / "g" / "grammars" / "en-robot" / "general" / "verbs.grm";
+  const fs::path verbs = dir.path / "g" / "grammars" / "en-general" / "verbs.grm";
   append(verbs, "\nconstruction Broken\n  subcase of NoSuchConstruction\n");
   s.bench->check_files();
   const json bad = status_of(s.port);

@@ -55,17 +55,11 @@ struct TempFolder {
 
 using test_support::slurp;
 
-// The English grammar with what it shares with the Spanish one and its tokens, laid out as
-// in the repository (grammars/en-robot, grammars/robot, tokens/) under `dir`; returns the
-// prefs.
+// The English grammar with the packages it imports and its tokens, laid out as in the
+// repository (grammars/, tokens/) under `dir`; returns the prefs.
 inline fs::path copy_english_grammar(const fs::path& dir) {
-  fs::create_directories(dir / "grammars");
-  fs::create_directories(dir / "tokens");
-  fs::copy(source_dir() / "grammars" / "en-robot", dir / "grammars" / "en-robot",
-           fs::copy_options::recursive);
-  fs::copy(source_dir() / "grammars" / "robot", dir / "grammars" / "robot",
-           fs::copy_options::recursive);
-  fs::copy_file(source_dir() / "tokens" / "en-robot.tokens", dir / "tokens" / "en-robot.tokens");
+  fs::copy(source_dir() / "grammars", dir / "grammars", fs::copy_options::recursive);
+  fs::copy(source_dir() / "tokens", dir / "tokens", fs::copy_options::recursive);
   return dir / "grammars" / "en-robot" / "en-robot.prefs";
 }
 
