@@ -10,6 +10,10 @@ function(construe_grammar name prefs)
     list(APPEND deps ${found})
   endforeach()
   set(out ${CONSTRUE_SHARE_DIR}/${name}.ecgt)
+  # The list, for tests/test_grammar_package.cpp: every file ecgc reads for the table must be
+  # one of these, or an edit to it would not rebuild the table.
+  list(JOIN deps "\n" deps_text)
+  file(WRITE ${CMAKE_BINARY_DIR}/grammars/${name}.deps "${prefs}\n${deps_text}\n")
   add_custom_command(
     OUTPUT ${out}
     COMMAND ecgc build ${prefs} -o ${out} --Werror

@@ -1,0 +1,188 @@
+// The general grammar package (grammars/README.md): grammars/en-general, grammars/es-general
+// and grammars/general hold the constructions, schemas, types and words every task grammar
+// shares. The robot grammars must import it through their prefs files (so a task reuses it
+// rather than copying it), the build must rebuild a robot table when any file of it changes,
+// and no file of it may name a robot word: what is the robot's lives in grammars/<lang>-robot,
+// grammars/robot and tokens/<lang>-robot.tokens.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "ecgc/diagnostic.hpp"
+#include "ecgc/load.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kSource = CONSTRUE_SOURCE_DIR;
+const fs::path kBinary = CONSTRUE_BINARY_DIR;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string real_path(const fs::path& p) {
+  return fs::weakly_canonical(p).string();
+}
+
+// Every file ecgc reads for the prefs file, canonical.
+std::set<std::string> files_read(const fs::path& prefs) {
+  ecgc::Diagnostics diags;
+  std::optional<ecgc::Project> project = ecgc::load_project(prefs.string(), diags);
+  REQUIRE(project);
+  CHECK(diags.error_count() == 0);
+  std::set<std::string> out;
+  for (std::uint32_t i = 0; i < project->sources.size(); ++i) {
+    out.insert(real_path(std::string(project->sources.path(ecgc::FileId{i}))));
+  }
+  return out;
+}
+
+// The files of the general package for one language: its grammar folder, the
+// language-independent folder, and its token file.
+std::vector<fs::path> package_files(const std::string& lang) {
+  std::vector<fs::path> out;
+  for (const fs::path& dir :
+       {kSource / "grammars" / (lang + "-general"), kSource / "grammars" / "general"}) {
+    for (const auto& e : fs::recursive_directory_iterator(dir)) {
+      if (e.is_regular_file()) out.push_back(e.path());
+    }
+  }
+  out.push_back(kSource / "tokens" / (lang + "-general.tokens"));
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The words of a grammar, ontology, token or word-form file outside its comments (`//` in
+// .grm and .ont files, `#` lines in the others), lower-cased; names are cut at `_`, `-`,
+// digits and the capital of a new word (`RobotName` gives robot and name). Bytes above
+// ASCII count as letters, so "empújala" is one word.
+std::vector<std::string> words_of(const std::string& text, bool slash_comments) {
+  std::vector<std::string> out;
+  std::istringstream lines(text);
+  std::string line;
+  while (std::getline(lines, line)) {
+    if (slash_comments) {
+      if (auto c = line.find("//"); c != std::string::npos) line.erase(c);
+    } else if (line.find_first_not_of(" \t") != std::string::npos &&
+               line[line.find_first_not_of(" \t")] == '#') {
+      continue;
+    }
+    std::string word;
+    auto flush = [&] {
+      if (!word.empty()) out.push_back(word);
+      word.clear();
+    };
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      const unsigned char c = static_cast<unsigned char>(line[i]);
+      const bool upper = c >= 'A' && c <= 'Z';
+      const bool lower = c >= 'a' && c <= 'z';
+      if (!(upper || lower || c >= 0x80)) {
+        flush();
+        continue;
+      }
+      const bool after_lower = i > 0 && line[i - 1] >= 'a' && line[i - 1] <= 'z';
+      if (upper && after_lower) flush();
+      word += upper ? static_cast<char>(c - 'A' + 'a') : static_cast<char>(c);
+    }
+    flush();
+  }
+  return out;
+}
+
+// The robot's words in both languages: its things and names, its verbs, its compass and
+// units. None of them may occur in the general package.
+const std::set<std::string> kRobotWords = {
+    "robot",      "robots",     "box",     "boxes",   "push",    "pushes",  "pushed", "pushing",
+    "shove",      "nudge",      "block",   "blocks",  "ball",    "balls",   "crate",  "crates",
+    "cube",       "cylinder",   "pyramid", "wall",    "drive",   "stroll",  "crawl",  "turn",
+    "turning",    "north",      "south",   "east",    "west",    "meter",   "meters", "metre",
+    "centimeter", "inch",       "inches",  "caja",    "cajas",   "empujar", "empuja", "empuje",
+    "empujes",    "empújala",   "bloque",  "bloques", "pelota",  "pelotas", "bola",   "robotes",
+    "girar",      "gira",       "gire",    "voltear", "detente", "norte",   "oeste",  "metro",
+    "metros",     "centímetro", "hiciste", "hizo",
+};
+
+std::vector<std::string> robot_words_in(const fs::path& file) {
+  const std::string ext = file.extension().string();
+  const bool slash = ext == ".grm" || ext == ".ont";
+  std::vector<std::string> found;
+  for (const std::string& w : words_of(slurp(file), slash)) {
+    if (kRobotWords.count(w)) found.push_back(w);
+  }
+  return found;
+}
+
+}  // namespace
+
+TEST_CASE("the robot grammars read every file of the general package", "[grammars][package]") {
+  for (const std::string lang : {"en", "es"}) {
+    const std::string name = lang + "-robot";
+    const std::set<std::string> read = files_read(kSource / "grammars" / name / (name + ".prefs"));
+    for (const fs::path& f : package_files(lang)) {
+      INFO(name << " does not read " << f);
+      CHECK(read.count(real_path(f)) == 1);
+    }
+    // And its own layer: the robot's meaning, ontology and words.
+    for (const fs::path& f :
+         {kSource / "grammars/robot/robot-meaning.grm", kSource / "grammars/robot/robot.ont",
+          kSource / "tokens" / (name + ".tokens")}) {
+      INFO(name << " does not read " << f);
+      CHECK(read.count(real_path(f)) == 1);
+    }
+  }
+}
+
+// grammars/CMakeLists.txt writes the files each table's build depends on; a file ecgc reads
+// that is not among them could change without the table being rebuilt.
+TEST_CASE("a robot table is rebuilt when any file it reads changes", "[grammars][package]") {
+  for (const std::string name : {"en-robot", "es-robot"}) {
+    const fs::path deps_file = kBinary / "grammars" / (name + ".deps");
+    REQUIRE(fs::exists(deps_file));
+    std::set<std::string> deps;
+    std::istringstream lines(slurp(deps_file));
+    for (std::string line; std::getline(lines, line);) {
+      if (!line.empty()) deps.insert(real_path(line));
+    }
+    for (const std::string& f : files_read(kSource / "grammars" / name / (name + ".prefs"))) {
+      INFO(name << ": the build does not depend on " << f);
+      CHECK(deps.count(f) == 1);
+    }
+  }
+}
+
+TEST_CASE("the robot-word check finds a robot word outside comments only", "[grammars][package]") {
+  using V = std::vector<std::string>;
+  CHECK(words_of("self.m.category <-- @box // a robot\n", true) ==
+        V{"self", "m", "category", "box"});
+  CHECK(words_of("construction RobotNP\n", true) == V{"construction", "robot", "np"});
+  CHECK(words_of("# caja\nempújala\tempujar Infinitive\n", false) ==
+        V{"empújala", "empujar", "infinitive"});
+  CHECK(words_of("next_to :: RelationWordType :: self.m.relation <-- @next_to\n", false) ==
+        V{"next", "to", "relation", "word", "type", "self", "m", "relation", "next", "to"});
+}
+
+TEST_CASE("no file of the general package names a robot word", "[grammars][package]") {
+  for (const std::string lang : {"en", "es"}) {
+    const std::vector<fs::path> files = package_files(lang);
+    CHECK(files.size() >= 10);
+    for (const fs::path& f : files) {
+      const std::vector<std::string> found = robot_words_in(f);
+      std::string list;
+      for (const std::string& w : found)
+        list += " " + w;
+      INFO(f.string() << " names robot words:" << list);
+      CHECK(found.empty());
+    }
+  }
+}
