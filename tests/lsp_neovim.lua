@@ -57,12 +57,12 @@ local ok, err = pcall(function()
   vim.api.nvim_buf_set_lines(0, n - 1, n, false, { text })
   note('defect_cleared', vim.wait(20000, function() return #vim.diagnostic.get(0) == 0 end, 50))
 
-  -- Go to definition: `Referent` in `meaning: Referent` is a schema of robot-meaning.grm.
+  -- Go to definition: `Referent` in `meaning: Referent` is a schema of general-meaning.grm.
   local m, meaning = find_line('meaning: Referent')
   vim.api.nvim_win_set_cursor(0, { m, meaning:find('Referent', 1, true) + 1 })
   vim.lsp.buf.definition()
   note('jumped', vim.wait(20000, function()
-    return vim.api.nvim_buf_get_name(0):find('robot-meaning.grm', 1, true) ~= nil
+    return vim.api.nvim_buf_get_name(0):find('general-meaning.grm', 1, true) ~= nil
   end, 50))
   note('definition_file', vim.fn.fnamemodify(vim.api.nvim_buf_get_name(0), ':t'))
   local cursor = vim.api.nvim_win_get_cursor(0)

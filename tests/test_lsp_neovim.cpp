@@ -49,6 +49,6 @@ TEST_CASE("lsp neovim: diagnostics and a go-to-definition jump in a real client"
                                                         "subcase of Kernel")["line"])));
   CHECK(found["defect_cleared"] == "true");
   CHECK(found["jumped"] == "true");
-  CHECK(found["definition_file"] == "robot-meaning.grm");
+  CHECK(found["definition_file"] == "general-meaning.grm");
   CHECK(found["definition_line"] == "schema Referent");
 }

@@ -12,7 +12,7 @@ using namespace lsp_test;
 namespace {
 
 const fs::path kNominal = kSource / "grammars/en-general/nominal.grm";
-const fs::path kMeaning = kSource / "grammars/robot/robot-meaning.grm";
+const fs::path kMeaning = kSource / "grammars/general/general-meaning.grm";
 
 bool has_label(const json& items, const std::string& label) {
   for (const json& i : items) {
@@ -263,7 +263,7 @@ TEST_CASE("lsp: the lexicon on hover, completion after ':' and 'evokes', save, a
   int evoked =
       s.at("textDocument/completion", uri, position_of(typing, "    evokes Refe", "Refe", 4));
   s.notify("textDocument/didSave", {{"textDocument", {{"uri", uri}}}});
-  std::string no_package = text.substr(text.find("\nimport robot-meaning") + 1);
+  std::string no_package = text.substr(text.find("\nimport general-meaning") + 1);
   s.change(uri, 3, no_package);
   json start = {{"line", 0}, {"character", 0}};
   int fix = s.request(
