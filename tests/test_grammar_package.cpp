@@ -2,11 +2,12 @@
 // and grammars/general hold the constructions, schemas, types and words every task grammar
 // shares. The robot grammars must import it through their prefs files (so a task reuses it
 // rather than copying it), the build must rebuild a robot table when any file of it changes,
-// and no file of it may name a robot word: what is the robot's lives in grammars/<lang>-robot,
-// grammars/robot and tokens/<lang>-robot.tokens.
+// and no file of it may name a robot word, not even in a comment: what is the robot's lives
+// in grammars/<lang>-robot, grammars/robot and tokens/<lang>-robot.tokens.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -63,39 +64,51 @@ std::vector<fs::path> package_files(const std::string& lang) {
   return out;
 }
 
-// The words of a grammar, ontology, token or word-form file outside its comments (`//` in
-// .grm and .ont files, `#` lines in the others), lower-cased; names are cut at `_`, `-`,
-// digits and the capital of a new word (`RobotName` gives robot and name). Bytes above
-// ASCII count as letters, so "empújala" is one word.
-std::vector<std::string> words_of(const std::string& text, bool slash_comments) {
-  std::vector<std::string> out;
-  std::istringstream lines(text);
-  std::string line;
-  while (std::getline(lines, line)) {
-    if (slash_comments) {
-      if (auto c = line.find("//"); c != std::string::npos) line.erase(c);
-    } else if (line.find_first_not_of(" \t") != std::string::npos &&
-               line[line.find_first_not_of(" \t")] == '#') {
+// The words of a grammar, ontology, token or word-form file, its comments included (their
+// examples must not be the robot's either), lower-cased; names are cut at `_`, `-`, digits
+// and the capital of a new word (`RobotName` gives robot and name). A path (a blank-free
+// run with a `/` in it, or a file name such as `en-robot.prefs`) names a file, not a word, and is
+// skipped. Bytes above ASCII count as letters, so "empújala" is one word.
+bool is_path(const std::string& run) {
+  if (run.find('/') != std::string::npos) return true;
+  static const std::set<std::string> kExtensions = {
+      "md", "grm", "ont", "tokens", "ecgmorph", "morph", "prefs", "templates", "replies", "ecgt"};
+  const std::size_t dot = run.rfind('.');
+  return dot != std::string::npos && kExtensions.count(run.substr(dot + 1)) == 1;
+}
+
+void split_words(const std::string& run, std::vector<std::string>& out) {
+  std::string word;
+  auto flush = [&] {
+    if (!word.empty()) out.push_back(word);
+    word.clear();
+  };
+  for (std::size_t i = 0; i < run.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(run[i]);
+    const bool upper = c >= 'A' && c <= 'Z';
+    const bool lower = c >= 'a' && c <= 'z';
+    if (!(upper || lower || c >= 0x80)) {
+      flush();
       continue;
     }
-    std::string word;
-    auto flush = [&] {
-      if (!word.empty()) out.push_back(word);
-      word.clear();
-    };
-    for (std::size_t i = 0; i < line.size(); ++i) {
-      const unsigned char c = static_cast<unsigned char>(line[i]);
-      const bool upper = c >= 'A' && c <= 'Z';
-      const bool lower = c >= 'a' && c <= 'z';
-      if (!(upper || lower || c >= 0x80)) {
-        flush();
-        continue;
-      }
-      const bool after_lower = i > 0 && line[i - 1] >= 'a' && line[i - 1] <= 'z';
-      if (upper && after_lower) flush();
-      word += upper ? static_cast<char>(c - 'A' + 'a') : static_cast<char>(c);
-    }
-    flush();
+    const bool after_lower = i > 0 && run[i - 1] >= 'a' && run[i - 1] <= 'z';
+    if (upper && after_lower) flush();
+    word += upper ? static_cast<char>(c - 'A' + 'a') : static_cast<char>(c);
+  }
+  flush();
+}
+
+std::vector<std::string> words_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream runs(text);
+  for (std::string run; runs >> run;) {
+    // Quotes and brackets around a path do not make it a word.
+    const std::size_t a = run.find_first_not_of("\"'(`[");
+    const std::size_t b = run.find_last_not_of("\"'),.;:`]");
+    if (a != std::string::npos && b != std::string::npos && a <= b &&
+        is_path(run.substr(a, b - a + 1)))
+      continue;
+    split_words(run, out);
   }
   return out;
 }
@@ -114,10 +127,8 @@ const std::set<std::string> kRobotWords = {
 };
 
 std::vector<std::string> robot_words_in(const fs::path& file) {
-  const std::string ext = file.extension().string();
-  const bool slash = ext == ".grm" || ext == ".ont";
   std::vector<std::string> found;
-  for (const std::string& w : words_of(slurp(file), slash)) {
+  for (const std::string& w : words_of(slurp(file))) {
     if (kRobotWords.count(w)) found.push_back(w);
   }
   return found;
@@ -161,15 +172,14 @@ TEST_CASE("a robot table is rebuilt when any file it reads changes", "[grammars]
   }
 }
 
-TEST_CASE("the robot-word check finds a robot word outside comments only", "[grammars][package]") {
+TEST_CASE("the robot-word check reads comments too and skips paths", "[grammars][package]") {
   using V = std::vector<std::string>;
-  CHECK(words_of("self.m.category <-- @box // a robot\n", true) ==
-        V{"self", "m", "category", "box"});
-  CHECK(words_of("construction RobotNP\n", true) == V{"construction", "robot", "np"});
-  CHECK(words_of("# caja\nempújala\tempujar Infinitive\n", false) ==
-        V{"empújala", "empujar", "infinitive"});
-  CHECK(words_of("next_to :: RelationWordType :: self.m.relation <-- @next_to\n", false) ==
-        V{"next", "to", "relation", "word", "type", "self", "m", "relation", "next", "to"});
+  CHECK(words_of("self.m.category <-- @box // a robot\n") ==
+        V{"self", "m", "category", "box", "a", "robot"});
+  CHECK(words_of("construction RobotNP\n") == V{"construction", "robot", "np"});
+  CHECK(words_of("# caja\tempújala (docs/robot-semantics.md, en-robot.prefs)\n") ==
+        V{"caja", "empújala"});
+  CHECK(words_of("next_to :: RelationWordType\n") == V{"next", "to", "relation", "word", "type"});
 }
 
 TEST_CASE("no file of the general package names a robot word", "[grammars][package]") {
