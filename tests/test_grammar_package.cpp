@@ -15,8 +15,11 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "ecgc/diagnostic.hpp"
 #include "ecgc/load.hpp"
+#include "support/process.hpp"
 
 namespace fs = std::filesystem;
 
@@ -168,6 +171,52 @@ TEST_CASE("a robot table is rebuilt when any file it reads changes", "[grammars]
     for (const std::string& f : files_read(kSource / "grammars" / name / (name + ".prefs"))) {
       INFO(name << ": the build does not depend on " << f);
       CHECK(deps.count(f) == 1);
+    }
+  }
+}
+
+// The package on its own: a prefs file that names only its folders, its ontology and its
+// words (and, since TABLE_PATH names one file, the robot's inflection table). Every
+// construction, schema, type and token parent the package names must be its own: a
+// reference into a task grammar is an error (undefined-type, token-type-missing, ...) and an
+// import of a task package is unknown-import. What may be reported: constructions nothing
+// in the package uses yet, and the robot table's inflections for robot constructions.
+TEST_CASE("the general package compiles on its own", "[grammars][package]") {
+  const std::set<std::string> allowed = {"unused-construction", "inflection-unknown-construction"};
+  for (const std::string lang : {"en", "es"}) {
+    const fs::path g = kSource / "grammars";
+    std::string packages;
+    for (const char* p : {"base", "nominal", "prepositions", "verbs", "argstruct", "clauses",
+                          "commands", "utterance"})
+      packages += "  " + lang + "-" + p + "\n";
+    const fs::path prefs = fs::temp_directory_path() / ("construe-" + lang + "-general-" +
+                                                        std::to_string(::getpid()) + ".prefs");
+    std::ofstream(prefs) << "GRAMMAR_EXTENSIONS = grm\nPACKAGE_NAME ::==\n"
+                         << packages << ";\nIMPORT_PATHS ::==\n  "
+                         << (g / (lang + "-general")).string() << "\n  " << (g / "general").string()
+                         << "\n;\nONTOLOGY_PATHS ::==\n  " << (g / "general/general.ont").string()
+                         << "\n;\nMORPHOLOGY_PATH ::==\n  "
+                         << (g / (lang + "-general") / (lang + "-general.ecgmorph")).string()
+                         << "\n;\nTOKEN_PATH ::==\n  "
+                         << (kSource / "tokens" / (lang + "-general.tokens")).string()
+                         << "\n;\nTABLE_PATH = "
+                         << (g / (lang + "-robot") / (lang + "-robot.morph")).string() << "\n";
+    const test_support::Ran r =
+        test_support::run(kBinary / "bin" / "ecgc", {"lint", prefs.string()});
+    fs::remove(prefs);
+    INFO(r.merged());
+    CHECK(r.status == 0);
+    CHECK(("\n" + r.merged()).find("\n0 error(s)") != std::string::npos);
+    std::istringstream lines(r.merged());
+    for (std::string line; std::getline(lines, line);) {
+      if (line.find(": warning: ") == std::string::npos &&
+          line.find(": error: ") == std::string::npos)
+        continue;
+      const std::size_t open = line.rfind('['), close = line.rfind(']');
+      REQUIRE(open != std::string::npos);
+      const std::string code = line.substr(open + 1, close - open - 1);
+      INFO(line);
+      CHECK(allowed.count(code) == 1);
     }
   }
 }
