@@ -58,6 +58,7 @@ using test_support::slurp;
 // The English grammar with the packages it imports and its tokens, laid out as in the
 // repository (grammars/, tokens/) under `dir`; returns the prefs.
 inline fs::path copy_english_grammar(const fs::path& dir) {
+  fs::create_directories(dir);
   fs::copy(source_dir() / "grammars", dir / "grammars", fs::copy_options::recursive);
   fs::copy(source_dir() / "tokens", dir / "tokens", fs::copy_options::recursive);
   return dir / "grammars" / "en-robot" / "en-robot.prefs";

@@ -21,15 +21,15 @@ const build = path.resolve(process.env.ECG_BUILD_DIR || path.join(source, 'build
 const work = fs.mkdtempSync(path.join(os.tmpdir(), 'ecg-serve-browser-'));
 const grammar = path.join(work, 'g');
 const tokens = path.join(grammar, 'tokens', 'en-robot.tokens');
-const verbs = path.join(grammar, 'grammars', 'en-robot', 'general', 'verbs.grm');
+const verbs = path.join(grammar, 'grammars', 'en-general', 'verbs.grm');
 
 let server, context, page, url;
 
+// The English robot grammar with the general package it imports and the token files, laid
+// out as in the repository.
 function copyGrammar() {
-  fs.cpSync(path.join(source, 'grammars', 'en-robot'), path.join(grammar, 'grammars', 'en-robot'), { recursive: true });
-  fs.cpSync(path.join(source, 'grammars', 'robot'), path.join(grammar, 'grammars', 'robot'), { recursive: true });
-  fs.mkdirSync(path.join(grammar, 'tokens'));
-  fs.copyFileSync(path.join(source, 'tokens', 'en-robot.tokens'), tokens);
+  fs.cpSync(path.join(source, 'grammars'), path.join(grammar, 'grammars'), { recursive: true });
+  fs.cpSync(path.join(source, 'tokens'), path.join(grammar, 'tokens'), { recursive: true });
 }
 
 // Starts `ecg serve` on a free port; resolves with the URL it prints.
