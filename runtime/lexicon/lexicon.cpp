@@ -79,7 +79,15 @@ void lookup_word(const Table& t, std::string_view word, std::uint32_t pos, bool 
 
 Lexicalized lexicalize(const Table& t, const std::vector<Token>& tokens) {
   Lexicalized lex;
+  lexicalize(t, tokens, lex);
+  return lex;
+}
+
+void lexicalize(const Table& t, const std::vector<Token>& tokens, Lexicalized& lex) {
+  for (auto& at : lex.by_start)
+    at.clear();
   lex.by_start.resize(tokens.size());
+  lex.unknown.clear();
   std::string joined;  // `w1_w2`, one buffer for the whole sentence
   for (std::uint32_t i = 0; i < tokens.size(); ++i) {
     auto& out = lex.by_start[i];
@@ -113,7 +121,6 @@ Lexicalized lexicalize(const Table& t, const std::vector<Token>& tokens) {
       out.push_back(std::move(k));
     }
   }
-  return lex;
 }
 
 }  // namespace construe

@@ -47,6 +47,8 @@ bool looks_numeric(std::string_view w) {
 
 Result<std::vector<Token>, Error> tokenize(std::string_view text) {
   std::vector<Token> out;
+  // Room for a token per space and one more: a sentence grows its list once, not per doubling.
+  out.reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), ' ')) + 2);
   std::size_t pos = 0, word_begin = std::string_view::npos;
   auto flush = [&](std::size_t end) {
     if (word_begin == std::string_view::npos) return;

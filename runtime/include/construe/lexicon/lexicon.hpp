@@ -30,5 +30,7 @@ struct Lexicalized {
 };
 
 Lexicalized lexicalize(const Table& table, const std::vector<Token>& tokens);
+// The same into `out`, whose lists keep their capacity (an analyzer reuses one per sentence).
+void lexicalize(const Table& table, const std::vector<Token>& tokens, Lexicalized& out);
 
 }  // namespace construe
