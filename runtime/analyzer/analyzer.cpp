@@ -10,10 +10,12 @@ namespace construe {
 using analysis::kNone;
 
 struct Analyzer::Workspace {
-  explicit Workspace(const Table& t) : atoms(t), memory(t, atoms) {}
+  explicit Workspace(const Table& t) : grammar(t), atoms(t), memory(t, atoms) {}
+  analysis::GrammarIndex grammar;
   analysis::AtomPool atoms;
   analysis::DeriverMemory memory;  // reused by every analysis: no growing it anew each time
   analysis::Chart chart, robust_chart;
+  Lexicalized lex;
 };
 
 Analyzer::Analyzer(const Table& table, AnalyzerOptions options)
@@ -39,8 +41,10 @@ SemSpec semspec_of(const Table& t, const analysis::Graph& g, const analysis::Ato
     out.type = n.type;
     out.flags = n.flags;
     if (n.atom != kNone) out.value = std::string(atoms.str(n.atom));
-    for (const analysis::Arc& a : analysis::arcs_of(g, i))
-      out.roles.emplace_back(a.role, a.target);
+    const auto arcs = analysis::arcs_of(g, i);
+    out.roles.assign(arcs.size(), {});  // one allocation per node, not one per doubling
+    for (std::size_t r = 0; r < arcs.size(); ++r)
+      out.roles[r] = {arcs[r].role, arcs[r].target};
   }
   return SemSpec(t, std::move(nodes));
 }
@@ -98,12 +102,14 @@ AnalysisResult Analyzer::analyze(std::vector<Token>&& input) {
                    std::to_string(options_.max_words) + " (--max-words)";
     return result;
   }
-  Lexicalized lex = lexicalize(t, tokens);
-  result.unknown_words = lex.unknown;
   Workspace& w = *work_;
+  Lexicalized& lex = w.lex;
+  lexicalize(t, tokens, lex);
+  result.unknown_words = lex.unknown;
   w.atoms.clear();
   w.chart.clear();
-  analysis::SearchContext ctx{t, options_, t0 + std::chrono::milliseconds(options_.timeout_ms)};
+  analysis::SearchContext ctx{t, options_, w.grammar,
+                              t0 + std::chrono::milliseconds(options_.timeout_ms)};
   result.error = analysis::build_chart(ctx, lex, false, w.chart);
   if (w.chart.stopped_by) result.stopped_by = w.chart.stopped_by;
   const auto n = static_cast<std::uint32_t>(tokens.size());

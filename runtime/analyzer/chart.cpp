@@ -57,6 +57,19 @@ void ItemIndex::insert(const ItemKey& k, std::uint32_t id, const std::vector<Ite
   ++count_;
 }
 
+std::uint32_t ItemIndex::find_or_insert(const ItemKey& k, std::uint32_t id,
+                                        const std::vector<Item>& items) {
+  if ((count_ + 1) * 2 > table_.size()) grow(items);
+  const std::size_t mask = table_.size() - 1;
+  std::size_t i = ItemKeyHash{}(k)&mask;
+  for (; table_[i].generation == generation_; i = (i + 1) & mask) {
+    if (same_key(k, items[table_[i].id])) return table_[i].id;
+  }
+  table_[i] = Entry{id, generation_};
+  ++count_;
+  return id;
+}
+
 // Doubles the table and puts the current generation's entries back.
 void ItemIndex::grow(const std::vector<Item>& items) {
   std::vector<Entry> old;
@@ -111,11 +124,7 @@ class ChartBuilder {
       return "the grammar has no usable ROOT construction";
     }
     const std::size_t words = t_.construction_words();
-    Bits root_predict(words, 0);
-    root_predict[root / 64] |= std::uint64_t{1} << (root % 64);
-    for (const format::ConstituentRecord& k : t_.constituents(t_.construction(root))) {
-      merge(root_predict, t_.predictions(k));
-    }
+    const std::span<const std::uint64_t> root_predict = ctx_.grammar.root_predict();
     // The chart's per-cell lists are (n + 1)^2: refused before they are allocated when they
     // would not fit the memory bound.
     const std::size_t need = chart_memory_bytes(n, words);
@@ -153,7 +162,7 @@ class ChartBuilder {
                  " ms (--timeout)";
         }
       }
-      for (std::uint32_t a : actives_ending_[j])
+      for (const OpenItem& a : actives_ending_[j])
         predict_from(a, predict_[j]);
     }
     return "";
@@ -164,14 +173,7 @@ class ChartBuilder {
     return std::size_t{i} * (chart_.words + 1) + j;
   }
 
-  std::uint64_t omissible(const format::ConstructionRecord& c) const {
-    std::uint64_t m = 0;
-    auto ks = t_.constituents(c);
-    for (std::size_t k = 0; k < ks.size(); ++k) {
-      if (ks[k].flags & format::kOmissible) m |= std::uint64_t{1} << k;
-    }
-    return m;
-  }
+  std::uint64_t omissible(ConstructionIndex c) const { return ctx_.grammar.omissible(c); }
 
   double omission_cost(const format::ConstructionRecord& c, std::uint64_t set) const {
     double cost = 0;
@@ -185,7 +187,7 @@ class ChartBuilder {
   std::uint64_t fillable_next(const Item& a) const {
     const format::ConstructionRecord& c = t_.construction(a.cxn);
     auto ks = t_.constituents(c);
-    std::uint64_t open = ~a.closed & low_bits(ks.size()), out = 0, omit = omissible(c);
+    std::uint64_t open = ~a.closed & low_bits(ks.size()), out = 0, omit = omissible(a.cxn);
     for (std::uint64_t s = open; s != 0; s &= s - 1) {
       auto r = static_cast<std::size_t>(std::countr_zero(s));
       if ((ks[r].predecessors & ~a.closed & ~omit) == 0) out |= std::uint64_t{1} << r;
@@ -193,10 +195,10 @@ class ChartBuilder {
     return out;
   }
 
-  void predict_from(std::uint32_t a, Bits& into) const {
-    const Item& item = chart_.items[a];
+  void predict_from(const OpenItem& a, Bits& into) const {
+    const Item& item = chart_.items[a.id];
     auto ks = t_.constituents(t_.construction(item.cxn));
-    for (std::uint64_t s = fillable_next(item); s != 0; s &= s - 1) {
+    for (std::uint64_t s = a.fillable; s != 0; s &= s - 1) {
       merge(into, t_.predictions(ks[static_cast<std::size_t>(std::countr_zero(s))]));
     }
   }
@@ -238,10 +240,9 @@ class ChartBuilder {
   }
 
   void add_edge(const ItemKey& key, Edge edge, double score) {
-    std::uint32_t id = chart_.index.find(key, chart_.items);
-    const bool fresh = id == kNone;
-    if (fresh) {
-      id = static_cast<std::uint32_t>(chart_.items.size());
+    const auto next_id = static_cast<std::uint32_t>(chart_.items.size());
+    const std::uint32_t id = chart_.index.find_or_insert(key, next_id, chart_.items);
+    if (id == next_id) {
       Item item;
       item.cxn = key.cxn;
       item.begin = key.begin;
@@ -251,7 +252,6 @@ class ChartBuilder {
       item.closed = key.closed;
       item.last = key.last;
       chart_.items.push_back(item);
-      chart_.index.insert(key, id, chart_.items);
       pending_[cell(key.begin, key.end)].push_back(id);
     } else if (chart_.items[id].done) {
       bool same_cell_tail = edge.kind == EdgeKind::Project || edge.kind == EdgeKind::Complete;
@@ -303,12 +303,15 @@ class ChartBuilder {
     const Item item = chart_.items[a];
     const format::ConstructionRecord& c = t_.construction(item.cxn);
     std::uint64_t open = ~item.closed & low_bits(c.constituents_count);
-    if ((open & ~omissible(c)) == 0) {
+    if ((open & ~omissible(item.cxn)) == 0) {
       double w = omission_cost(c, open);
       add_edge(ItemKey{item.cxn, item.begin, item.end, 0, 0, false},
                Edge{EdgeKind::Complete, kNone, a, kNone, kNone, w, kNone}, item.inside + w);
     }
-    if (item.end < chart_.words && fillable_next(item) != 0) actives_ending_[item.end].push_back(a);
+    if (item.end < chart_.words) {
+      const std::uint64_t next = fillable_next(item);
+      if (next != 0) actives_ending_[item.end].push_back(OpenItem{a, next});
+    }
   }
 
   void process_passive(std::uint32_t p) {
@@ -318,13 +321,14 @@ class ChartBuilder {
   }
 
   void extend_actives(std::uint32_t p, const Item& child) {
-    const std::vector<std::uint32_t>& actives = actives_ending_[child.begin];
+    const std::vector<OpenItem>& actives = actives_ending_[child.begin];
     for (std::size_t x = 0; x < actives.size(); ++x) {
-      const Item a = chart_.items[actives[x]];
+      const OpenItem open = actives[x];
+      const Item a = chart_.items[open.id];
       const format::ConstructionRecord& c = t_.construction(a.cxn);
       auto ks = t_.constituents(c);
-      const std::uint64_t omit = omissible(c);
-      for (std::uint64_t s = fillable_next(a); s != 0; s &= s - 1) {
+      const std::uint64_t omit = omissible(a.cxn);
+      for (std::uint64_t s = open.fillable; s != 0; s &= s - 1) {
         auto r = static_cast<std::uint32_t>(std::countr_zero(s));
         const format::ConstituentRecord& k = ks[r];
         if (!has(t_.fillers(k), child.cxn)) continue;
@@ -336,7 +340,7 @@ class ChartBuilder {
         std::uint8_t last = ctx_.options.strict_meets ? static_cast<std::uint8_t>(r) : 0xff;
         add_edge(ItemKey{a.cxn, a.begin, child.end, a.filled | bit, a.closed | omitted | bit, true,
                          last},
-                 Edge{EdgeKind::Extend, kNone, actives[x], p, c.constituents_begin + r, w, kNone},
+                 Edge{EdgeKind::Extend, kNone, open.id, p, c.constituents_begin + r, w, kNone},
                  a.inside + child.inside + w);
       }
     }
@@ -357,7 +361,7 @@ class ChartBuilder {
       if (!has(predict_[child.begin], k.construction)) continue;
       const format::ConstructionRecord& owner = t_.construction(k.construction);
       if (owner.nodes_count == 0) continue;
-      if ((k.predecessors & ~omissible(owner)) != 0) continue;
+      if ((k.predecessors & ~omissible(k.construction)) != 0) continue;
       double w = omission_cost(owner, k.predecessors) + k.local_cost + k.expansion_cost;
       const std::uint32_t r = q - owner.constituents_begin;
       std::uint64_t bit = std::uint64_t{1} << r;
@@ -374,7 +378,7 @@ class ChartBuilder {
   bool roots_everywhere_;
   Chart& chart_;
   std::vector<Bits>& predict_;
-  std::vector<std::vector<std::uint32_t>>& actives_ending_;
+  std::vector<std::vector<OpenItem>>& actives_ending_;
   std::vector<std::vector<std::uint32_t>>& pending_;
   std::vector<std::pair<double, std::uint32_t>>& heap_;
   std::uint32_t cur_begin_ = kNone, cur_end_ = kNone;

@@ -16,13 +16,16 @@ Deriver::Deriver(const SearchContext& ctx, Chart& chart, AtomPool& atoms, Derive
       unifier_(memory.unifier),
       arena_(memory.arena),
       slots_(memory.slots),
+      children_(memory.children),
       unifications0_(memory.unifier.unifications()),
       failures0_(memory.unifier.failures()) {
   arena_.clear();
-  const std::size_t used = std::min(slots_.size(), chart.items.size());
-  for (std::size_t i = 0; i < used; ++i)
+  // Slots past this chart's items keep their lists' capacity for a later, larger chart:
+  // shrinking would free them, and the partial cover's larger chart would allocate them anew.
+  if (slots_.size() < chart.items.size()) slots_.resize(chart.items.size());
+  for (std::size_t i = 0; i < chart.items.size(); ++i)
     slots_[i].clear();
-  slots_.resize(chart.items.size());
+  children_.clear();
 }
 
 void Deriver::start(std::uint32_t item) {
@@ -52,22 +55,6 @@ void Deriver::push(Slot& slot, const Edge& e, std::uint32_t e_index, std::uint32
   std::push_heap(slot.heap.begin(), slot.heap.end());
 }
 
-std::span<const StringId> Deriver::drop_for(std::uint32_t constituent) {
-  const format::ConstituentRecord& k = ctx_.table.all_constituents()[constituent];
-  drop_.clear();
-  if (!(k.flags & format::kKeepInRestriction)) drop_.push_back(k.name);
-  return drop_;
-}
-
-std::span<const StringId> Deriver::drop_all(ConstructionIndex c) {
-  drop_.clear();
-  for (const format::ConstituentRecord& k : ctx_.table.constituents(ctx_.table.construction(c))) {
-    if (!(k.flags & format::kKeepInRestriction)) drop_.push_back(k.name);
-  }
-  std::sort(drop_.begin(), drop_.end());
-  return drop_;
-}
-
 bool Deriver::build(const Edge& e, const Derivation* d1, const Derivation* d2, GraphRef& out) {
   return combine(e, d1 ? &d1->fs : nullptr, d2 ? &d2->fs : nullptr, true, out);
 }
@@ -91,7 +78,7 @@ bool Deriver::combine(const Edge& e, const GraphRef* a, const GraphRef* b, bool 
       Graph parent = table_graph(t, owner.nodes_begin, owner.nodes_count);
       Graph child = arena_.view(*a);
       std::span<const StringId> drop =
-          restrict ? drop_for(e.constituent) : std::span<const StringId>();
+          restrict ? ctx_.grammar.drop_for(e.constituent) : std::span<const StringId>();
       return k.slot_node != kNone && unifier_.unify(parent, k.slot_node, child, drop, arena_, out);
     }
     case EdgeKind::Extend: {
@@ -100,7 +87,7 @@ bool Deriver::combine(const Edge& e, const GraphRef* a, const GraphRef* b, bool 
       std::uint32_t slot = follow(parent, 0, k.name);
       Graph child = arena_.view(*b);
       std::span<const StringId> drop =
-          restrict ? drop_for(e.constituent) : std::span<const StringId>();
+          restrict ? ctx_.grammar.drop_for(e.constituent) : std::span<const StringId>();
       return slot != kNone && unifier_.unify(parent, slot, child, drop, arena_, out);
     }
     case EdgeKind::Complete: {
@@ -109,7 +96,7 @@ bool Deriver::combine(const Edge& e, const GraphRef* a, const GraphRef* b, bool 
         return true;
       }
       Graph g = arena_.view(*a);
-      out = unifier_.copy(g, drop_all(chart_.items[e.head].cxn), arena_);
+      out = unifier_.copy(g, ctx_.grammar.drop_all(chart_.items[e.head].cxn), arena_);
       return true;
     }
   }
@@ -123,8 +110,10 @@ GraphRef Deriver::replay(std::uint32_t item, const Derivation& d) {
   const auto rank = static_cast<std::size_t>(&d - slot.list.data());
   if (rank < slot.full.size() && slot.full[rank].node_count != 0) return slot.full[rank];
   const Edge& e = chart_.edges[d.edge];
+  // A word's structure has no restriction to undo: the one drawn is the full one.
+  if (e.kind == EdgeKind::Lexical) return d.fs;
   GraphRef a, b, out;
-  if (e.kind != EdgeKind::Lexical) a = replay(e.tail1, slots_[e.tail1].list[d.rank1]);
+  a = replay(e.tail1, slots_[e.tail1].list[d.rank1]);
   if (e.kind == EdgeKind::Extend) b = replay(e.tail2, slots_[e.tail2].list[d.rank2]);
   if (!combine(e, &a, &b, false, out)) out = d.fs;
   if (slot.full.size() <= rank) slot.full.resize(rank + 1);
@@ -189,38 +178,42 @@ void Deriver::collect(std::uint32_t item, const Derivation& d, std::vector<Const
     return;
   }
   // A finished instance: walk its chain of active derivations back to the first constituent.
-  std::vector<std::pair<std::uint32_t, std::pair<std::uint32_t, std::uint32_t>>>
-      children;  // (constituent, (passive, rank))
+  // Its children go on top of the shared stack (deeper calls push above them and pop back).
+  const std::size_t first = children_.size();
   const Derivation* a = &slots_[e.tail1].list[d.rank1];
   std::uint32_t a_item = e.tail1;
   while (true) {
     const Edge& ae = chart_.edges[a->edge];
     if (ae.kind == EdgeKind::Project) {
-      children.push_back({ae.constituent, {ae.tail1, a->rank1}});
+      children_.push_back(TreeChild{ae.constituent, ae.tail1, a->rank1});
       break;
     }
-    children.push_back({ae.constituent, {ae.tail2, a->rank2}});
+    children_.push_back(TreeChild{ae.constituent, ae.tail2, a->rank2});
     a_item = ae.tail1;
     a = &slots_[a_item].list[a->rank1];
   }
-  std::reverse(children.begin(), children.end());
+  std::reverse(children_.begin() + static_cast<std::ptrdiff_t>(first), children_.end());
+  const std::size_t last = children_.size();
   const Item& finished = chart_.items[e.tail1];
   auto ks = t.constituents(t.construction(finished.cxn));
   for (std::size_t r = 0; r < ks.size(); ++r) {
     if (!((finished.filled >> r) & 1u)) tree[node].omitted.emplace_back(t.str(ks[r].name));
   }
-  for (const auto& [constituent, child] : children) {
-    const Item& ci = chart_.items[child.first];
+  tree[node].children.reserve(last - first);
+  for (std::size_t x = first; x < last; ++x) {
+    const TreeChild child = children_[x];  // a copy: deeper calls may move the stack
+    const Item& ci = chart_.items[child.item];
     ConstructNode n;
     n.construction = ci.cxn;
     n.begin = ci.begin;
     n.end = ci.end;
-    n.role = std::string(t.str(t.all_constituents()[constituent].name));
+    n.role = std::string(t.str(t.all_constituents()[child.constituent].name));
     tree.push_back(std::move(n));
     auto index = static_cast<std::uint32_t>(tree.size() - 1);
     tree[node].children.push_back(index);
-    collect(child.first, slots_[child.first].list[child.second], tree, index);
+    collect(child.item, slots_[child.item].list[child.rank], tree, index);
   }
+  children_.resize(first);
   (void)item;
 }
 

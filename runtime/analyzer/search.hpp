@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "construe/analyzer/analyzer.hpp"
@@ -63,6 +64,9 @@ class ItemIndex {
   std::uint32_t find(const ItemKey& k, const std::vector<Item>& items) const;
   // Records item `id`, whose key is `k` and which is not in the index yet.
   void insert(const ItemKey& k, std::uint32_t id, const std::vector<Item>& items);
+  // The item whose key is `k`; when there is none, records `id` (the caller's next item, not
+  // in `items` yet) under `k` and returns it. One hash and one probe for both.
+  std::uint32_t find_or_insert(const ItemKey& k, std::uint32_t id, const std::vector<Item>& items);
   void clear() {
     if (++generation_ == 0) {  // wrapped around: old entries could look current
       table_.assign(table_.size(), Entry{});
@@ -81,11 +85,17 @@ class ItemIndex {
   std::uint32_t generation_ = 1;
 };
 
+// An open item that can go on past its end, with the constituents it may fill next.
+struct OpenItem {
+  std::uint32_t id;
+  std::uint64_t fillable;
+};
+
 // What building a chart needs besides the chart, kept between analyses for its capacity.
 struct ChartScratch {
-  std::vector<std::vector<std::uint64_t>> predict;  // per position: constructions that may start
-  std::vector<std::vector<std::uint32_t>> actives_ending;  // per position
-  std::vector<std::vector<std::uint32_t>> pending;         // per cell: items created in it
+  std::vector<std::vector<std::uint64_t>> predict;    // per position: constructions that may start
+  std::vector<std::vector<OpenItem>> actives_ending;  // per position
+  std::vector<std::vector<std::uint32_t>> pending;    // per cell: items created in it
   std::vector<std::pair<double, std::uint32_t>> heap;
   std::vector<std::uint32_t> stack;  // for the unary-loop test
   std::vector<std::uint32_t> seen;
@@ -109,10 +119,41 @@ struct Chart {
   }
 };
 
+// What every search reads of the grammar, derived from the table once per analyzer instead
+// of once per sentence (or per chart item): per construction, which constituents may be left
+// out and which roles a finished instance drops; per constituent, the role its filling
+// drops; the constructions ROOT lets start a sentence.
+class GrammarIndex {
+ public:
+  explicit GrammarIndex(const Table& t);
+  // Bit k: constituent k of construction c is omissible.
+  std::uint64_t omissible(ConstructionIndex c) const { return omissible_[c]; }
+  // The names of c's constituents not kept in the restriction, sorted.
+  std::span<const StringId> drop_all(ConstructionIndex c) const {
+    return std::span<const StringId>(drop_roles_)
+        .subspan(drop_begin_[c], drop_begin_[c + 1] - drop_begin_[c]);
+  }
+  // The global constituent's name when its filling drops it from the parent, else nothing.
+  std::span<const StringId> drop_for(std::uint32_t constituent) const {
+    const StringId& name = constituent_drop_[constituent];
+    return name == kNone ? std::span<const StringId>() : std::span<const StringId>(&name, 1);
+  }
+  // ROOT and the constructions that may start its constituents (empty without a ROOT).
+  std::span<const std::uint64_t> root_predict() const { return root_predict_; }
+
+ private:
+  std::vector<std::uint64_t> omissible_;
+  std::vector<StringId> drop_roles_;
+  std::vector<std::uint32_t> drop_begin_;  // per construction and one past the last
+  std::vector<StringId> constituent_drop_;
+  std::vector<std::uint64_t> root_predict_;
+};
+
 // Everything a search needs from the caller.
 struct SearchContext {
   const Table& table;
   const AnalyzerOptions& options;
+  const GrammarIndex& grammar;
   std::chrono::steady_clock::time_point deadline;
   // Reading the clock costs about as much as a cell of a small chart, so it is read at the
   // first question and then at every kClockStride-th one; once past, the deadline stays past.
@@ -161,6 +202,12 @@ struct DerivationSlot {
   }
 };
 
+// A child met while a construction tree is collected: the constituent it fills and its
+// derivation (item, rank).
+struct TreeChild {
+  std::uint32_t constituent, item, rank;
+};
+
 // The memory a Deriver works in, kept from one analysis to the next (the Analyzer's
 // workspace) so that a sentence does not pay for growing it again.
 struct DeriverMemory {
@@ -168,6 +215,7 @@ struct DeriverMemory {
   Unifier unifier;
   Arena arena;
   std::vector<DerivationSlot> slots;
+  std::vector<TreeChild> children;  // the stack of Deriver::tree
 };
 
 // Analyses drawn best-first from the chart, with their feature structures.
@@ -204,8 +252,6 @@ class Deriver {
   bool combine(const Edge& e, const GraphRef* a, const GraphRef* b, bool restrict, GraphRef& out);
   void collect(std::uint32_t item, const Derivation& d, std::vector<ConstructNode>& tree,
                std::uint32_t parent) const;
-  std::span<const StringId> drop_for(std::uint32_t constituent);
-  std::span<const StringId> drop_all(ConstructionIndex c);
 
   const SearchContext& ctx_;
   Chart& chart_;
@@ -213,7 +259,7 @@ class Deriver {
   Unifier& unifier_;
   Arena& arena_;
   std::vector<Slot>& slots_;
-  std::vector<StringId> drop_;
+  std::vector<TreeChild>& children_;
   std::uint64_t unifications0_ = 0, failures0_ = 0;
   const char* stopped_by_ = nullptr;
 };
