@@ -47,8 +47,11 @@ bool looks_numeric(std::string_view w) {
 
 Result<std::vector<Token>, Error> tokenize(std::string_view text) {
   std::vector<Token> out;
-  // Room for a token per space and one more: a sentence grows its list once, not per doubling.
-  out.reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), ' ')) + 2);
+  // Room for a token per space and one more, so that a sentence does not grow its list by
+  // doubling; capped, so that a long run of spaces does not reserve memory it never uses.
+  constexpr std::size_t kReserveCap = 128;
+  const auto spaces = static_cast<std::size_t>(std::count(text.begin(), text.end(), ' '));
+  out.reserve(std::min(spaces + 2, kReserveCap));
   std::size_t pos = 0, word_begin = std::string_view::npos;
   auto flush = [&](std::size_t end) {
     if (word_begin == std::string_view::npos) return;
