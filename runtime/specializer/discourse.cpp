@@ -160,8 +160,8 @@ struct Discourse::Walk {
       single(l.landmarks[i], at + (i == 0 ? "/object" : "/second_object"), false);
   }
 
-  // A place that holds one descriptor or a group of them (the objects moved, the robots
-  // addressed). A group spoken to is spoken to, each one.
+  // A place that holds one descriptor or a group of them (the objects acted upon, the
+  // agents addressed). A group spoken to is spoken to, each one.
   void slot(std::vector<ObjectDescriptor>& list, bool& group, const std::string& at, bool hearer) {
     if (!group) {
       if (auto members = object(list.front(), at, hearer)) {
@@ -182,8 +182,8 @@ struct Discourse::Walk {
 
   // `hearer`: the descriptor is the one spoken to (the addressee, or the protagonist of a
   // commanded process), who is "you", not a third-person referent for "it". The members of
-  // a group when the descriptor is a plural pronoun for one ("them" after "push box1 and
-  // box2").
+  // a group when the descriptor is a plural pronoun for one ("them" after "take the cup
+  // and the jar").
   std::optional<std::vector<ObjectDescriptor>> object(ObjectDescriptor& o, const std::string& at,
                                                       bool hearer) {
     if (o.location)
@@ -246,7 +246,7 @@ Discourse::Discourse(const Table& table, const TaskWords& words) : table_(&table
 }
 
 // The antecedent must agree in number and (where the language marks it) gender, and be of a
-// type the pronoun's role accepts (an object that is pushed must be movable).
+// type the pronoun's role accepts (an object that is carried must be movable).
 bool Discourse::compatible(const ObjectDescriptor& antecedent,
                            const ObjectDescriptor& pronoun) const {
   if (!number_agrees(antecedent, pronoun)) return false;
@@ -332,7 +332,7 @@ Referent* Discourse::mentioned_at(std::string_view path) {
   return i ? &stack_[*i] : nullptr;
 }
 
-// The answer to "which boxes are red?" is the red boxes: a later "them" means the
+// The answer to "which cups are red?" is the red cups: a later "them" means the
 // wh-protagonist with what the question said of it, as a definite description.
 void Discourse::take_in_answer(const Predication& p, const std::string& path) {
   Referent* asked = mentioned_at(path + "/protagonist");
@@ -354,7 +354,7 @@ void Discourse::ground(std::string_view pointer, const std::string& object) {
   if (Referent* r = mentioned_at(pointer)) r->object = object;
 }
 
-// A list of two or more descriptors ("box1 and box2") is also one plural referent, for
+// A list of two or more descriptors ("the cup and the jar") is also one plural referent, for
 // "them": it names its members by their serials, so that it sees their grounding.
 void Discourse::push_group(const std::vector<ObjectDescriptor>& list, const std::string& path) {
   if (list.size() < 2) return;

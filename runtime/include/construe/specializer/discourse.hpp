@@ -2,8 +2,8 @@
 // mentioned so far, used to resolve pronouns and the anaphoric "one". It works on the typed
 // request (construe/request/request.hpp): the specializer's n-tuple is read into one first
 // (request::read_specialized keeps the internal gender and accepted type a pronoun agrees
-// by). A clarification answer ("the small one" after "which red box?") is a fragment: it
-// passes through unresolved, because the solver, which knows the candidates it asked about,
+// by). A clarification answer ("the small one" after "which red cup?") is a fragment: it
+// passes through unresolved, because the application, which knows the candidates it asked about,
 // merges it into the pending request (docs/solver.md, "Clarification"); remember() then
 // records the completed request's descriptors.
 #pragma once
@@ -22,14 +22,14 @@
 
 namespace construe {
 
-// The narrow view of the world the discourse needs for "one": the names of the objects a
-// descriptor fits. The solver provides one (solver::make_reference_query, the same type);
-// the specializer never sees the solver's internals.
+// The narrow view of the task's state the discourse needs for "one": the names of the
+// objects a descriptor fits. The application provides one (app::Application::reference_query);
+// the specializer never sees the task's internals.
 using ReferenceQuery =
     std::function<std::vector<std::string>(const request::ObjectDescriptor& descriptor)>;
 
 // One entry of the referent stack: a descriptor as it was mentioned (after resolution), the
-// world object it was found to be, if any, and for a group ("box1 and box2") the serials of
+// object it was found to be, if any, and for a group ("the cup and the jar") the serials of
 // its members.
 struct Referent {
   request::ObjectDescriptor descriptor;
@@ -67,8 +67,8 @@ class Discourse {
   void remember(const request::Request& r);
   void remember(const nlohmann::json& ntuple);
   // Records that the descriptor at `pointer` (a JSON pointer into the request last passed
-  // to resolve() or remember()) was found to be the world object `object`: a later pronoun
-  // for it names that object, whatever has happened to it since (a box pushed away from
+  // to resolve() or remember()) was found to be the object `object`: a later pronoun
+  // for it names that object, whatever has happened to it since (a thing moved away from
   // where it was described). A pointer the last request has no descriptor at is ignored.
   void ground(std::string_view pointer, const std::string& object);
   void clear() {
