@@ -1,32 +1,8 @@
 #include "construe/app/application.hpp"
 
-#include "construe/solver/solver.hpp"
-
 namespace construe::app {
 
 using nlohmann::json;
-
-std::string_view to_string(Status s) {
-  switch (s) {
-    case Status::done:
-      return "done";
-    case Status::answered:
-      return "answered";
-    case Status::clarify:
-      return "clarify";
-    case Status::refused:
-      return "refused";
-    case Status::error:
-      return "error";
-  }
-  return "error";
-}
-
-json to_json(const Pending& p) {
-  return {{"ntuple", request::to_json(p.request)},
-          {"pointer", p.pointer},
-          {"candidates", p.candidates}};
-}
 
 json to_json(const Outcome& o) {
   json said = json::array();

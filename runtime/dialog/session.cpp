@@ -26,14 +26,8 @@ std::vector<std::string> words_at(const AnalysisResult& r,
   return words;
 }
 
-app::Phrase phrase(outcome::Kind k) {
-  app::Phrase p;
-  p.kind = k;
-  return p;
-}
-
 app::Phrase with_detail(outcome::Kind k, std::string detail) {
-  app::Phrase p = phrase(k);
+  app::Phrase p = app::phrase(k);
   p.detail = std::move(detail);
   return p;
 }
@@ -41,23 +35,24 @@ app::Phrase with_detail(outcome::Kind k, std::string detail) {
 // What to say of an utterance the language side could not turn into a request.
 app::Phrase not_understood(const AnalysisResult& r, std::string_view input) {
   using K = outcome::Kind;
-  if (input.find_first_not_of(" \t\r\n") == std::string_view::npos) return phrase(K::say_something);
+  if (input.find_first_not_of(" \t\r\n") == std::string_view::npos)
+    return app::phrase(K::say_something);
   if (!r.error.empty() && r.tokens.empty()) return with_detail(K::unreadable, r.error);
   // A search cut short by a limit: the sentence may well be fine, so say what happened.
-  if (!r.ok && r.stopped_by == "timeout") return phrase(K::out_of_time);
+  if (!r.ok && r.stopped_by == "timeout") return app::phrase(K::out_of_time);
   if (!r.ok && !r.stopped_by.empty()) return with_detail(K::limit_stopped, r.stopped_by);
   if (!r.unknown_words.empty()) {
-    app::Phrase p = phrase(r.unknown_words.size() > 1 ? K::unknown_words : K::unknown_word);
+    app::Phrase p = app::phrase(r.unknown_words.size() > 1 ? K::unknown_words : K::unknown_word);
     p.names = words_at(r, r.unknown_words);
     return p;
   }
   if (!r.error.empty() && !r.uncovered) return with_detail(K::analysis_failed, r.error);
   if (r.partial && !r.left_out.empty()) {
-    app::Phrase p = phrase(K::understood_part);
+    app::Phrase p = app::phrase(K::understood_part);
     p.names = words_at(r, r.left_out);
     return p;
   }
-  return phrase(K::not_understood);
+  return app::phrase(K::not_understood);
 }
 
 }  // namespace

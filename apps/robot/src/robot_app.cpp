@@ -10,39 +10,15 @@ namespace construe::robot {
 
 using nlohmann::json;
 
-namespace {
-
-app::Status status_of(solver::Status s) {
-  switch (s) {
-    case solver::Status::done:
-      return app::Status::done;
-    case solver::Status::answered:
-      return app::Status::answered;
-    case solver::Status::clarify:
-      return app::Status::clarify;
-    case solver::Status::refused:
-      return app::Status::refused;
-    case solver::Status::error:
-      return app::Status::error;
-  }
-  return app::Status::error;
-}
-
-}  // namespace
-
 app::Outcome to_app(solver::Outcome o) {
   app::Outcome out;
-  out.status = status_of(o.status);
+  out.status = o.status;
   out.said = std::move(o.said);
   out.reply = std::move(o.reply);
   out.answer = std::move(o.answer);
-  if (o.pending) {
-    out.pending = app::Pending{std::move(o.pending->request), std::move(o.pending->pointer),
-                               std::move(o.pending->candidates)};
-  }
+  out.pending = std::move(o.pending);
   out.ntuple = std::move(o.ntuple);
-  for (solver::Grounding& g : o.grounded)
-    out.grounded.push_back({std::move(g.pointer), std::move(g.object)});
+  out.grounded = std::move(o.grounded);
   if (!o.actions.empty()) out.actor = o.actions.front().robot;
   json actions = json::array();
   for (const solver::Action& a : o.actions)

@@ -21,6 +21,7 @@
 #include "construe/request/request.hpp"
 #include "construe/result.hpp"
 #include "construe/solver/phrase.hpp"
+#include "construe/solver/solver.hpp"
 #include "construe/specializer/discourse.hpp"
 
 namespace construe::app {
@@ -33,22 +34,13 @@ using Phrase = solver::Phrase;
 // isa(sub, super) over the grammar's ontology: is every `sub` a `super`? Reflexive.
 using TypeOracle = std::function<bool(std::string_view sub, std::string_view super)>;
 
-enum class Status { done, answered, clarify, refused, error };
-std::string_view to_string(Status s);
-
-// A clarification question waiting for its answer.
-struct Pending {
-  request::Request request;             // the request, as far as it is known
-  std::string pointer;                  // JSON pointer of the ambiguous descriptor in it
-  std::vector<std::string> candidates;  // the objects it could mean
-};
-
-// A descriptor of the request (by JSON pointer) and the one object it was found to be, so
-// that a later pronoun names the object.
-struct Grounding {
-  std::string pointer;
-  std::string object;
-};
+// A turn's status, an open clarification and a descriptor found to be one object are the
+// solver's types too, as Phrase is: one definition, which a task fills for its own objects.
+using Status = solver::Status;
+using Pending = solver::Pending;
+using Grounding = solver::Grounding;
+using solver::phrase;
+using solver::to_string;
 
 struct Outcome {
   Status status = Status::error;
@@ -68,7 +60,6 @@ struct Outcome {
 // The record of an outcome: reply, status, said, ntuple, answer and pending when set, and
 // the task's details.
 nlohmann::json to_json(const Outcome& o);
-nlohmann::json to_json(const Pending& p);
 
 // The whole state of a task at one moment, for undo; only the application that made it
 // reads it.
