@@ -13,6 +13,7 @@
 
 #include "construe/dialog/chat.hpp"
 #include "construe/dialog/session.hpp"
+#include "test_app_support.hpp"
 
 using namespace construe;
 using nlohmann::json;
@@ -109,15 +110,6 @@ class Shelf final : public app::Application {
   std::shared_ptr<int> queries_;
 };
 
-const Table& english() {
-  static const Table t = [] {
-    auto opened = Table::open((fs::path(CONSTRUE_BINARY_DIR) / "share/en-robot.ecgt").string());
-    REQUIRE(opened);
-    return std::move(opened).value();
-  }();
-  return t;
-}
-
 const request::ObjectDescriptor& acted_upon(const request::Request& r) {
   REQUIRE(r.process);
   REQUIRE(r.process->acted_upon.size() == 1);
@@ -130,7 +122,7 @@ TEST_CASE("fake app: the engine resolves pronouns and 'one' through its query", 
   auto queries = std::make_shared<int>(0);
   auto owned = std::make_unique<Shelf>(queries);
   Shelf& shelf = *owned;
-  auto made = dialog::Session::create(english(), std::move(owned));
+  auto made = dialog::Session::create(testing::english_table(), std::move(owned));
   REQUIRE(made);
   dialog::Session& s = made.value();
 
@@ -163,7 +155,7 @@ TEST_CASE("fake app: the engine resolves pronouns and 'one' through its query", 
 TEST_CASE("fake app: a sentence not understood is refused by the engine", "[app][fake]") {
   auto owned = std::make_unique<Shelf>(std::make_shared<int>(0));
   Shelf& shelf = *owned;
-  auto made = dialog::Session::create(english(), std::move(owned));
+  auto made = dialog::Session::create(testing::english_table(), std::move(owned));
   REQUIRE(made);
   const dialog::Turn t = made.value().say("glorp the frobnitz");
   CHECK(t.outcome.status == app::Status::error);

@@ -12,6 +12,7 @@
 #include "construe/eval/check.hpp"
 #include "construe/robot/robot_app.hpp"
 #include "construe/world/world_file.hpp"
+#include "test_app_support.hpp"
 
 using namespace construe;
 using nlohmann::json;
@@ -27,17 +28,8 @@ std::unique_ptr<robot::RobotApplication> default_robot() {
   return std::move(made).value();
 }
 
-const Table& english() {
-  static const Table t = [] {
-    auto opened = Table::open((fs::path(CONSTRUE_BINARY_DIR) / "share/en-robot.ecgt").string());
-    REQUIRE(opened);
-    return std::move(opened).value();
-  }();
-  return t;
-}
-
 dialog::Session session_over(std::unique_ptr<app::Application> a) {
-  auto s = dialog::Session::create(english(), std::move(a));
+  auto s = dialog::Session::create(testing::english_table(), std::move(a));
   REQUIRE(s);
   return std::move(s).value();
 }
@@ -110,7 +102,7 @@ TEST_CASE("robot app: snapshot and restore, and the views of its state", "[app][
   r->restore(app::Snapshot{std::string("not a world")});
   CHECK(x_of(*r, "robot1") == Approx(0.0).margin(0.01));
 
-  const reply::Replies words = reply::load_replies(english());
+  const reply::Replies words = reply::load_replies(testing::english_table());
   CHECK(r->state_table(words).find("box4") != std::string::npos);
   CHECK(r->banner_lines(words).size() == 6);
   const std::string svg = r->picture(words, {"a title", "a caption"});
