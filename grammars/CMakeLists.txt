@@ -36,3 +36,17 @@ foreach(lang en es)
                    ${CMAKE_SOURCE_DIR}/tokens/${g}*
                    ${CMAKE_SOURCE_DIR}/tokens/${lang}-general*)
 endforeach()
+
+# A solitaire grammar reads its own folder, the general package of its language, the
+# language-independent grammars/general and grammars/solitaire (the card game's ontology,
+# meaning schemas and templates), and the token files of both.
+foreach(lang en)
+  set(g ${lang}-solitaire)
+  construe_grammar(${g} ${CMAKE_CURRENT_SOURCE_DIR}/${g}/${g}.prefs
+                   ${CMAKE_CURRENT_SOURCE_DIR}/${g}/*
+                   ${CMAKE_CURRENT_SOURCE_DIR}/${lang}-general/*
+                   ${CMAKE_CURRENT_SOURCE_DIR}/general/*
+                   ${CMAKE_CURRENT_SOURCE_DIR}/solitaire/*
+                   ${CMAKE_SOURCE_DIR}/tokens/${g}*
+                   ${CMAKE_SOURCE_DIR}/tokens/${lang}-general*)
+endforeach()
