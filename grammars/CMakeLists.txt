@@ -40,7 +40,7 @@ endforeach()
 # A solitaire grammar reads its own folder, the general package of its language, the
 # language-independent grammars/general and grammars/solitaire (the card game's ontology,
 # meaning schemas and templates), and the token files of both.
-foreach(lang en)
+foreach(lang en es)
   set(g ${lang}-solitaire)
   construe_grammar(${g} ${CMAKE_CURRENT_SOURCE_DIR}/${g}/${g}.prefs
                    ${CMAKE_CURRENT_SOURCE_DIR}/${g}/*
