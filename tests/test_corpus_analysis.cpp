@@ -1,5 +1,5 @@
 // Every item of the project's corpora (corpora/en-robot, corpora/es-robot,
-// corpora/en-solitaire; the format is docs/corpus.md) through construe::Analyzer with the
+// corpora/en-solitaire, corpora/es-solitaire; the format is docs/corpus.md) through construe::Analyzer with the
 // built tables (build/share/<name>.ecgt): the `analysis:`, `fact:`, `cxn:` and `unknown:`
 // expectations of every turn. `:skip` items are not run; `:expected-failure` items must
 // fail (one that passes is reported, so that the attribute gets removed). Every failure is
@@ -190,6 +190,10 @@ TEST_CASE("the English solitaire corpus analyses as expected", "[grammars][corpu
   report("en-solitaire", run_corpus("en-solitaire"));
 }
 
+TEST_CASE("the Spanish solitaire corpus analyses as expected", "[grammars][corpus]") {
+  report("es-solitaire", run_corpus("es-solitaire"));
+}
+
 TEST_CASE("the corpora are big enough and hold the seed, negative and dialog items",
           "[grammars][corpus]") {
   struct Want {
@@ -197,7 +201,8 @@ TEST_CASE("the corpora are big enough and hold the seed, negative and dialog ite
     std::size_t items, seed, negative, dialog;
   };
   for (const Want& w : {Want{"en-robot", 200, 10, 10, 15}, Want{"es-robot", 150, 9, 10, 15},
-                        Want{"en-solitaire", 100, 10, 8, 0}}) {
+                        Want{"en-solitaire", 100, 10, 8, 0},
+                        Want{"es-solitaire", 80, 10, 8, 0}}) {
     auto read = corpus::read_corpus(corpus_path(w.name));
     REQUIRE(read);
     std::size_t seed = 0, negative = 0, dialog = 0;

@@ -197,7 +197,7 @@ TEST_CASE("a token line for a word the dictionary lacks is reported", "[grammars
 }
 
 TEST_CASE("ecgc lint: the robot and solitaire grammars are clean", "[grammars][lint]") {
-  for (const char* g : {"en-robot", "es-robot", "en-solitaire"}) {
+  for (const char* g : {"en-robot", "es-robot", "en-solitaire", "es-solitaire"}) {
     fs::path prefs = kSource / "grammars" / g / (std::string(g) + ".prefs");
     fs::path log = fs::temp_directory_path() /
                    ("construe-lint-" + std::string(g) + "-" + unique_suffix() + ".log");

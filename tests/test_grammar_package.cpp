@@ -157,34 +157,37 @@ TEST_CASE("the robot grammars read every file of the general package", "[grammar
   }
 }
 
-// A second task on the same package: the English solitaire grammar reads all of it too, and
-// its own layer (grammars/solitaire: the game's meaning, ontology and templates).
-TEST_CASE("the solitaire grammar reads every file of the general package", "[grammars][package]") {
-  const std::string name = "en-solitaire";
-  const std::set<std::string> read = files_read(kSource / "grammars" / name / (name + ".prefs"));
-  for (const fs::path& f : package_files("en")) {
-    INFO(name << " does not read " << f);
-    CHECK(read.count(real_path(f)) == 1);
-  }
-  for (const fs::path& f : {kSource / "grammars/solitaire/solitaire-meaning.grm",
-                            kSource / "grammars/solitaire/solitaire.ont",
-                            kSource / "grammars/solitaire/solitaire.templates",
-                            kSource / "tokens" / (name + ".tokens")}) {
-    INFO(name << " does not read " << f);
-    CHECK(read.count(real_path(f)) == 1);
-  }
-  // And nothing of the robot's.
-  for (const std::string& f : read) {
-    const std::string rel = fs::relative(f, real_path(kSource)).string();
-    INFO(name << " reads " << rel);
-    CHECK(rel.find("robot") == std::string::npos);
+// A second task on the same package: each solitaire grammar reads all of its language's
+// package too, and its own layer (grammars/solitaire: the game's meaning, ontology and
+// templates, one for both languages).
+TEST_CASE("the solitaire grammars read every file of the general package", "[grammars][package]") {
+  for (const std::string lang : {"en", "es"}) {
+    const std::string name = lang + "-solitaire";
+    const std::set<std::string> read = files_read(kSource / "grammars" / name / (name + ".prefs"));
+    for (const fs::path& f : package_files(lang)) {
+      INFO(name << " does not read " << f);
+      CHECK(read.count(real_path(f)) == 1);
+    }
+    for (const fs::path& f : {kSource / "grammars/solitaire/solitaire-meaning.grm",
+                              kSource / "grammars/solitaire/solitaire.ont",
+                              kSource / "grammars/solitaire/solitaire.templates",
+                              kSource / "tokens" / (name + ".tokens")}) {
+      INFO(name << " does not read " << f);
+      CHECK(read.count(real_path(f)) == 1);
+    }
+    // And nothing of the robot's.
+    for (const std::string& f : read) {
+      const std::string rel = fs::relative(f, real_path(kSource)).string();
+      INFO(name << " reads " << rel);
+      CHECK(rel.find("robot") == std::string::npos);
+    }
   }
 }
 
 // grammars/CMakeLists.txt writes the files each table's build depends on; a file ecgc reads
 // that is not among them could change without the table being rebuilt.
 TEST_CASE("a task's table is rebuilt when any file it reads changes", "[grammars][package]") {
-  for (const std::string name : {"en-robot", "es-robot", "en-solitaire"}) {
+  for (const std::string name : {"en-robot", "es-robot", "en-solitaire", "es-solitaire"}) {
     const fs::path deps_file = kBinary / "grammars" / (name + ".deps");
     REQUIRE(fs::exists(deps_file));
     std::set<std::string> deps;
