@@ -1,10 +1,11 @@
 // Every item of the project's corpora (corpora/en-robot, corpora/es-robot,
-// corpora/en-solitaire, corpora/es-solitaire; the format is docs/corpus.md) through construe::Analyzer with the
-// built tables (build/share/<name>.ecgt): the `analysis:`, `fact:`, `cxn:` and `unknown:`
-// expectations of every turn. `:skip` items are not run; `:expected-failure` items must
-// fail (one that passes is reported, so that the attribute gets removed). Every failure is
-// reported as FILE:LINE with the item, the utterance and the failing expectation. The
-// n-tuple, solver and world expectations belong to later stages and are not checked here.
+// corpora/en-solitaire, corpora/es-solitaire; the format is docs/corpus.md) through
+// construe::Analyzer with the built tables (build/share/<name>.ecgt): the `analysis:`,
+// `fact:`, `cxn:` and `unknown:` expectations of every turn. `:skip` items are not run;
+// `:expected-failure` items must fail (one that passes is reported, so that the attribute
+// gets removed). Every failure is reported as FILE:LINE with the item, the utterance and
+// the failing expectation. The n-tuple, solver and world expectations belong to later
+// stages and are not checked here.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -201,8 +202,7 @@ TEST_CASE("the corpora are big enough and hold the seed, negative and dialog ite
     std::size_t items, seed, negative, dialog;
   };
   for (const Want& w : {Want{"en-robot", 200, 10, 10, 15}, Want{"es-robot", 150, 9, 10, 15},
-                        Want{"en-solitaire", 100, 10, 8, 0},
-                        Want{"es-solitaire", 80, 10, 8, 0}}) {
+                        Want{"en-solitaire", 100, 10, 8, 0}, Want{"es-solitaire", 80, 10, 8, 0}}) {
     auto read = corpus::read_corpus(corpus_path(w.name));
     REQUIRE(read);
     std::size_t seed = 0, negative = 0, dialog = 0;
