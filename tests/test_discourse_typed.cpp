@@ -220,3 +220,29 @@ TEST_CASE("'them' for a group where one object is meant is refused at its place"
   REQUIRE(fault);
   CHECK(fault->pointer == "/query/predication/protagonist");
 }
+
+TEST_CASE("'one' with a feature of its own takes the antecedent's other features", "[discourse]") {
+  Grammar& en = grammar("en");
+  construe::TaskWords cards = en.specializer.task();
+  cards.one_takes = {"features", "color"};
+  Discourse d(en.table, cards);
+  ObjectDescriptor five;
+  five.type = "card";
+  five.givenness = Givenness::definite;
+  five.stated.givenness = true;
+  five.color = "red";
+  five.features = {{"rank", "five"}};
+  Request red_five = push(five);
+  CHECK_FALSE(d.resolve(red_five));
+  // "the hearts one": the rank comes from "the red five", the suit is its own.
+  ObjectDescriptor one;
+  one.type = cards.general_type;
+  one.anaphoric_one = true;
+  one.features = {{"suit", "hearts"}};
+  Request hearts = push(one);
+  CHECK_FALSE(d.resolve(hearts));
+  CHECK(pushed(hearts).type == "card");
+  CHECK(pushed(hearts).features ==
+        std::map<std::string, std::string>{{"rank", "five"}, {"suit", "hearts"}});
+  CHECK(pushed(hearts).color == "red");
+}

@@ -167,11 +167,17 @@ TEST_CASE("contractions of the reply file join article and preposition", "[reply
   CHECK(es(ok) == "Vale, me moví al robot.");
 }
 
-TEST_CASE("every outcome kind has a wording in both reply files", "[reply]") {
+TEST_CASE("every outcome kind of the robot or of every task has a wording in both reply files",
+          "[reply]") {
   for (std::uint32_t k = 0; k < outcome::kKindCount; ++k) {
-    const Phrase p = solver::phrase(static_cast<K>(k));
-    const std::string name(outcome::kKinds[k].name);
-    CHECK(en(p) != name);
-    CHECK(es(p) != name);
+    const std::string_view task = outcome::kKinds[k].task;
+    INFO(outcome::kKinds[k].name);
+    if (task != "" && task != "robot") {
+      // Another task's kinds are that task's reply files' to word.
+      CHECK(construe::testing::english().wordings[k].empty());
+      continue;
+    }
+    CHECK_FALSE(construe::testing::english().wordings[k].empty());
+    CHECK_FALSE(construe::testing::spanish().wordings[k].empty());
   }
 }

@@ -2,6 +2,7 @@
 // field), writing them back, and the names of its enums.
 #include <catch2/catch.hpp>
 
+#include <map>
 #include <set>
 #include <string>
 
@@ -111,8 +112,18 @@ TEST_CASE("unusable n-tuples are rejected at the field", "[request]") {
        "/extra"},
       {R"({"predicate_type": "command", "return_type": "list", "process": {"kind": "stop"}})",
        "/return_type"},
-      {R"({"version": 3, "predicate_type": "command", "return_type": "none", "process": {"kind": "stop"}})",
+      {R"({"version": 4, "predicate_type": "command", "return_type": "none", "process": {"kind": "stop"}})",
        "/version"},
+      {R"({"predicate_type": "command", "return_type": "none", "process": {"kind": "caused_motion", "acted_upon": {"type": "card", "features": {"Rank": "five"}}}})",
+       "/process/acted_upon/features/Rank"},
+      {R"({"predicate_type": "command", "return_type": "none", "process": {"kind": "caused_motion", "acted_upon": {"type": "card", "features": {"rank": 5}}}})",
+       "/process/acted_upon/features/rank"},
+      {R"({"predicate_type": "command", "return_type": "none", "process": {"kind": "caused_motion", "acted_upon": {"type": "card", "features": ["rank"]}}})",
+       "/process/acted_upon/features"},
+      {R"({"predicate_type": "query", "return_type": "boolean", "query": {"predication": {"protagonist": {"type": "card"}, "property": {"name": "the suit", "value": "hearts"}}}})",
+       "/query/predication/property/name"},
+      {R"({"predicate_type": "query", "return_type": "property", "query": {"specific_wh": "what", "asked_property": "", "predication": {"protagonist": {"type": "card"}}}})",
+       "/query/asked_property"},
       {R"({"version": 0, "predicate_type": "command", "return_type": "none", "process": {"kind": "stop"}})",
        "/version"},
       {R"({"predicate_type": "command", "return_type": "none", "process": {"kind": "refrain"}})",
@@ -192,7 +203,10 @@ TEST_CASE("the schema's enumerations are the request's enums, name for name", "[
   CHECK(schema_names("/definitions/predication/properties/activity/enum") == cxx_names<Activity>());
   const json& version =
       construe::testing::ntuple_schema().at("/properties/version/enum"_json_pointer);
-  CHECK(version == json::array({kOldestVersion, kVersion}));
+  json versions = json::array();
+  for (std::uint32_t v = kOldestVersion; v <= kVersion; ++v)
+    versions.push_back(v);
+  CHECK(version == versions);
 }
 
 TEST_CASE("every enum name reads back as its value", "[request]") {
@@ -230,6 +244,29 @@ TEST_CASE("a request written and read again is the same request", "[request]") {
   CHECK(push.acted_upon.at(1).pointer == "/process/processes/0/acted_upon/1");
   CHECK(push.acted_upon.at(0).pronoun == "personal");
   CHECK(push.distance->metres == Approx(3 * 0.0254));
+}
+
+TEST_CASE("a task's features, property names and places read and write back", "[request]") {
+  const json j = json::parse(R"({"predicate_type": "conditional", "return_type": "error_descriptor",
+    "condition": {"protagonist": {"type": "card", "features": {"rank": "ace"}},
+                  "property": {"name": "state", "value": "free"}},
+    "process": {"kind": "caused_motion", "action": "put",
+                "acted_upon": {"type": "card", "color": "red",
+                               "features": {"rank": "five", "suit": "hearts"}},
+                "goal": {"relation": "on", "object": {"type": "foundation"}}}})");
+  auto r = from_json(j);
+  REQUIRE(r.has_value());
+  const ObjectDescriptor& card = r.value().process->acted_upon.at(0);
+  CHECK(card.features == std::map<std::string, std::string>{{"rank", "five"}, {"suit", "hearts"}});
+  CHECK(r.value().process->goal->relation == Relation::on);
+  CHECK(r.value().condition->property->name == "state");
+  json expected = j;
+  expected["version"] = kVersion;
+  CHECK(to_json(r.value()) == expected);
+  CHECK(construe::testing::validate(construe::testing::ntuple_schema(), expected).empty());
+  json bad = expected;
+  bad["process"]["acted_upon"]["features"]["Suit"] = "hearts";
+  CHECK_FALSE(construe::testing::validate(construe::testing::ntuple_schema(), bad).empty());
 }
 
 TEST_CASE("a query and a fragment keep their parts when written", "[request]") {

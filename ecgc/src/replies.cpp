@@ -146,6 +146,15 @@ class ReplyReader {
     if (p.entry_class == "say" && !wording(e)) return;
     if (p.entry_class == "setting" && !listed(oc::kSettings, p.key))
       return error("reply-unknown-name", "no setting is called '" + e.key + "'");
+    // An unknown task is reported once: the setting is given, only its value is wrong.
+    if (p.entry_class == "setting" && p.key == "task") {
+      if (listed(oc::kTasks, e.text)) {
+        task_ = e.text;
+      } else {
+        error("reply-unknown-name",
+              "no task is called '" + e.text + "' (known: " + known_tasks() + ")");
+      }
+    }
     if (p.entry_class == "list" && !listed(oc::kLists, p.key))
       return error("reply-unknown-name", "no list is called '" + e.key + "'");
     if (p.entry_class == "chat" && !listed(oc::kChatTexts, p.key))
@@ -208,6 +217,9 @@ class ReplyReader {
   void check_complete() {
     span_ = Span{file_, 0, 0};
     for (std::uint32_t k = 0; k < oc::kKindCount; ++k) {
+      // Another task's kinds are never reported to this file's users.
+      const std::string_view task = oc::kKinds[k].task;
+      if (!task.empty() && task != task_) continue;
       if (!worded_.count(k)) {
         error("reply-missing-wording", "outcome kind " + std::string(oc::kKinds[k].name) +
                                            " has no wording without features");
@@ -233,6 +245,13 @@ class ReplyReader {
     }
   }
 
+  static std::string known_tasks() {
+    std::string known;
+    for (std::string_view t : oc::kTasks)
+      known.append(known.empty() ? "" : ", ").append(t);
+    return known;
+  }
+
   const Project& project_;
   Diagnostics& diags_;
   FileId file_;
@@ -242,6 +261,7 @@ class ReplyReader {
   std::set<std::tuple<std::uint32_t, std::string, std::string>> seen_;
   std::set<std::uint32_t> worded_;
   std::set<std::string> genders_;
+  std::string task_;  // the setting task: whose outcome kinds the file words
   std::vector<std::pair<std::vector<std::string>, Span>> uses_;
 };
 

@@ -77,6 +77,36 @@ Parsed<double> number_field(const json& j, const std::string& at, const char* ke
   return v.get<double>();
 }
 
+// A name the task's templates give a property or a feature: lower-case letters, digits and
+// '_', starting with a letter ("suit", "face_up").
+bool is_task_name(std::string_view name) {
+  if (name.empty() || name.size() > 64 || name.front() < 'a' || name.front() > 'z') return false;
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+  });
+}
+
+Parsed<std::string> task_name_field(const json& j, const std::string& at, const char* key) {
+  auto s = string_field(j, at, key);
+  if (!s) return s;
+  if (!is_task_name(s.value()))
+    return failure(error_at(at + "/" + key, "'" + s.value() + "' is not a property name"));
+  return s;
+}
+
+// A descriptor's features: an object of string values keyed by the task's names.
+Parsed<std::map<std::string, std::string>> parse_features(const json& j, const std::string& at) {
+  if (!j.is_object()) return failure(error_at(at, "must be an object"));
+  std::map<std::string, std::string> features;
+  for (const auto& [key, value] : j.items()) {
+    if (!is_task_name(key))
+      return failure(error_at(at + "/" + key, "'" + key + "' is not a feature name"));
+    if (!value.is_string()) return failure(error_at(at + "/" + key, "must be a string"));
+    features.emplace(key, value.get<std::string>());
+  }
+  return features;
+}
+
 Parsed<ObjectDescriptor> read_object(const json& j, const std::string& at, const Form& f);
 
 Parsed<LocationDescriptor> parse_location(const json& j, const std::string& at, const Form& f) {
@@ -252,10 +282,8 @@ Parsed<Property> parse_property(const json& j, const std::string& at, const Form
   if (auto e = only_known(j, at, f, {"name", "value", "degree"})) return failure(*e);
   if (!j.contains("name")) return failure(error_at(at + "/name", "missing name"));
   Property p;
-  auto name = string_field(j, at, "name");
+  auto name = task_name_field(j, at, "name");
   if (!name) return failure(name.error());
-  if (name.value() != "color" && name.value() != "size")
-    return failure(error_at(at + "/name", "a property is color or size"));
   p.name = name.value();
   if (j.contains("value")) {
     auto v = string_field(j, at, "value");
@@ -352,10 +380,8 @@ Parsed<Query> parse_query(const json& j, const std::string& at, const Form& f) {
     q.wh = wh.value();
   }
   if (j.contains("asked_property")) {
-    auto a = string_field(j, at, "asked_property");
+    auto a = task_name_field(j, at, "asked_property");
     if (!a) return failure(a.error());
-    if (a.value() != "color" && a.value() != "size" && a.value() != "location")
-      return failure(error_at(at + "/asked_property", "must be color, size or location"));
     q.asked_property = a.value();
   }
   auto p = parse_predication(j.at("predication"), at + "/predication", f);
@@ -419,8 +445,8 @@ std::optional<Error> check_required_parts(const Request& r) {
 Parsed<ObjectDescriptor> read_object(const json& j, const std::string& at, const Form& f) {
   if (too_deep(at)) return failure(error_at(at, "nested too deeply"));
   if (auto e = only_known(j, at, f,
-                          {"type", "givenness", "number", "referent", "color", "size", "degree",
-                           "location", "pronoun", "anaphoric_one", "hearer"})) {
+                          {"type", "givenness", "number", "referent", "color", "size", "features",
+                           "degree", "location", "pronoun", "anaphoric_one", "hearer"})) {
     return failure(*e);
   }
   ObjectDescriptor d;
@@ -455,6 +481,11 @@ Parsed<ObjectDescriptor> read_object(const json& j, const std::string& at, const
     auto s = enum_field<SizeWord>(j, at, "size");
     if (!s) return failure(s.error());
     d.size = s.value();
+  }
+  if (j.contains("features")) {
+    auto features = parse_features(j.at("features"), at + "/features");
+    if (!features) return failure(features.error());
+    d.features = std::move(features).value();
   }
   if (j.contains("degree")) {
     auto g = enum_field<Degree>(j, at, "degree");

@@ -58,15 +58,16 @@ constexpr Table<Wh, 5> kWh{{{"where", Wh::where},
                             {"how_far", Wh::how_far}}};
 constexpr Table<Activity, 2> kActivities{
     {{"completed", Activity::completed}, {"ongoing", Activity::ongoing}}};
-constexpr Table<Qualifier, 4> kQualifiers{{{"color", Qualifier::color},
+constexpr Table<Qualifier, 5> kQualifiers{{{"color", Qualifier::color},
                                            {"size", Qualifier::size},
                                            {"location", Qualifier::location},
-                                           {"degree", Qualifier::degree}}};
+                                           {"degree", Qualifier::degree},
+                                           {"features", Qualifier::features}}};
 constexpr Table<Unmatched, 4> kUnmatched{{{"no_analysis", Unmatched::no_analysis},
                                           {"no_meaning", Unmatched::no_meaning},
                                           {"no_template", Unmatched::no_template},
                                           {"required_field", Unmatched::required_field}}};
-constexpr Table<Relation, 22> kRelations{{{"at", Relation::at},
+constexpr Table<Relation, 25> kRelations{{{"at", Relation::at},
                                           {"location", Relation::location},
                                           {"near", Relation::near},
                                           {"next_to", Relation::next_to},
@@ -87,7 +88,10 @@ constexpr Table<Relation, 22> kRelations{{{"at", Relation::at},
                                           {"previous_place", Relation::previous_place},
                                           {"closest_to", Relation::closest_to},
                                           {"farthest_from", Relation::farthest_from},
-                                          {"away_from", Relation::away_from}}};
+                                          {"away_from", Relation::away_from},
+                                          {"on", Relation::on},
+                                          {"on_top_of", Relation::on_top_of},
+                                          {"in", Relation::in}}};
 
 json predication_json(const Predication& p);
 
@@ -221,6 +225,7 @@ json to_json(const ObjectDescriptor& d) {
   if (d.referent) j["referent"] = *d.referent;
   if (d.color) j["color"] = *d.color;
   if (d.size) j["size"] = name(*d.size);
+  if (!d.features.empty()) j["features"] = d.features;
   if (d.stated.degree || d.degree != Degree::positive) j["degree"] = name(d.degree);
   if (d.location) j["location"] = to_json(*d.location);
   if (d.pronoun) j["pronoun"] = *d.pronoun;

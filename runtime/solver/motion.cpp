@@ -61,6 +61,9 @@ std::vector<GoalPose> goal_poses(const LocationDescriptor& g, const std::vector<
   if (g.relation == Relation::between) {
     return {{0.5 * (marks[0].pose.position() + marks[1].pose.position()), std::nullopt}};
   }
+  // Nothing in the box world lies on or in anything: no place fits "onto box1".
+  if (g.relation == Relation::on || g.relation == Relation::on_top_of || g.relation == Relation::in)
+    return {};
   const ObjectInfo& l = marks.front();
   const Vec2 c = l.pose.position();
   std::vector<GoalPose> out;

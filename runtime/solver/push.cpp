@@ -250,6 +250,9 @@ Verdict push_to_goal(const ObjectInfo& box, const Mention& mention, const Locati
       }
       targets.push_back(box.pose.position() + th::kDefaultPushDistance * unit_vector(best));
     }
+  } else if (goal.relation == Relation::on || goal.relation == Relation::on_top_of ||
+             goal.relation == Relation::in) {
+    // Nothing in the box world goes on or in anything: no target.
   } else if (const auto axis =
                  relation_axis(goal.relation, marks[0].pose.position(), robot.pose.position())) {
     targets.push_back(point_beside(marks[0].footprint(), *axis, gap + box.size / 2));

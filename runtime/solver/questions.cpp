@@ -170,6 +170,12 @@ std::variant<Test, Verdict> affirmative_test(const Predication& p, Context& ctx,
     return failed(std::move(no));
   }
   if (p.property && p.property->name == "color") return color_test(*p.property);
+  if (p.property && p.property->name != "size") {
+    // A property of another task ("is it hearts?"): the box world has no such property.
+    Phrase no = phrase(outcome::Kind::no_property_value);
+    no.value = p.property->name;
+    return failed(std::move(no));
+  }
   if (p.property) return size_test(*p.property, p.protagonist, scene, among);
   if (p.relation) {
     std::vector<ObjectInfo> marks;
@@ -284,6 +290,11 @@ Verdict what(const Query& q, Context& ctx) {
   const ObjectDescriptor& d = q.predication.protagonist;
   const std::string asked = q.asked_property.value_or("location");
   if (asked == "location") return where(d, ctx);
+  if (asked != "color" && asked != "size") {
+    Phrase no = phrase(outcome::Kind::no_property_value);
+    no.value = asked;
+    return failed(std::move(no));
+  }
   auto meant = objects_meant(d, ctx);
   if (auto* v = std::get_if<Verdict>(&meant)) return *v;
   const std::vector<ObjectInfo> kind = objects_of_type(ctx.scene(), d.type);

@@ -102,6 +102,9 @@ Found find_matches(const ObjectDescriptor& d, const Scene& scene, std::mt19937_6
     const ObjectInfo& o = scene.objects[i];
     if (!scene.isa(o.type, d.type)) continue;
     if (d.color && !same_word(o.color, *d.color)) continue;
+    // The box world's objects have no features beyond colour and size: a description
+    // that names one ("the five of hearts") fits nothing here.
+    if (!d.features.empty()) continue;
     cands.push_back(i);
   }
   if (d.location) {

@@ -50,6 +50,8 @@ bool has(const ObjectDescriptor& d, Qualifier q) {
       return d.location != nullptr;
     case Qualifier::degree:
       return d.stated.degree || d.degree != request::Degree::positive;
+    case Qualifier::features:
+      return !d.features.empty();
   }
   return false;
 }
@@ -68,6 +70,11 @@ void take(ObjectDescriptor& to, const ObjectDescriptor& from, Qualifier q) {
     case Qualifier::degree:
       to.degree = from.degree;
       to.stated.degree = true;
+      break;
+    case Qualifier::features:
+      // What "one" says itself wins ("the hearts one" of "the red five" keeps the rank).
+      for (const auto& [name, value] : from.features)
+        to.features.emplace(name, value);
       break;
   }
 }
@@ -298,7 +305,10 @@ ObjectDescriptor Discourse::resolve_one(const ObjectDescriptor& one,
   // The fewest qualifiers that make the description unique win (docs/ntuple.md).
   for (Qualifier q : one_takes_) {
     if (asking && fits(*world, out) == 1) break;
-    if (!has(out, q) && has(*antecedent, q)) take(out, *antecedent, q);
+    // Features merge name by name ("the hearts one" of "the red five" is the five of
+    // hearts); any other qualifier is taken only when "one" says none of its own.
+    const bool open = q == Qualifier::features || !has(out, q);
+    if (open && has(*antecedent, q)) take(out, *antecedent, q);
   }
   return out;
 }
@@ -340,9 +350,13 @@ void Discourse::take_in_answer(const Predication& p, const std::string& path) {
   ObjectDescriptor& d = asked->descriptor;
   if (p.property && !p.property->value.empty()) {
     const auto q = request::parse_name<Qualifier>(p.property->name);
-    if (q == Qualifier::color) d.color = p.property->value;
-    if (q == Qualifier::size) {
+    if (q == Qualifier::color) {
+      d.color = p.property->value;
+    } else if (q == Qualifier::size) {
       if (auto size = request::parse_name<request::SizeWord>(p.property->value)) d.size = *size;
+    } else {
+      // A task's own property ("which cards are hearts?") is a feature of the description.
+      d.features[p.property->name] = p.property->value;
     }
   }
   if (p.relation) d.location = std::make_shared<const LocationDescriptor>(*p.relation);

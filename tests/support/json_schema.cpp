@@ -1,6 +1,7 @@
 #include "support/json_schema.hpp"
 
 #include <fstream>
+#include <regex>
 #include <stdexcept>
 
 namespace construe::testing {
@@ -48,6 +49,9 @@ void check(const json& root, const json& schema, const json& v, const std::strin
       ok = ok || e == v;
     if (!ok) out.push_back(at + ": " + v.dump() + " is not one of " + schema["enum"].dump());
   }
+  if (v.is_string() && schema.contains("pattern") &&
+      !std::regex_search(v.get<std::string>(), std::regex(schema["pattern"].get<std::string>())))
+    out.push_back(at + ": " + v.dump() + " does not match " + schema["pattern"].dump());
   if (v.is_number()) {
     if (schema.contains("minimum") && v.get<double>() < schema["minimum"].get<double>())
       out.push_back(at + ": below minimum");
@@ -61,11 +65,16 @@ void check(const json& root, const json& schema, const json& v, const std::strin
     }
     const json props = schema.value("properties", json::object());
     for (const auto& [k, child] : v.items()) {
+      if (schema.contains("propertyNames"))
+        check(root, schema["propertyNames"], k, at + "/" + k, out);
       if (props.contains(k)) {
         check(root, props[k], child, at + "/" + k, out);
       } else if (schema.contains("additionalProperties") &&
                  schema["additionalProperties"] == false) {
         out.push_back(at + ": unexpected property '" + k + "'");
+      } else if (schema.contains("additionalProperties") &&
+                 schema["additionalProperties"].is_object()) {
+        check(root, schema["additionalProperties"], child, at + "/" + k, out);
       }
     }
   }

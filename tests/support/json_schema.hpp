@@ -1,6 +1,7 @@
 // A small JSON Schema validator for the tests: the draft-07 subset docs/ntuple.schema.json
-// uses (type, enum, oneOf, required, properties, additionalProperties, items, minItems,
-// minimum, maximum, $ref to #/definitions). No Debian package provides one for C++.
+// uses (type, enum, pattern, propertyNames, oneOf, required, properties, additionalProperties
+// (false or a schema), items, minItems, minimum, maximum, $ref to #/definitions).
+// No Debian package provides one for C++.
 #pragma once
 
 #include <nlohmann/json.hpp>

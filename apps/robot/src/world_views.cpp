@@ -32,7 +32,7 @@ std::string pad(std::string s, std::size_t width) {
 
 // "red box", "caja roja": a world object's type and colour in the reply file's words.
 std::string object_words(const reply::Replies& replies, const world::ObjectInfo& obj) {
-  solver::ObjectDescriptor d;
+  solver::ObjectDescriptor d{};
   d.type = obj.type;
   if (!obj.color.empty()) d.color = obj.color;
   return reply::describe(replies, d);

@@ -206,56 +206,91 @@ enum class Kind : std::uint32_t {
   doing_nothing_yet,  // Nothing now; I haven't done anything yet.
   // ---- a push whose goal is the object itself, continued
   push_onto_itself,  // I can't push {object} {place}: they are the same object.
+  // ---- the card game (task "solitaire"): clauses of what was done
+  card_moved,   // moved {object} {place}
+  cards_moved,  // moved {object} and the {count} cards on it {place}
+  drew,         // drew {names}
+  recycled,     // turned the waste over to make a new stock
+  turned_over,  // turned over {object}
+  undid,        // took back the last move
+  game_won,     // All the cards are on the foundations: you have won!
+  // ---- refusals of the card game
+  cannot_move_card,  // I can't move {object} {place}: {because}.
+  cannot_draw,       // I can't draw: {because}.
+  cannot_turn_over,  // I can't turn over {object}: {because}.
+  card_hidden,       // {subject} is face down: I can't see it.
+  no_move_to_undo,   // There is no move to take back.
+  no_target,         // {object} can go nowhere now.
+  // ---- the rules that forbid a move (the reason of a refusal)
+  rule_empty_pile,          // {subject} is empty
+  rule_no_such_cards,       // {subject} does not hold that many cards
+  rule_face_down,           // {subject} is face down
+  rule_not_on_top,          // {subject} is not on top of its pile
+  rule_already_face_up,     // {subject} is already face up
+  rule_same_pile,           // {subject} is already there
+  rule_not_a_target,        // nothing is put on {subject}
+  rule_alternating_colour,  // {object} and {other} are the same colour
+  rule_one_lower,           // {object} is not one lower than {other}
+  rule_king_on_empty,       // only a king goes to an empty column
+  rule_wrong_suit,          // {other} takes only its own suit
+  rule_next_rank,           // {object} is not the next card for {other}
 };
 
 struct KindInfo {
   std::string_view name;
   SlotSet slots;
+  // The task whose application reports it ("robot", "solitaire"), or "" for the kinds the
+  // dialog engine and every task report (clarification, what was not understood, answers,
+  // the chat's own). A reply file words the shared kinds and those of its task.
+  std::string_view task = "";
 };
+
+// The tasks a kind may belong to, and whose reply files say so (`setting task = NAME`).
+inline constexpr std::array<std::string_view, 2> kTasks{"robot", "solitaire"};
 
 using S = Slot;
 inline constexpr std::array kKinds{
     KindInfo{"done", slots(S::parts)},
     KindInfo{"acted", slots(S::parts)},
-    KindInfo{"robot_acted", slots(S::subject, S::parts)},
+    KindInfo{"robot_acted", slots(S::subject, S::parts), "robot"},
     KindInfo{"conditional_done", slots(S::because, S::parts)},
     KindInfo{"conditional_not", slots(S::because)},
-    KindInfo{"moved_to", slots(S::place)},
-    KindInfo{"moved_by", slots(S::distance, S::heading)},
-    KindInfo{"pushed_by", slots(S::object, S::distance, S::heading)},
-    KindInfo{"pushed_around", slots(S::object, S::distance, S::heading, S::other)},
-    KindInfo{"pushed_to", slots(S::object, S::place)},
-    KindInfo{"pushed_to_wall", slots(S::object, S::heading, S::side, S::distance)},
-    KindInfo{"pushed_stuck", slots(S::object, S::distance)},
-    KindInfo{"pushed_stuck_on", slots(S::object, S::distance, S::other)},
-    KindInfo{"left_in_place", slots(S::object, S::place)},
-    KindInfo{"stopped", slots()},
+    KindInfo{"moved_to", slots(S::place), "robot"},
+    KindInfo{"moved_by", slots(S::distance, S::heading), "robot"},
+    KindInfo{"pushed_by", slots(S::object, S::distance, S::heading), "robot"},
+    KindInfo{"pushed_around", slots(S::object, S::distance, S::heading, S::other), "robot"},
+    KindInfo{"pushed_to", slots(S::object, S::place), "robot"},
+    KindInfo{"pushed_to_wall", slots(S::object, S::heading, S::side, S::distance), "robot"},
+    KindInfo{"pushed_stuck", slots(S::object, S::distance), "robot"},
+    KindInfo{"pushed_stuck_on", slots(S::object, S::distance, S::other), "robot"},
+    KindInfo{"left_in_place", slots(S::object, S::place), "robot"},
+    KindInfo{"stopped", slots(), "robot"},
     KindInfo{"step_skipped", slots(S::because)},
     KindInfo{"step_since", slots(S::parts, S::because)},
     KindInfo{"serial", slots(S::parts)},
     KindInfo{"together", slots(S::parts)},
-    KindInfo{"no_robot", slots()},
-    KindInfo{"not_a_robot", slots(S::subject)},
-    KindInfo{"cannot_move_itself", slots(S::subject)},
-    KindInfo{"cannot_push_robot", slots(S::object)},
-    KindInfo{"push_no_room_behind", slots(S::object, S::heading, S::side)},
-    KindInfo{"push_no_room_at", slots(S::object, S::distance, S::heading, S::position)},
-    KindInfo{"push_no_way_around", slots(S::object, S::heading, S::other)},
-    KindInfo{"push_no_way", slots(S::object, S::heading)},
-    KindInfo{"push_cannot_reach", slots(S::object, S::heading)},
-    KindInfo{"push_goal_outside", slots(S::object, S::place)},
-    KindInfo{"push_goal_no_room", slots(S::object, S::place)},
-    KindInfo{"no_path", slots(S::position)},
-    KindInfo{"got_stuck", slots(S::position)},
-    KindInfo{"cannot_move_to", slots(S::place, S::because)},
-    KindInfo{"cannot_move_by", slots(S::distance, S::heading, S::because)},
-    KindInfo{"why_outside", slots()},
-    KindInfo{"why_near_wall", slots()},
-    KindInfo{"why_occupied", slots(S::other)},
-    KindInfo{"why_too_close", slots(S::other)},
-    KindInfo{"why_no_room", slots()},
-    KindInfo{"why_no_way_there", slots()},
-    KindInfo{"why_no_way", slots()},
+    KindInfo{"no_robot", slots(), "robot"},
+    KindInfo{"not_a_robot", slots(S::subject), "robot"},
+    KindInfo{"cannot_move_itself", slots(S::subject), "robot"},
+    KindInfo{"cannot_push_robot", slots(S::object), "robot"},
+    KindInfo{"push_no_room_behind", slots(S::object, S::heading, S::side), "robot"},
+    KindInfo{"push_no_room_at", slots(S::object, S::distance, S::heading, S::position), "robot"},
+    KindInfo{"push_no_way_around", slots(S::object, S::heading, S::other), "robot"},
+    KindInfo{"push_no_way", slots(S::object, S::heading), "robot"},
+    KindInfo{"push_cannot_reach", slots(S::object, S::heading), "robot"},
+    KindInfo{"push_goal_outside", slots(S::object, S::place), "robot"},
+    KindInfo{"push_goal_no_room", slots(S::object, S::place), "robot"},
+    KindInfo{"no_path", slots(S::position), "robot"},
+    KindInfo{"got_stuck", slots(S::position), "robot"},
+    KindInfo{"cannot_move_to", slots(S::place, S::because), "robot"},
+    KindInfo{"cannot_move_by", slots(S::distance, S::heading, S::because), "robot"},
+    KindInfo{"why_outside", slots(), "robot"},
+    KindInfo{"why_near_wall", slots(), "robot"},
+    KindInfo{"why_occupied", slots(S::other), "robot"},
+    KindInfo{"why_too_close", slots(S::other), "robot"},
+    KindInfo{"why_no_room", slots(), "robot"},
+    KindInfo{"why_no_way_there", slots(), "robot"},
+    KindInfo{"why_no_way", slots(), "robot"},
     KindInfo{"unknown", slots(S::description)},
     KindInfo{"clarify", slots(S::description, S::candidates)},
     KindInfo{"not_one_of_them", slots()},
@@ -273,9 +308,9 @@ inline constexpr std::array kKinds{
     KindInfo{"analysis_failed", slots(S::detail)},
     KindInfo{"understood_part", slots(S::names)},
     KindInfo{"bad_ntuple", slots(S::detail)},
-    KindInfo{"no_direction", slots(S::detail)},
-    KindInfo{"no_theme", slots(S::detail)},
-    KindInfo{"no_push_direction", slots(S::detail)},
+    KindInfo{"no_direction", slots(S::detail), "robot"},
+    KindInfo{"no_theme", slots(S::detail), "robot"},
+    KindInfo{"no_push_direction", slots(S::detail), "robot"},
     KindInfo{"no_property_value", slots(S::value)},
     KindInfo{"unknown_question", slots()},
     KindInfo{"internal", slots(S::detail)},
@@ -293,23 +328,24 @@ inline constexpr std::array kKinds{
     KindInfo{"count_one", slots(S::count)},
     KindInfo{"count_many", slots(S::count)},
     KindInfo{"answer", slots(S::parts)},
-    KindInfo{"located", slots(S::subject, S::position)},
+    KindInfo{"located", slots(S::subject, S::position), "robot"},
     KindInfo{"color_of", slots(S::subject, S::value)},
     KindInfo{"no_color_of", slots(S::subject)},
-    KindInfo{"size_of", slots(S::subject, S::value, S::size)},
+    KindInfo{"size_of", slots(S::subject, S::value, S::size), "robot"},
     KindInfo{"is_color", slots(S::subject, S::value)},
     KindInfo{"is_not_color", slots(S::subject, S::value, S::actual)},
     KindInfo{"is_not_colored", slots(S::subject, S::value)},
     KindInfo{"is_extreme", slots(S::subject, S::description)},
     KindInfo{"is_not_extreme", slots(S::subject, S::description, S::other)},
-    KindInfo{"is_size", slots(S::subject, S::value)},
-    KindInfo{"is_not_size", slots(S::subject, S::value, S::actual, S::size)},
+    KindInfo{"is_size", slots(S::subject, S::value), "robot"},
+    KindInfo{"is_not_size", slots(S::subject, S::value, S::actual, S::size), "robot"},
     KindInfo{"in_relation", slots(S::subject, S::place)},
-    KindInfo{"in_relation_gap", slots(S::subject, S::place, S::size)},
+    KindInfo{"in_relation_gap", slots(S::subject, S::place, S::size), "robot"},
     KindInfo{"not_in_relation", slots(S::subject, S::place)},
-    KindInfo{"not_in_relation_gap", slots(S::subject, S::place, S::size)},
-    KindInfo{"compared", slots(S::subject, S::size, S::value, S::other, S::other_size)},
-    KindInfo{"not_compared", slots(S::subject, S::size, S::value, S::other, S::other_size)},
+    KindInfo{"not_in_relation_gap", slots(S::subject, S::place, S::size), "robot"},
+    KindInfo{"compared", slots(S::subject, S::size, S::value, S::other, S::other_size), "robot"},
+    KindInfo{"not_compared", slots(S::subject, S::size, S::value, S::other, S::other_size),
+             "robot"},
     KindInfo{"is_category", slots(S::subject, S::description)},
     KindInfo{"is_not_category", slots(S::subject, S::description, S::actual_kind)},
     KindInfo{"there_is", slots(S::subject)},
@@ -327,30 +363,55 @@ inline constexpr std::array kKinds{
     KindInfo{"chat_reset", slots()},
     KindInfo{"chat_cannot_reset", slots(S::detail)},
     KindInfo{"chat_unknown_command", slots(S::names)},
-    KindInfo{"wont_move", slots()},
-    KindInfo{"wont_push", slots(S::object)},
+    KindInfo{"wont_move", slots(), "robot"},
+    KindInfo{"wont_push", slots(S::object), "robot"},
     KindInfo{"wont_do", slots()},
-    KindInfo{"located_self", slots(S::position)},
-    KindInfo{"turned_to", slots(S::heading)},
-    KindInfo{"turned_left", slots()},
-    KindInfo{"turned_right", slots()},
-    KindInfo{"turned_around", slots()},
-    KindInfo{"turned_toward", slots(S::object)},
-    KindInfo{"not_moved_yet", slots()},
-    KindInfo{"no_start", slots()},
+    KindInfo{"located_self", slots(S::position), "robot"},
+    KindInfo{"turned_to", slots(S::heading), "robot"},
+    KindInfo{"turned_left", slots(), "robot"},
+    KindInfo{"turned_right", slots(), "robot"},
+    KindInfo{"turned_around", slots(), "robot"},
+    KindInfo{"turned_toward", slots(S::object), "robot"},
+    KindInfo{"not_moved_yet", slots(), "robot"},
+    KindInfo{"no_start", slots(), "robot"},
     KindInfo{"no_meaning", slots()},
     KindInfo{"no_template", slots()},
     KindInfo{"required_field", slots()},
-    KindInfo{"wont_turn", slots()},
-    KindInfo{"distance_from", slots(S::subject, S::distance, S::other)},
-    KindInfo{"distance_self_from", slots(S::distance, S::other)},
+    KindInfo{"wont_turn", slots(), "robot"},
+    KindInfo{"distance_from", slots(S::subject, S::distance, S::other), "robot"},
+    KindInfo{"distance_self_from", slots(S::distance, S::other), "robot"},
     KindInfo{"did", slots(S::parts)},
     KindInfo{"did_nothing", slots()},
     KindInfo{"doing_nothing", slots(S::parts)},
     KindInfo{"doing_nothing_yet", slots()},
-    KindInfo{"push_onto_itself", slots(S::object, S::place)},
+    KindInfo{"push_onto_itself", slots(S::object, S::place), "robot"},
+    KindInfo{"card_moved", slots(S::object, S::place), "solitaire"},
+    KindInfo{"cards_moved", slots(S::object, S::count, S::place), "solitaire"},
+    KindInfo{"drew", slots(S::names), "solitaire"},
+    KindInfo{"recycled", slots(), "solitaire"},
+    KindInfo{"turned_over", slots(S::object), "solitaire"},
+    KindInfo{"undid", slots(), "solitaire"},
+    KindInfo{"game_won", slots(), "solitaire"},
+    KindInfo{"cannot_move_card", slots(S::object, S::place, S::because), "solitaire"},
+    KindInfo{"cannot_draw", slots(S::because), "solitaire"},
+    KindInfo{"cannot_turn_over", slots(S::object, S::because), "solitaire"},
+    KindInfo{"card_hidden", slots(S::subject), "solitaire"},
+    KindInfo{"no_move_to_undo", slots(), "solitaire"},
+    KindInfo{"no_target", slots(S::object), "solitaire"},
+    KindInfo{"rule_empty_pile", slots(S::subject), "solitaire"},
+    KindInfo{"rule_no_such_cards", slots(S::subject), "solitaire"},
+    KindInfo{"rule_face_down", slots(S::subject), "solitaire"},
+    KindInfo{"rule_not_on_top", slots(S::subject), "solitaire"},
+    KindInfo{"rule_already_face_up", slots(S::subject), "solitaire"},
+    KindInfo{"rule_same_pile", slots(S::subject), "solitaire"},
+    KindInfo{"rule_not_a_target", slots(S::subject), "solitaire"},
+    KindInfo{"rule_alternating_colour", slots(S::object, S::other), "solitaire"},
+    KindInfo{"rule_one_lower", slots(S::object, S::other), "solitaire"},
+    KindInfo{"rule_king_on_empty", slots(), "solitaire"},
+    KindInfo{"rule_wrong_suit", slots(S::object, S::other), "solitaire"},
+    KindInfo{"rule_next_rank", slots(S::object, S::other), "solitaire"},
 };
-inline constexpr std::uint32_t kKindCount = static_cast<std::uint32_t>(Kind::push_onto_itself) + 1;
+inline constexpr std::uint32_t kKindCount = static_cast<std::uint32_t>(Kind::rule_next_rank) + 1;
 static_assert(kKinds.size() == kKindCount, "one KindInfo per Kind, in order");
 
 constexpr const KindInfo& info(Kind k) {
@@ -379,8 +440,8 @@ constexpr std::optional<Slot> slot_named(std::string_view name) {
 inline constexpr std::array<std::string_view, 3> kFixedFeatures{"other", "pronoun", "plural"};
 
 // The settings a reply file must give (docs/replies.md).
-inline constexpr std::array<std::string_view, 6> kSettings{"decimal", "order",         "point",
-                                                           "metres",  "plural_suffix", "quote"};
+inline constexpr std::array<std::string_view, 7> kSettings{
+    "decimal", "order", "point", "metres", "plural_suffix", "quote", "task"};
 // The lists a reply file must give: "box1, box2 and box3", "box3 or box4", "a, then b".
 inline constexpr std::array<std::string_view, 3> kLists{"and", "or", "then"};
 // The texts of `ecg chat` itself a reply file must give (docs/replies.md, "The chat's

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -26,7 +27,7 @@ namespace construe::request {
 // The version of the request's form. It goes up when a field is added, removed or changes
 // meaning; docs/ntuple.md lists the versions. Each version so far only adds to the one
 // before, so an n-tuple of an earlier version (from kOldestVersion) reads as it was meant.
-inline constexpr std::uint32_t kVersion = 2;
+inline constexpr std::uint32_t kVersion = 3;
 inline constexpr std::uint32_t kOldestVersion = 1;
 
 enum class PredicateType { command, query, assertion, conditional, fragment, not_understood };
@@ -55,7 +56,7 @@ enum class Activity { completed, ongoing };
 // The qualifiers of an object descriptor, by their names in the JSON form: what an anaphoric
 // "one" may take over from its antecedent (the templates' `one_takes`), and what a
 // predication may say of its protagonist.
-enum class Qualifier { color, size, location, degree };
+enum class Qualifier { color, size, location, degree, features };
 // Why the specializer made no request of an analysis (a not_understood n-tuple's `reason`):
 // it had no SemSpec, nothing at the templates' root, no template fitted, or a template fitted
 // but a required field found nothing. The reply file words each (outcome kinds no_meaning,
@@ -88,7 +89,13 @@ enum class Relation {
   farthest_from,
   // The landmark a distance is measured from ("how far is box1 from box2?"), or a goal a
   // metre further from it ("push the green box away from box1").
-  away_from
+  away_from,
+  // A card game's places: onto a card or a pile ("put it on the foundation"), the top of a
+  // pile ("is the seven on top of a column?"), and within one ("the one in the second
+  // column", "move it to the third column").
+  on,
+  on_top_of,
+  in
 };
 
 // A point of the floor plan, in metres (relation "location").
@@ -110,6 +117,10 @@ struct ObjectDescriptor {
   std::optional<std::string> referent;
   std::optional<std::string> color;
   std::optional<SizeWord> size;
+  // The task's own qualifiers, by the names its templates give them ("rank", "suit",
+  // "position", "state"): "the five of hearts" is {rank: five, suit: hearts}. The values are
+  // the grammar's words, as a colour is.
+  std::map<std::string, std::string> features;
   Degree degree = Degree::positive;
   // Shared and immutable: the type is recursive (a location names other objects).
   std::shared_ptr<const LocationDescriptor> location;
@@ -174,7 +185,9 @@ struct Process {
 };
 
 struct Property {
-  std::string name;  // color, size
+  // color, size, or a feature's name ("suit", "state"): the task's templates name it, and
+  // the application refuses what it has no such property for.
+  std::string name;
   std::string value;
   std::optional<Degree> degree;
 };
