@@ -72,7 +72,7 @@ void take(ObjectDescriptor& to, const ObjectDescriptor& from, Qualifier q) {
       to.stated.degree = true;
       break;
     case Qualifier::features:
-      // What "one" says itself wins ("the hearts one" of "the red five" keeps the rank).
+      // What "one" says itself wins; the antecedent gives the features it does not say.
       for (const auto& [name, value] : from.features)
         to.features.emplace(name, value);
       break;
@@ -305,8 +305,8 @@ ObjectDescriptor Discourse::resolve_one(const ObjectDescriptor& one,
   // The fewest qualifiers that make the description unique win (docs/ntuple.md).
   for (Qualifier q : one_takes_) {
     if (asking && fits(*world, out) == 1) break;
-    // Features merge name by name ("the hearts one" of "the red five" is the five of
-    // hearts); any other qualifier is taken only when "one" says none of its own.
+    // Features merge name by name (a "one" that names a feature of its own takes the
+    // antecedent's others); any other qualifier is taken only when "one" says none.
     const bool open = q == Qualifier::features || !has(out, q);
     if (open && has(*antecedent, q)) take(out, *antecedent, q);
   }
@@ -355,7 +355,7 @@ void Discourse::take_in_answer(const Predication& p, const std::string& path) {
     } else if (q == Qualifier::size) {
       if (auto size = request::parse_name<request::SizeWord>(p.property->value)) d.size = *size;
     } else {
-      // A task's own property ("which cards are hearts?") is a feature of the description.
+      // A task's own property (neither colour nor size) is a feature of the description.
       d.features[p.property->name] = p.property->value;
     }
   }
