@@ -1,4 +1,5 @@
-// Every n-tuple the specializer emits for the robot corpora fits docs/ntuple.schema.json,
+// Every n-tuple the specializer emits for the project's corpora (the robot's in both
+// languages, the card game's in English) fits docs/ntuple.schema.json,
 // reads into the typed request and is written back the same, and none is not_understood
 // where the analysis is complete (the templates cover the grammars' meanings).
 #include <catch2/catch.hpp>
@@ -12,14 +13,14 @@
 
 namespace {
 
-void check_corpus(const std::string& lang) {
-  auto table =
-      construe::Table::open(std::string(CONSTRUE_BINARY_DIR) + "/share/" + lang + "-robot.ecgt");
+// `name` is both the table's (share/NAME.ecgt) and the corpus folder's (corpora/NAME).
+void check_corpus(const std::string& name, std::size_t at_least) {
+  auto table = construe::Table::open(std::string(CONSTRUE_BINARY_DIR) + "/share/" + name + ".ecgt");
   REQUIRE(table);
   auto specializer = construe::Specializer::create(table.value());
   REQUIRE(specializer);
-  auto corpus = construe::corpus::read_corpus(std::string(CONSTRUE_SOURCE_DIR) + "/corpora/" +
-                                              lang + "-robot");
+  auto corpus =
+      construe::corpus::read_corpus(std::string(CONSTRUE_SOURCE_DIR) + "/corpora/" + name);
   REQUIRE(corpus);
   construe::Analyzer analyzer(table.value());
   std::size_t checked = 0;
@@ -43,16 +44,33 @@ void check_corpus(const std::string& lang) {
       ++checked;
     }
   }
-  CHECK(checked >= (lang == "en" ? 200u : 150u));
+  CHECK(checked >= at_least);
 }
 
 }  // namespace
 
 TEST_CASE("the English corpus gives schema-valid n-tuples", "[ntuple][schema]") {
-  check_corpus("en");
+  check_corpus("en-robot", 200);
 }
 TEST_CASE("the Spanish corpus gives schema-valid n-tuples", "[ntuple][schema]") {
-  check_corpus("es");
+  check_corpus("es-robot", 150);
+}
+TEST_CASE("the English solitaire corpus gives schema-valid n-tuples", "[ntuple][schema]") {
+  check_corpus("en-solitaire", 100);
+}
+
+// The card game's templates: a descriptor with no category is a card, and "one" takes its
+// antecedent's features (rank, suit, ...) before its colour and place.
+TEST_CASE("the solitaire templates give the task's words the engine reads",
+          "[ntuple][specializer]") {
+  auto table = construe::Table::open(std::string(CONSTRUE_BINARY_DIR) + "/share/en-solitaire.ecgt");
+  REQUIRE(table);
+  auto specializer = construe::Specializer::create(table.value());
+  REQUIRE(specializer);
+  const construe::TaskWords& words = specializer.value().task();
+  CHECK(words.general_type == "card");
+  CHECK(words.one_takes == std::vector<std::string>{"features", "color", "location"});
+  CHECK(words.units.empty());
 }
 
 TEST_CASE("the robot templates give the task's words the engine reads", "[ntuple][specializer]") {
