@@ -1,5 +1,5 @@
-// Every n-tuple the specializer emits for the project's corpora (the robot's in both
-// languages, the card game's in English) fits docs/ntuple.schema.json,
+// Every n-tuple the specializer emits for the project's corpora (the robot's and the card
+// game's, in both languages) fits docs/ntuple.schema.json,
 // reads into the typed request and is written back the same, and none is not_understood
 // where the analysis is complete (the templates cover the grammars' meanings).
 #include <catch2/catch.hpp>
@@ -57,6 +57,9 @@ TEST_CASE("the Spanish corpus gives schema-valid n-tuples", "[ntuple][schema]") 
 }
 TEST_CASE("the English solitaire corpus gives schema-valid n-tuples", "[ntuple][schema]") {
   check_corpus("en-solitaire", 100);
+}
+TEST_CASE("the Spanish solitaire corpus gives schema-valid n-tuples", "[ntuple][schema]") {
+  check_corpus("es-solitaire", 80);
 }
 
 // The card game's templates: a descriptor with no category is a card, and "one" takes its

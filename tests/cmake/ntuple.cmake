@@ -7,4 +7,5 @@ add_dependencies(test_ntuple_golden grammar_en-robot grammar_es-robot)
 construe_add_test(test_ntuple_schema
   SOURCES ${CMAKE_SOURCE_DIR}/tests/test_ntuple_schema.cpp
   LIBS construe_test_support construe_specializer construe_analyzer construe_corpus)
-add_dependencies(test_ntuple_schema grammar_en-robot grammar_es-robot grammar_en-solitaire)
+add_dependencies(test_ntuple_schema grammar_en-robot grammar_es-robot grammar_en-solitaire
+                 grammar_es-solitaire)
