@@ -28,6 +28,12 @@ bool listed(const std::array<std::string_view, N>& names, std::string_view name)
   return std::find(names.begin(), names.end(), name) != names.end();
 }
 
+// "rank:five": a feature's name and one of its values, neither empty.
+bool feature_key(std::string_view key) {
+  const std::size_t colon = key.find(':');
+  return colon != std::string_view::npos && colon > 0 && colon + 1 < key.size();
+}
+
 // A line taken apart; `error` says what is wrong with it.
 struct Parsed {
   std::string_view entry_class, key;
@@ -159,6 +165,8 @@ class ReplyReader {
       return error("reply-unknown-name", "no list is called '" + e.key + "'");
     if (p.entry_class == "chat" && !listed(oc::kChatTexts, p.key))
       return error("reply-unknown-name", "no chat text is called '" + e.key + "'");
+    if (p.entry_class == "feature" && !feature_key(p.key))
+      return error("reply-syntax", "a feature entry's key is NAME:VALUE, e.g. 'rank:five'");
     if (p.entry_class == "gender") genders_.insert(e.text);
     const auto id = std::make_tuple(e.entry_class, e.key, e.features);
     if (!seen_.insert(id).second) {

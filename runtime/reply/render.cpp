@@ -53,24 +53,82 @@ class Renderer {
   }
 
   std::string describe(const ObjectDescriptor& d) const {
-    if (d.referent) return *d.referent;
-    const Features agree = agreement(d.type, d.number == Number::plural);
+    if (d.referent) return named(*d.referent).s;
+    const bool plural = d.number == Number::plural;
+    const Features agree = agreement(head_key(d), plural);
     std::string out;
     const auto add = [&](const std::string& w) {
       if (w.empty()) return;
       out += (out.empty() ? "" : " ") + w;
     };
-    static const std::vector<std::string> kDefaultOrder{"size", "color", "noun", "location"};
-    for (const std::string& part : r_.order.empty() ? kDefaultOrder : r_.order) {
-      if (part == "size" && d.size) add(word("adjective", size_key(d), agree));
-      if (part == "color" && d.color) add(word("adjective", *d.color, agree));
-      if (part == "noun") add(noun(d.type, d.number == Number::plural));
-      if (part == "location" && d.location) add(relation(*d.location, false));
+    for (const std::string& part : order()) {
+      const std::string said = chosen(d, part);
+      if (said == "size" && d.size) add(word("adjective", size_key(d), agree));
+      if (said == "color" && d.color) add(word("adjective", *d.color, agree));
+      if (said == "noun") add(noun(d.type, plural));
+      if (said == "location" && d.location) add(relation(*d.location, false));
+      if (const auto f = d.features.find(said); f != d.features.end())
+        add(word("feature", feature_key(f->first, f->second), agree, f->second));
     }
     return out;
   }
 
  private:
+  // ---- descriptions -----------------------------------------------------------------------
+  const std::vector<std::string>& order() const {
+    static const std::vector<std::string> kDefaultOrder{"size", "color", "noun", "location"};
+    return r_.order.empty() ? kDefaultOrder : r_.order;
+  }
+
+  static std::string feature_key(std::string_view name, std::string_view value) {
+    return std::string(name) + ":" + std::string(value);
+  }
+
+  // Whether the descriptor has what a part of the order says: its noun always, a
+  // qualifier or a feature when it states one.
+  static bool has_part(const ObjectDescriptor& d, std::string_view part) {
+    if (part == "noun") return true;
+    if (part == "size") return d.size.has_value();
+    if (part == "color") return d.color.has_value();
+    if (part == "location") return d.location != nullptr;
+    return d.features.count(std::string(part)) > 0;
+  }
+
+  // The alternative of an order part ("rank|noun") the descriptor is said with: the first
+  // it has; "" when it has none.
+  static std::string chosen(const ObjectDescriptor& d, std::string_view part) {
+    while (true) {
+      const std::size_t bar = part.find('|');
+      const std::string_view alt = part.substr(0, bar);
+      if (has_part(d, alt)) return std::string(alt);
+      if (bar == std::string_view::npos) return "";
+      part.remove_prefix(bar + 1);
+    }
+  }
+
+  // What the description's words agree with: the word in the noun's place, which is the
+  // type's noun, or a feature's word that stands for it ("the five": `rank:five`).
+  std::string head_key(const ObjectDescriptor& d) const {
+    for (const std::string& part : order()) {
+      if (part.find("noun") == std::string::npos) continue;
+      const std::string said = chosen(d, part);
+      if (const auto f = d.features.find(said); f != d.features.end())
+        return feature_key(f->first, f->second);
+      break;
+    }
+    return d.type;
+  }
+
+  // An object by its name: the file's `name` entry ("the five of hearts"), else the name,
+  // which keeps its case at the start of a sentence.
+  Text named(const std::string& name) const {
+    const auto& table = r_.words[class_of("name")];
+    if (auto it = table.find(name); it != table.end()) {
+      if (const Variant* v = pick(it->second, {})) return {v->text, false};
+    }
+    return {name, true};
+  }
+
   // ---- words ----------------------------------------------------------------------------
   std::string word(std::string_view cls, std::string_view key, const Features& f,
                    std::optional<std::string> fallback = std::nullopt) const {
@@ -144,13 +202,13 @@ class Renderer {
   // ---- noun phrases -------------------------------------------------------------------
   // With the article its givenness asks for; a landmark without one is definite.
   std::string noun_phrase(const ObjectDescriptor& d, bool landmark) const {
-    if (d.referent) return *d.referent;
+    if (d.referent) return named(*d.referent).s;
     const std::string words = describe(d);
     const char* article = d.givenness == Givenness::indefinite             ? "indefinite"
                           : d.givenness == Givenness::definite || landmark ? "definite"
                                                                            : nullptr;
     if (!article) return words;
-    Features f = agreement(d.type, d.number == Number::plural);
+    Features f = agreement(head_key(d), d.number == Number::plural);
     if (!words.empty() && std::string_view("aeiouAEIOU").find(words[0]) != std::string_view::npos)
       f.emplace_back("vowel");
     const std::string a = word("article", article, f, "");
@@ -173,14 +231,14 @@ class Renderer {
   Text mention(const Mention& m, std::string_view slot) const {
     switch (m.form) {
       case Mention::Form::name:
-        return {m.name, true};
+        return named(m.name);
       case Mention::Form::pronoun:
         return {word("pronoun", slot, agreement(m.type, false),
                      word("pronoun", "subject", agreement(m.type, false), ""))};
       case Mention::Form::description:
         return {noun_phrase(*m.descriptor, true)};
     }
-    return {m.name, true};
+    return named(m.name);
   }
 
   // ---- phrases ------------------------------------------------------------------------
@@ -188,10 +246,11 @@ class Renderer {
   // it describes.
   Features referent_features(const Phrase& p) const {
     const Mention* m = p.object ? &*p.object : p.subject ? &*p.subject : nullptr;
-    if (m && m->descriptor) return agreement(m->descriptor->type, false);
+    if (m && m->descriptor)
+      return agreement(head_key(*m->descriptor), m->descriptor->number == Number::plural);
     if (m) return agreement(m->type, false);
     if (p.description)
-      return agreement(p.description->type, p.description->number == Number::plural);
+      return agreement(head_key(*p.description), p.description->number == Number::plural);
     return {};
   }
 
@@ -216,12 +275,19 @@ class Renderer {
 
   Text names(const std::vector<std::string>& items, std::string_view list_name,
              const std::string& form) const {
-    std::vector<std::string> out = items;
-    if (form == "quoted") {
-      for (std::string& w : out)
-        w = fill(setting("quote"), "w", w);
+    // Quoted items are words as said; the others are names, said as the file names them.
+    std::vector<std::string> out;
+    bool name_first = form != "quoted" && !items.empty();
+    for (const std::string& w : items) {
+      if (form == "quoted") {
+        out.push_back(fill(setting("quote"), "w", w));
+        continue;
+      }
+      Text t = named(w);
+      if (out.empty()) name_first = t.name_first;
+      out.push_back(std::move(t.s));
     }
-    return {list(list_name, out), form != "quoted" && !out.empty()};
+    return {list(list_name, out), name_first};
   }
 
   Text slot(const Phrase& p, const outcome::WordingPiece& piece, bool other) const {

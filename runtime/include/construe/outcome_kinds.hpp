@@ -234,6 +234,8 @@ enum class Kind : std::uint32_t {
   rule_king_on_empty,       // only a king goes to an empty column
   rule_wrong_suit,          // {other} takes only its own suit
   rule_next_rank,           // {object} is not the next card for {other}
+  // ---- answers of the card game
+  lacks_state,  // {subject} is not {value} (a state: "the ace of spades is not free")
 };
 
 struct KindInfo {
@@ -410,8 +412,9 @@ inline constexpr std::array kKinds{
     KindInfo{"rule_king_on_empty", slots(), "solitaire"},
     KindInfo{"rule_wrong_suit", slots(S::object, S::other), "solitaire"},
     KindInfo{"rule_next_rank", slots(S::object, S::other), "solitaire"},
+    KindInfo{"lacks_state", slots(S::subject, S::value), "solitaire"},
 };
-inline constexpr std::uint32_t kKindCount = static_cast<std::uint32_t>(Kind::rule_next_rank) + 1;
+inline constexpr std::uint32_t kKindCount = static_cast<std::uint32_t>(Kind::lacks_state) + 1;
 static_assert(kKinds.size() == kKindCount, "one KindInfo per Kind, in order");
 
 constexpr const KindInfo& info(Kind k) {
@@ -457,10 +460,12 @@ inline constexpr std::array<std::string_view, 40> kChatTexts{
     "page_written",  "cannot_write_file", "is_folder",     "axis_x",        "axis_y",
     "compass_north", "tree_unknown_word", "tree_left_out", "tree_none",     "why_unknown_word"};
 // The word classes of a reply file; a class is only added at the end (tables hold indices).
-// "say KIND" gives a wording; "setting", "list" and "chat" the settings, lists and texts above.
-inline constexpr std::array<std::string_view, 13> kEntryClasses{
-    "say",     "setting", "list",     "noun", "gender",      "adjective", "article",
-    "pronoun", "heading", "relation", "goal", "contraction", "chat"};
+// "say KIND" gives a wording; "setting", "list" and "chat" the settings, lists and texts above;
+// "name" how a reply refers to an object by its name ("name 5H = the five of hearts"),
+// "feature" the word of a descriptor's feature value ("feature rank:five = five").
+inline constexpr std::array<std::string_view, 15> kEntryClasses{
+    "say",     "setting", "list",     "noun", "gender",      "adjective", "article", "pronoun",
+    "heading", "relation", "goal",    "contraction", "chat", "name",      "feature"};
 
 // The forms a slot may be asked for in ("{description:bare}"), besides the plain one.
 constexpr bool form_allowed(Slot s, std::string_view form) {
