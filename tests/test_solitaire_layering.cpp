@@ -1,5 +1,7 @@
-// The game model stands alone: no file of apps/solitaire includes a header of the front end,
-// the robot's world or solver, or another application; its CMake target links none of them.
+// The game model stands alone: no file of its library (construe_solitaire) includes a header
+// of the front end, the robot's world or solver, or an application; its CMake target links
+// none of them. The solitaire application beside it includes nothing of the robot.
+#include <algorithm>
 #include <boost/filesystem.hpp>
 #include <fstream>
 #include <regex>
@@ -20,23 +22,61 @@ std::string read_all(const fs::path& p) {
   return text.str();
 }
 
+// The model's files: the sources its CMake target lists and the headers they declare.
+std::vector<fs::path> model_files() {
+  const std::string cmake = read_all(kApp / "CMakeLists.txt");
+  const std::regex target(R"(add_library\s*\(\s*construe_solitaire\s+STATIC([^)]*)\))");
+  std::smatch m;
+  REQUIRE(std::regex_search(cmake, m, target));
+  std::vector<fs::path> out;
+  std::istringstream sources(m[1].str());
+  for (std::string source; sources >> source;)
+    out.push_back(kApp / source);
+  for (const char* header : {"klondike.hpp", "picture.hpp", "state_json.hpp"})
+    out.push_back(kApp / "include" / "construe" / "solitaire" / header);
+  return out;
+}
+
+std::vector<std::string> includes(const fs::path& file) {
+  const std::regex include_line(R"(#\s*include\s*"([^"]+)\")");
+  const std::string text = read_all(file);
+  std::vector<std::string> out;
+  for (std::sregex_iterator it(text.begin(), text.end(), include_line), end; it != end; ++it)
+    out.push_back((*it)[1].str());
+  return out;
+}
+
 }  // namespace
 
 TEST_CASE("solitaire layering: only its own headers and the project's Result type", "[solitaire]") {
-  const std::regex include_line(R"(#\s*include\s*"([^"]+)\")");
+  const std::vector<fs::path> files = model_files();
+  CHECK(files.size() >= 10);
+  for (const fs::path& file : files) {
+    REQUIRE(fs::exists(file));
+    for (const std::string& header : includes(file)) {
+      INFO(file.string() << " includes " << header);
+      CHECK((header.rfind("construe/solitaire/", 0) == 0 || header == "construe/result.hpp"));
+    }
+  }
+}
+
+TEST_CASE("solitaire layering: the application includes no robot, world or solver header",
+          "[solitaire]") {
+  const std::vector<fs::path> model = model_files();
   int files = 0;
   for (const auto& e : fs::recursive_directory_iterator(kApp)) {
     const std::string ext = e.path().extension().string();
     if (ext != ".cpp" && ext != ".hpp") continue;
+    if (std::find(model.begin(), model.end(), e.path()) != model.end()) continue;
     ++files;
-    const std::string text = read_all(e.path());
-    for (std::sregex_iterator it(text.begin(), text.end(), include_line), end; it != end; ++it) {
-      const std::string header = (*it)[1].str();
+    for (const std::string& header : includes(e.path())) {
       INFO(e.path().string() << " includes " << header);
-      CHECK((header.rfind("construe/solitaire/", 0) == 0 || header == "construe/result.hpp"));
+      CHECK(header.rfind("construe/robot/", 0) != 0);
+      CHECK(header.rfind("construe/world/", 0) != 0);
+      CHECK(header.rfind("construe/solver/", 0) != 0);
     }
   }
-  CHECK(files >= 10);
+  CHECK(files >= 5);
 }
 
 TEST_CASE("solitaire layering: the library links no runtime stage", "[solitaire]") {
