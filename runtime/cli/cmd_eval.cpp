@@ -20,6 +20,7 @@
 #include "construe/eval/summary.hpp"
 #include "construe/store/store.hpp"
 #include "construe/world/world_file.hpp"
+#include "tasks.hpp"
 
 namespace construe::cli {
 namespace {
@@ -35,13 +36,14 @@ constexpr const char* kUsage =
 
 // What selects and runs the items: stored with the run, so that --resume does the same.
 struct Selection {
+  std::string task = std::string(kDefaultTask);
   std::string table, world, world_for = "needed", match;
   std::vector<std::string> corpora, tags;
   std::uint64_t seed = 1;
 };
 
 json to_json(const Selection& s) {
-  return {{"table", s.table}, {"world", s.world}, {"world_for", s.world_for},
+  return {{"task", s.task},   {"table", s.table}, {"world", s.world}, {"world_for", s.world_for},
           {"match", s.match}, {"tags", s.tags},   {"seed", s.seed}};
 }
 
@@ -49,6 +51,7 @@ Selection from_run(const store::RunInfo& run) {
   Selection s;
   json o = json::parse(run.options_json, nullptr, false);
   if (!o.is_object()) o = json::object();
+  s.task = o.value("task", std::string(kDefaultTask));
   s.table = run.table_path;
   s.world = o.value("world", "");
   s.world_for = o.value("world_for", "all");
@@ -149,8 +152,9 @@ int parse(Args args, Plan& p) {
       "all: every item does")("seed", po::value(&p.sel.seed)->default_value(1),
                               "the solver's generator for indefinite descriptions");
   if (int rc = parse_args(args, opts, p.sel.corpora, kUsage); rc >= 0) return rc;
-  // The runner's world checks are the robot's (eval/check.hpp): the robot is the one task.
+  // Every task runs; the `world:` checks are the robot's (eval/check.hpp).
   if (!check_task(table_opts, "eval")) return 2;
+  p.sel.task = table_opts.task;
   p.sel.tags = split_tags(tags);
   if (p.sel.world_for != "all" && p.sel.world_for != "needed") {
     std::cerr << "ecg eval: --world-for is all or needed\n";
@@ -213,7 +217,20 @@ int run_eval(Args args) {
   TableOptions topts;
   topts.table = plan.sel.table;
   auto table = open_table(topts, "eval");
-  auto spec = load_world_spec(plan.sel.world);
+  auto task = find_task(plan.sel.task);
+  if (!task) return std::cerr << "ecg eval: " << task.error().message << '\n', 2;
+  // The robot's world is read here (its checks need it); another task's state by the task.
+  const bool robot = plan.sel.task == kDefaultTask;
+  auto spec =
+      robot ? load_world_spec(plan.sel.world) : std::optional<world::WorldSpec>{world::WorldSpec{}};
+  app::Factory factory;
+  if (!robot) {
+    const fs::path state = plan.sel.world.empty() ? task.value()->default_state(executable_dir())
+                                                  : fs::path(plan.sel.world);
+    auto opened = task.value()->open(state, plan.sel.seed);
+    if (!opened) return std::cerr << "ecg eval: " << opened.error().message << '\n', 2;
+    factory = std::move(opened).value();
+  }
   auto loaded = load_items(plan.sel);
   if (!table || !spec || !loaded) return 2;
   if (run_id != 0) {
@@ -245,6 +262,7 @@ int run_eval(Args args) {
   }
   eval::Config config;
   config.table = &*table;
+  config.factory = std::move(factory);
   config.world = *spec;
   config.world_mode =
       plan.sel.world_for == "needed" ? eval::WorldMode::needed : eval::WorldMode::always;

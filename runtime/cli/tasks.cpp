@@ -1,6 +1,7 @@
 #include "tasks.hpp"
 
 #include "construe/robot/robot_app.hpp"
+#include "construe/solitaire/application.hpp"
 #include "construe/world/world_file.hpp"
 
 namespace construe::cli {
@@ -11,6 +12,10 @@ const std::vector<Task>& tasks() {
        [](const std::filesystem::path& state, std::uint64_t seed) {
          return robot::factory(state, seed);
        }},
+      // A deal is its own seed: the generator's seed picks nothing in a card game.
+      {"solitaire",
+       [](const std::filesystem::path& exe) { return solitaire::default_state_path(exe); },
+       [](const std::filesystem::path& state, std::uint64_t) { return solitaire::factory(state); }},
   };
   return known;
 }

@@ -56,13 +56,13 @@ struct LanguageOnly {
 };
 
 // A turn through the session; the world around it from the robot application the session
-// holds (the world checks are the robot's).
-Observation observe(dialog::Session& session, const world::RobotApi& world,
+// holds (none for another task: the world checks are the robot's).
+Observation observe(dialog::Session& session, const world::RobotApi* world,
                     const std::string& utterance) {
   Observation o;
-  o.before = world.objects();
+  if (world) o.before = world->objects();
   dialog::Turn turn = session.say(utterance);
-  o.after = world.objects();
+  if (world) o.after = world->objects();
   o.solved = true;
   o.status = std::string(app::to_string(turn.outcome.status));
   o.reply = turn.outcome.reply;
@@ -75,6 +75,21 @@ Observation observe(dialog::Session& session, const world::RobotApi& world,
   return o;
 }
 
+// A fresh application of the task: the factory's, else the robot in the configured world
+// (and that world, which the observations read).
+Result<std::unique_ptr<app::Application>, Error> make_application(const Config& config,
+                                                                  const world::RobotApi** world) {
+  if (config.factory) {
+    auto made = config.factory();
+    if (!made) return Error{"the task's state: " + made.error().message};
+    return made;
+  }
+  auto robot = robot::RobotApplication::create(config.world, config.seed);
+  if (!robot) return Error{"the world: " + robot.error().message};
+  if (world) *world = &robot.value()->world();
+  return std::unique_ptr<app::Application>(std::move(robot).value());
+}
+
 // The observations of every turn, or why the item could not run at all.
 Result<std::vector<Observation>, Error> run_turns(const Config& config, const corpus::Item& item) {
   std::vector<Observation> out;
@@ -85,20 +100,20 @@ Result<std::vector<Observation>, Error> run_turns(const Config& config, const co
     if (!lang || &lang->analyzer.table() != config.table) {
       auto spec = Specializer::create(*config.table);
       if (!spec) return spec.error();
-      auto robot = robot::RobotApplication::create(config.world, config.seed);
-      if (!robot) return Error{"the world: " + robot.error().message};
+      auto application = make_application(config, nullptr);
+      if (!application) return application.error();
       lang = std::make_unique<LanguageOnly>(*config.table, std::move(spec).value(),
-                                            std::move(robot).value());
+                                            std::move(application).value());
     }
     lang->discourse.clear();  // each item is a dialog of its own
     for (const corpus::Turn& t : item.turns)
       out.push_back(lang->say(t.utterance));
     return out;
   }
-  auto robot = robot::RobotApplication::create(config.world, config.seed);
-  if (!robot) return Error{"the world: " + robot.error().message};
-  const world::RobotApi& world = robot.value()->world();
-  auto session = dialog::Session::create(*config.table, std::move(robot).value());
+  const world::RobotApi* world = nullptr;
+  auto application = make_application(config, &world);
+  if (!application) return application.error();
+  auto session = dialog::Session::create(*config.table, std::move(application).value());
   if (!session) return session.error();
   for (const corpus::Turn& t : item.turns)
     out.push_back(observe(session.value(), world, t.utterance));

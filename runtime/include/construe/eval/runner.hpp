@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "construe/app/application.hpp"
 #include "construe/corpus/corpus.hpp"
 #include "construe/eval/check.hpp"
 #include "construe/store/store.hpp"
@@ -24,6 +25,9 @@ enum class WorldMode {
 
 struct Config {
   const Table* table = nullptr;
+  // The task's applications; empty: the robot's, in `world`. Only the robot's turns have a
+  // world the `world:` expectations check (Observation::before and after).
+  app::Factory factory;
   world::WorldSpec world;
   WorldMode world_mode = WorldMode::always;
   std::uint64_t seed = 1;  // the solver's generator for indefinite descriptions
