@@ -282,6 +282,13 @@ TEST_CASE("solitaire: where, which and yes/no questions", "[app][solitaire]") {
                                             {"property", {{"name", "state"}, {"value", "free"}}}},
                                            "boolean"));
   CHECK(free.answer["value"] == true);
+  CHECK(say(free) == "Yes, the ace of spades is free.");
+  CHECK(say(free, "es") == "Sí, el as de picas está libre.");
+  const app::Outcome not_free = run(
+      app,
+      query({{"protagonist", named("KD")}, {"property", {{"name", "state"}, {"value", "free"}}}},
+            "boolean"));
+  CHECK(say(not_free) == "No, the king of diamonds is not free.");
   const app::Outcome black = run(app, query({{"protagonist", named("5D")},
                                              {"property", {{"name", "color"}, {"value", "black"}}}},
                                             "boolean"));

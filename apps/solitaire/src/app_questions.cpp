@@ -38,11 +38,12 @@ Test property_test(const request::Property& prop) {
       actual = value_of(t, prop.name);
       yes = actual == prop.value;
     }
-    Truth out = truth(yes,
-                      yes              ? K::is_color
-                      : actual.empty() ? K::lacks_state
-                                       : K::is_not_color,
-                      s);
+    const bool state = prop.name == words::state;
+    const K k = state            ? (yes ? K::has_state : K::lacks_state)
+                : yes            ? K::is_color
+                : actual.empty() ? K::is_not_colored
+                                 : K::is_not_color;
+    Truth out = truth(yes, k, s);
     out.statement.value = prop.value;
     out.statement.actual = actual;
     return out;

@@ -236,6 +236,7 @@ enum class Kind : std::uint32_t {
   rule_next_rank,           // {object} is not the next card for {other}
   // ---- answers of the card game
   lacks_state,  // {subject} is not {value} (a state: "the ace of spades is not free")
+  has_state,    // {subject} is {value} (a state: "the ace of spades is free")
 };
 
 struct KindInfo {
@@ -413,8 +414,9 @@ inline constexpr std::array kKinds{
     KindInfo{"rule_wrong_suit", slots(S::object, S::other), "solitaire"},
     KindInfo{"rule_next_rank", slots(S::object, S::other), "solitaire"},
     KindInfo{"lacks_state", slots(S::subject, S::value), "solitaire"},
+    KindInfo{"has_state", slots(S::subject, S::value), "solitaire"},
 };
-inline constexpr std::uint32_t kKindCount = static_cast<std::uint32_t>(Kind::lacks_state) + 1;
+inline constexpr std::uint32_t kKindCount = static_cast<std::uint32_t>(Kind::has_state) + 1;
 static_assert(kKinds.size() == kKindCount, "one KindInfo per Kind, in order");
 
 constexpr const KindInfo& info(Kind k) {
