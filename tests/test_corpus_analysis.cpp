@@ -202,8 +202,7 @@ TEST_CASE("the corpora are big enough and hold the seed, negative and dialog ite
     std::size_t items, seed, negative, dialog;
   };
   for (const Want& w : {Want{"en-robot", 200, 10, 10, 15}, Want{"es-robot", 150, 9, 10, 15},
-                        Want{"en-solitaire", 150, 12, 8, 6},
-                        Want{"es-solitaire", 150, 12, 8, 3}}) {
+                        Want{"en-solitaire", 150, 12, 8, 6}, Want{"es-solitaire", 150, 12, 8, 3}}) {
     auto read = corpus::read_corpus(corpus_path(w.name));
     REQUIRE(read);
     std::size_t seed = 0, negative = 0, dialog = 0;

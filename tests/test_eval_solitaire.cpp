@@ -1,13 +1,14 @@
-// The card game's corpus as a user runs it (docs/eval.md): `ecg eval --task solitaire` on
-// corpora/en-solitaire end to end, every item from the task's default deal: analyses,
-// n-tuples, the game's outcome statuses and replies. Runs build/bin/ecg as a process.
+// The card game's corpora as a user runs them (docs/eval.md): `ecg eval --task solitaire`
+// on corpora/en-solitaire and corpora/es-solitaire end to end, every item from the task's
+// default deal: analyses, n-tuples, the game's outcome statuses and replies. Runs
+// build/bin/ecg as a process.
 #include "test_eval_support.hpp"
 
 using namespace eval_test;
 
 TEST_CASE("ecg eval --task solitaire: the solitaire corpora pass end to end", "[eval][solitaire]") {
   TempDir dir("solitaire-corpora");
-  for (const std::string lang : {"en"}) {
+  for (const std::string lang : {"en", "es"}) {
     const std::string folder = "corpora/" + lang + "-solitaire";
     INFO(folder);
     const CorpusCounts want = count_corpus(source(folder));

@@ -5,7 +5,8 @@
 construe_add_test(test_eval
   SOURCES test_eval.cpp test_eval_solitaire.cpp test_coverage.cpp
   LIBS SQLite::SQLite3 nlohmann_json::nlohmann_json construe_format)
-add_dependencies(test_eval ecg ecgc grammar_en-robot grammar_es-robot grammar_en-solitaire)
+add_dependencies(test_eval ecg ecgc grammar_en-robot grammar_es-robot grammar_en-solitaire
+                 grammar_es-solitaire)
 
 # Hostile use of the corpus tools: a missing or read-only store, a corpus path not in UTF-8.
 construe_add_test(test_eval_hostile
