@@ -4,6 +4,7 @@
 // task's English and Spanish reply files.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -97,7 +98,9 @@ const reply::Replies& words(const std::string& lang) {
   static std::map<std::string, reply::Replies> loaded;
   if (auto it = loaded.find(lang); it != loaded.end()) return it->second;
   const fs::path src(CONSTRUE_SOURCE_DIR);
-  const fs::path dir = fs::temp_directory_path() / ("construe-sol-replies-" + lang);
+  // A folder of this process's own: the test cases run as processes side by side.
+  const fs::path dir = fs::temp_directory_path() /
+                       ("construe-sol-replies-" + lang + "-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::copy(src / "tests" / "data" / "table" / "tiny", dir, fs::copy_options::recursive);
   std::ofstream(dir / "tiny.prefs", std::ios::app)
@@ -106,6 +109,7 @@ const reply::Replies& words(const std::string& lang) {
       << "\n";
   std::string diagnostics;
   auto table = testing::compile_table((dir / "tiny.prefs").string(), &diagnostics);
+  fs::remove_all(dir);
   INFO(diagnostics);
   REQUIRE(table.has_value());
   return loaded.emplace(lang, reply::load_replies(*table)).first->second;
@@ -416,7 +420,8 @@ TEST_CASE("solitaire: the last card up wins the game", "[app][solitaire]") {
 }
 
 TEST_CASE("solitaire: the task's state files", "[app][solitaire]") {
-  const fs::path dir = fs::temp_directory_path() / "construe-sol-states";
+  const fs::path dir =
+      fs::temp_directory_path() / ("construe-sol-states-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   auto made = solitaire::factory(solitaire::default_state_path({}));
   REQUIRE(made);
@@ -433,4 +438,5 @@ TEST_CASE("solitaire: the task's state files", "[app][solitaire]") {
   auto state = solitaire::factory(dir / "state.json");
   REQUIRE(state);
   CHECK(state.value()().value()->state_json() == solitaire::state_to_json(solitaire::deal(7)));
+  fs::remove_all(dir);
 }
