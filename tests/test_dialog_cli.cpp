@@ -283,7 +283,7 @@ TEST_CASE("ecg chat, run, ntuple and eval refuse an unknown task with the known 
     INFO(command);
     const Ran r = test_support::run_line(exe, command + " --task chess", "");
     CHECK(r.status == 2);
-    CHECK(r.err.find("unknown task 'chess' (known: robot)") != std::string::npos);
+    CHECK(r.err.find("unknown task 'chess' (known: robot, solitaire)") != std::string::npos);
   }
   // The default task, named: the same records as without --task.
   const Ran named = chat("--task robot --json", "Robot1, push the blue box East!\n");
