@@ -126,3 +126,17 @@ TEST_CASE("ecg serve: a host that is not loopback needs --allow-remote", "[serve
   CHECK(help.status == 0);
   CHECK(help.out.find("--port") != std::string::npos);
 }
+
+TEST_CASE("ecg serve: an unknown task or a bad starting state stops it at once", "[serve]") {
+  const test_support::Ran chess =
+      test_support::run(test_support::binary("ecg"), {"serve", "--task", "chess", "--port", "0"});
+  CHECK(chess.status == 2);
+  CHECK(chess.err.find("unknown task 'chess'") != std::string::npos);
+  const fs::path bad = fs::temp_directory_path() / "ecg-serve-bad-world.json";
+  std::ofstream(bad) << "{\"objects\": 3}";
+  const test_support::Ran world =
+      test_support::run(test_support::binary("ecg"), {"serve", "-w", bad.string(), "--port", "0"});
+  CHECK(world.status == 2);
+  CHECK(world.err.find(bad.filename().string()) != std::string::npos);
+  fs::remove(bad);
+}

@@ -18,6 +18,7 @@
 #include <sstream>
 #include <string>
 
+#include "construe/robot/robot_app.hpp"
 #include "construe/serve/http.hpp"
 #include "construe/serve/workbench.hpp"
 #include "construe/world/world_file.hpp"
@@ -125,6 +126,13 @@ struct Served {
     config.work_dir = work.empty() ? fs::temp_directory_path() : work;
     config.assets = binary_dir() / "share" / "serve";
     config.world = default_world();
+    // The robot's sessions start in its seed scene, or in the world a request brings.
+    config.task = {"robot",
+                   [world = config.world](const nlohmann::json& state, std::uint64_t seed)
+                       -> construe::Result<construe::app::Factory, construe::Error> {
+                     if (state.is_null()) return construe::robot::factory(world, seed);
+                     return construe::robot::factory_of_json(state, "world", seed);
+                   }};
     config.corpus_jobs = 2;
     auto b = serve::Workbench::open(config);
     if (!b) FAIL(b.error().message);

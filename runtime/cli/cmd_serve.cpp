@@ -1,12 +1,13 @@
 // `ecg serve`: the workbench as a local web page and a JSON HTTP API (docs/serve.md).
 //
-//   ecg serve [[LANG=]PREFS ...] [--port N] [--host ADDR --allow-remote] [--corpus LANG=PATH]
-//             [--table LANG=FILE.ecgt] [-w WORLD.json] [--poll MS] [--no-watch]
+//   ecg serve [[LANG=]PREFS ...] [--task NAME] [--port N] [--host ADDR --allow-remote]
+//             [--corpus LANG=PATH] [--table LANG=FILE.ecgt] [-w STATE.json] [--poll MS]
+//             [--no-watch]
 //
 // Each PREFS is a grammar, built with the ecgc beside this program and rebuilt when one of
 // its files is saved; LANG defaults to the prefs name up to its first '-' (en-robot.prefs
-// is "en"). With no grammar named, the project's own English and Spanish grammars and
-// corpora are served.
+// is "en"). With no grammar named, the project's own English and Spanish grammars of the
+// task, and their corpora, are served. The sessions talk to the task's application.
 #include <signal.h>
 #include <stdlib.h>
 
@@ -17,6 +18,7 @@
 #include "construe/serve/http.hpp"
 #include "construe/serve/workbench.hpp"
 #include "construe/world/world_file.hpp"
+#include "tasks.hpp"
 
 namespace construe::cli {
 
@@ -26,8 +28,9 @@ namespace fs = std::filesystem;
 namespace po = boost::program_options;
 
 constexpr const char* kUsage =
-    "ecg serve [[LANG=]PREFS ...] [--port N] [--host ADDR --allow-remote] [--corpus LANG=PATH]\n"
-    "          [--table LANG=FILE.ecgt] [-w WORLD.json] [--poll MS] [--no-watch]";
+    "ecg serve [[LANG=]PREFS ...] [--task NAME] [--port N] [--host ADDR --allow-remote]\n"
+    "          [--corpus LANG=PATH] [--table LANG=FILE.ecgt] [-w STATE.json] [--poll MS]\n"
+    "          [--no-watch]";
 
 // "en=path" -> {"en", "path"}; a bare path takes its language from its file name.
 std::pair<std::string, std::string> lang_and_path(const std::string& arg) {
@@ -42,23 +45,37 @@ bool is_loopback(const std::string& host) {
   return host == "127.0.0.1" || host == "::1" || host.rfind("127.", 0) == 0 || host == "localhost";
 }
 
-// The project's own grammars and corpora, when this program runs from its build tree.
-std::vector<serve::GrammarSpec> project_grammars() {
+// The project's own grammars and corpora of the task, when this program runs from its
+// build tree.
+std::vector<serve::GrammarSpec> project_grammars(std::string_view task) {
   std::vector<serve::GrammarSpec> out;
   const fs::path source = CONSTRUE_SOURCE_DIR;
   for (const char* lang : {"en", "es"}) {
-    const std::string name = std::string(lang) + "-robot";
+    const std::string name = std::string(lang) + "-" + std::string(task);
     serve::GrammarSpec g;
     g.lang = lang;
     if (fs::exists(source / "grammars" / name / (name + ".prefs"))) {
       g.prefs = source / "grammars" / name / (name + ".prefs");
       if (fs::exists(source / "corpora" / name)) g.corpus = source / "corpora" / name;
     } else {
-      g.table = default_table_path(lang);
+      g.table = default_table_path(lang, task);
     }
     out.push_back(std::move(g));
   }
   return out;
+}
+
+// How the sessions' applications are made: from the state file (-w, else the task's
+// starting state), or from a state a request brings.
+serve::TaskSpec task_spec(const Task& task, fs::path state_file) {
+  return {task.name,
+          [&task, state_file = std::move(state_file)](
+              const nlohmann::json& state, std::uint64_t seed) -> Result<app::Factory, Error> {
+            if (state.is_null()) return task.open(state_file, seed);
+            if (!task.open_json)
+              return Error{"the task " + task.name + " takes no state from a request"};
+            return task.open_json(state, "world", seed);
+          }};
 }
 
 struct TempDir {
@@ -72,7 +89,7 @@ struct TempDir {
 }  // namespace
 
 int run_serve(Args args) {
-  std::string host = "127.0.0.1", world_file;
+  std::string host = "127.0.0.1", world_file, task_name(kDefaultTask);
   unsigned short port = 8080;
   bool allow_remote = false, no_watch = false;
   int poll_ms = 300;
@@ -86,7 +103,9 @@ int run_serve(Args args) {
       "allow a --host other than loopback: anyone who reaches it can use the workbench")(
       "corpus", po::value(&corpora)->composing(), "LANG=PATH: the corpus of that grammar")(
       "table", po::value(&tables)->composing(), "LANG=FILE.ecgt: serve a prebuilt table")(
-      "world,w", po::value(&world_file), "the sessions' world (default: the seed scene)")(
+      "task", po::value(&task_name)->default_value(task_name), "the task the sessions talk to")(
+      "world,w", po::value(&world_file),
+      "the sessions' starting state (default: the task's; the robot's seed scene)")(
       "poll", po::value(&poll_ms)->default_value(poll_ms),
       "milliseconds between looks at the files")("no-watch", po::bool_switch(&no_watch),
                                                  "do not rebuild grammars when their files change")(
@@ -113,7 +132,12 @@ int run_serve(Args args) {
     auto [lang, path] = lang_and_path(t);
     config.grammars.push_back({lang, {}, fs::absolute(path), {}});
   }
-  if (config.grammars.empty()) config.grammars = project_grammars();
+  auto task = find_task(task_name);
+  if (!task) {
+    std::cerr << "ecg serve: " << task.error().message << '\n';
+    return 2;
+  }
+  if (config.grammars.empty()) config.grammars = project_grammars(task_name);
   for (const std::string& c : corpora) {
     auto [lang, path] = lang_and_path(c);
     bool found = false;
@@ -124,14 +148,19 @@ int run_serve(Args args) {
       return 2;
     }
   }
-  const fs::path world_path =
-      world_file.empty() ? world::default_world_path(executable_dir()) : fs::path(world_file);
-  auto world = world::load_world(world_path);
-  if (!world) {
-    std::cerr << world.error().text() << '\n';
+  const fs::path state_path =
+      world_file.empty() ? task.value()->default_state(executable_dir()) : fs::path(world_file);
+  // The starting state is checked once here, so that a bad file stops the server at once.
+  if (auto start = task.value()->open(state_path, 1); !start) {
+    std::cerr << "ecg serve: " << start.error().message << '\n';
     return 2;
   }
-  config.world = std::move(world).value();
+  config.task = task_spec(*task.value(), state_path);
+  // The corpus runs (ecg eval's machinery) run in the starting state when it is a world,
+  // else in the robot's seed scene.
+  auto world = world::load_world(state_path);
+  if (!world) world = world::load_world(world::default_world_path(executable_dir()));
+  if (world) config.world = std::move(world).value();
   config.ecgc = fs::path(executable_dir()) / "ecgc";  // beside ecg, never linked
   config.assets = fs::path(executable_dir()) / ".." / "share" / "serve";
   std::string pattern = (fs::temp_directory_path() / "ecg-serve-XXXXXX").string();

@@ -10,6 +10,9 @@ const std::vector<Task>& tasks() {
       {"robot", [](const std::filesystem::path& exe) { return world::default_world_path(exe); },
        [](const std::filesystem::path& state, std::uint64_t seed) {
          return robot::factory(state, seed);
+       },
+       [](const nlohmann::json& state, std::string_view source, std::uint64_t seed) {
+         return robot::factory_of_json(state, source, seed);
        }},
   };
   return known;

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -22,6 +23,11 @@ struct Task {
   // file and what is wrong with it.
   std::function<Result<app::Factory, Error>(const std::filesystem::path& state, std::uint64_t seed)>
       open;
+  // The same from a state given as JSON (`ecg serve`: a session's "world"); `source` names
+  // where it came from in the error.
+  std::function<Result<app::Factory, Error>(const nlohmann::json& state, std::string_view source,
+                                            std::uint64_t seed)>
+      open_json;
 };
 
 // The task every command takes when --task is not given.

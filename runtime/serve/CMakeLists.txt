@@ -3,7 +3,7 @@
 # ecgc program (construe_process), never by linking it. The page's files are copied to
 # share/serve.
 add_library(construe_serve STATIC api.cpp api_dialog.cpp api_grammar.cpp builder.cpp
-                                  corpus_runs.cpp grammar_files.cpp http.cpp robot_session.cpp
+                                  corpus_runs.cpp grammar_files.cpp http.cpp task_session.cpp
                                   workbench.cpp)
 target_include_directories(construe_serve PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(construe_serve PUBLIC construe_format construe_analyzer construe_world

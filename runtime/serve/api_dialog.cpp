@@ -1,11 +1,11 @@
 // /api/analyze, /api/ntuple and /api/sessions/...: the language side on one sentence, and
-// dialogs with the robot, each session in its own world.
+// dialogs with the task's application, each session in its own state (for the robot, its
+// own world).
 #include "api_support.hpp"
 #include "construe/analyzer/analysis_json.hpp"
 #include "construe/dialog/understand.hpp"
 #include "construe/specializer/discourse.hpp"
 #include "construe/specializer/specializer.hpp"
-#include "construe/world/world_file.hpp"
 
 namespace construe::serve::api {
 
@@ -57,22 +57,22 @@ Response create_session(State& w, const Request& r) {
   const json& j = std::get<json>(body);
   auto lang = lang_of(w, j.value("lang", std::string()));
   if (auto* e = std::get_if<Response>(&lang)) return *e;
-  world::WorldSpec spec = w.config().world;
+  json state;  // null: the task's starting state
   if (auto it = j.find("world"); it != j.end() && !it->is_null()) {
-    const std::string text = it->dump();
-    if (text.size() > w.config().limits.max_world_bytes)
+    if (it->dump().size() > w.config().limits.max_world_bytes)
       return json_error(413, "the world is too large");
-    auto parsed = world::parse_world(text, "world");
-    if (!parsed) return json_error(422, parsed.error().text());
-    spec = std::move(parsed).value();
+    state = *it;
   }
   std::uint64_t seed = 1;
   if (auto it = j.find("seed"); it != j.end()) {
     if (!it->is_number_unsigned()) return json_error(400, "\"seed\" must be a whole number");
     seed = it->get<std::uint64_t>();
   }
+  auto applications = w.config().task.open(state, seed);
+  if (!applications) return json_error(422, applications.error().message);
   const auto grammar = *w.current(std::get<std::string>(lang));
-  auto session = RobotSession::create(grammar.table, spec, seed, w.config().analyzer);
+  auto session =
+      TaskSession::create(grammar.table, std::move(applications).value(), w.config().analyzer);
   if (!session) return json_error(422, session.error().message);
   auto slot = std::make_shared<SessionSlot>();
   slot->lang = std::get<std::string>(lang);
@@ -125,10 +125,10 @@ Response session_route(State& w, const Request& r, const Target& t) {
   std::lock_guard lock(slot->mutex);
   if (what == "undo" && post && t.segments.size() == 4) {
     const bool undone = slot->session->undo();
-    return json_response({{"undone", undone}, {"world", slot->session->world_json()}});
+    return json_response({{"undone", undone}, {"world", slot->session->state_json()}});
   }
   if (what == "world" && get && t.segments.size() == 4)
-    return json_response(slot->session->world_json());
+    return json_response(slot->session->state_json());
   if (what == "scene" && get && t.segments.size() == 4)
     return Response{200, "image/svg+xml", slot->session->scene()};
   if (what == "turns" && get && t.segments.size() == 5) {

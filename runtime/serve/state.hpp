@@ -19,7 +19,7 @@
 #include "construe/table/table.hpp"
 #include "corpus_runs.hpp"
 #include "grammar_files.hpp"
-#include "robot_session.hpp"
+#include "task_session.hpp"
 
 namespace construe::serve {
 
@@ -38,7 +38,7 @@ struct Grammar {
 struct SessionSlot {
   std::mutex mutex;  // one request at a time per session
   std::string lang;
-  std::unique_ptr<RobotSession> session;
+  std::unique_ptr<TaskSession> session;
   std::uint64_t generation = 0;  // of the table the session runs on
 };
 

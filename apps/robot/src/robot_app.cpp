@@ -66,7 +66,12 @@ void RobotApplication::begin_turn() {
 }
 
 json RobotApplication::state_json() const {
-  return solver::world_to_json(world_->objects());
+  json j = solver::world_to_json(world_->objects());
+  const world::Room& room = world_->room();
+  j["room"] = {
+      {"min_x", room.min_x}, {"max_x", room.max_x}, {"min_y", room.min_y}, {"max_y", room.max_y}};
+  j["time"] = world_->time();
+  return j;
 }
 
 std::string RobotApplication::state_table(const reply::Replies& words) const {
@@ -108,6 +113,13 @@ app::Factory factory(world::WorldSpec spec, std::uint64_t seed) {
 
 Result<app::Factory, Error> factory(const std::filesystem::path& world_file, std::uint64_t seed) {
   auto spec = world::load_world(world_file);
+  if (!spec) return Error{spec.error().text()};
+  return factory(std::move(spec).value(), seed);
+}
+
+Result<app::Factory, Error> factory_of_json(const json& world, std::string_view source,
+                                            std::uint64_t seed) {
+  auto spec = world::parse_world(world.dump(), source);
   if (!spec) return Error{spec.error().text()};
   return factory(std::move(spec).value(), seed);
 }

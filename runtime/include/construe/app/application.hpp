@@ -94,7 +94,7 @@ class Application {
   // A new turn starts (a task that records what happens during a turn starts afresh).
   virtual void begin_turn() {}
 
-  // The state as JSON, as the records carry it.
+  // The whole state as JSON (`ecg serve`'s /world; the robot: its objects, room and clock).
   virtual nlohmann::json state_json() const = 0;
   // One row per object under headings, in the words of `words` (`:world` in chat).
   virtual std::string state_table(const reply::Replies& words) const = 0;

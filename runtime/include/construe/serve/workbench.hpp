@@ -1,17 +1,22 @@
 // What `ecg serve` serves: one or more grammars (each by language, built from its .prefs
-// by the ecgc program, or a prebuilt table), the dialog sessions with the robot, corpus runs,
+// by the ecgc program, or a prebuilt table), the dialog sessions with the task's
+// application (construe/app/application.hpp), corpus runs,
 // and the watcher that rebuilds a grammar when one of its files is saved. A rebuilt table is
 // used by every request that starts after the swap; sessions go on in their own worlds; a
 // grammar with errors keeps its last good table in service and says so.
 #pragma once
 
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "construe/analyzer/analyzer.hpp"
+#include "construe/app/application.hpp"
 #include "construe/result.hpp"
 #include "construe/serve/http.hpp"
 #include "construe/world/spec.hpp"
@@ -31,12 +36,21 @@ struct Limits {
   std::size_t max_world_bytes = 32 * 1024;
 };
 
+// The task the sessions talk to. `open` makes the applications of a session from the
+// state a request brings (JSON; null: the task's starting state) and a seed; its error
+// says what is wrong with the state.
+struct TaskSpec {
+  std::string name;
+  std::function<Result<app::Factory, Error>(const nlohmann::json& state, std::uint64_t seed)> open;
+};
+
 struct WorkbenchConfig {
   std::vector<GrammarSpec> grammars;
   std::filesystem::path ecgc;      // the compiler program
   std::filesystem::path work_dir;  // where built tables are written
   std::filesystem::path assets;    // the page's files
-  world::WorldSpec world;          // the sessions' world unless a request brings one
+  TaskSpec task;                   // what the sessions talk to
+  world::WorldSpec world;          // the corpus runs' world (the robot's corpora)
   AnalyzerOptions analyzer;        // bounds every analysis (words, time, memory)
   Limits limits;
   int corpus_jobs = 0;       // 0: every core

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <string_view>
 
 #include "construe/app/application.hpp"
 #include "construe/robot/recorder.hpp"
@@ -58,5 +59,9 @@ Result<app::Factory, Error> factory(const std::filesystem::path& world_file,
                                     std::uint64_t seed = 1);
 // The same from a world already read.
 app::Factory factory(world::WorldSpec spec, std::uint64_t seed = 1);
+// The applications of a world given as JSON (a request's "world"), checked as a world file
+// is; the error says what is wrong with it, `source` naming where it came from.
+Result<app::Factory, Error> factory_of_json(const nlohmann::json& world, std::string_view source,
+                                            std::uint64_t seed = 1);
 
 }  // namespace construe::robot
