@@ -31,3 +31,34 @@ TEST_CASE("ecg eval --task solitaire: the solitaire corpora pass end to end", "[
     CHECK(stages.at("solver").failed == 0);
   }
 }
+
+TEST_CASE("ecg compare --task: only that task's runs count in a shared store", "[eval][compare]") {
+  TempDir dir("compare-tasks");
+  const std::string db = dir / "runs.sqlite";
+  const std::string game = source("corpora/en-solitaire/cards.corpus").string();
+  const std::string robot = source("corpora/en-robot/activity.corpus").string();
+  // Runs 1 and 3 are the game's, run 2 the robot's.
+  for (const auto& [corpus, task] :
+       {std::pair{game, "solitaire"}, std::pair{robot, "robot"}, std::pair{game, "solitaire"}}) {
+    const Ran r = ecg({"eval", corpus, "--task", task, "--lang", "en", "--db", db}, dir);
+    INFO(r.both());
+    REQUIRE(r.status == 0);
+  }
+  const Ran list = ecg({"compare", "--list", "--task", "solitaire", "--db", db}, dir);
+  INFO(list.both());
+  CHECK(list.status == 0);
+  CHECK(lines_of(list.out).size() == 3);  // the header and the game's two runs
+  CHECK(list.out.find("robot") == std::string::npos);
+  // last~1 is the game's run before its last, not the robot's run between them.
+  const Ran same = ecg({"compare", "last~1", "last", "--task", "solitaire", "--db", db}, dir);
+  INFO(same.both());
+  CHECK(same.status == 0);
+  CHECK(compare_section(same.out, "passed in A, fail in B") == std::set<std::string>{});
+  CHECK_FALSE(compare_section(same.out, "only in A"));  // the same corpus, item for item
+  const Ran mixed = ecg({"compare", "1", "2", "--task", "solitaire", "--db", db}, dir);
+  CHECK(mixed.status == 2);
+  CHECK(mixed.err.find("run 2 is a run of the task robot, not solitaire") != std::string::npos);
+  const Ran unknown = ecg({"compare", "last~1", "last", "--task", "chess", "--db", db}, dir);
+  CHECK(unknown.status == 2);
+  CHECK(unknown.err.find("unknown task 'chess'") != std::string::npos);
+}

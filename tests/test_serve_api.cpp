@@ -5,6 +5,7 @@
 #include <chrono>
 #include <thread>
 
+#include "construe/solitaire/application.hpp"
 #include "test_serve_support.hpp"
 
 using namespace serve_test;
@@ -111,6 +112,38 @@ TEST_CASE("serve: a clarification question and its answer across two requests", 
   CHECK(asked.at("reply").get<std::string>().find("Which red box") != std::string::npos);
   const json answered = say(s.port, id, "the small one");
   CHECK(answered.at("status") == "done");
+}
+
+TEST_CASE("serve: the sessions talk to the task's application (the card game)", "[serve]") {
+  const fs::path deal = source_dir() / "apps" / "solitaire" / "data" / "default.json";
+  const serve::TaskSpec game{"solitaire", [deal](const json& state, std::uint64_t) {
+                               return state.is_null()
+                                          ? construe::solitaire::factory(deal)
+                                          : construe::solitaire::factory_of_json(state, "world");
+                             }};
+  Served s({{"en", {}, binary_dir() / "share" / "en-solitaire.ecgt", {}}}, {}, game);
+  const Reply created = post(s.port, "/api/sessions", {{"lang", "en"}});
+  REQUIRE(created.status == 201);
+  const std::string id = created.data().at("id");
+  const json start = http(s.port, "GET", "/api/sessions/" + id + "/world").data();
+  REQUIRE(start.at("waste").empty());
+  const json drew = say(s.port, id, "draw");
+  CHECK(drew.at("status") == "done");
+  const json after = http(s.port, "GET", "/api/sessions/" + id + "/world").data();
+  CHECK(after.at("waste").size() == 1);
+  CHECK(after.at("stock").size() + 1 == start.at("stock").size());
+  const Reply scene = http(s.port, "GET", "/api/sessions/" + id + "/scene");
+  CHECK(scene.content_type == "image/svg+xml");
+  CHECK(scene.body.find("<svg") != std::string::npos);
+  const Reply undo = post(s.port, "/api/sessions/" + id + "/undo", json::object());
+  CHECK(undo.data().at("undone") == true);
+  CHECK(undo.data().at("world") == start);
+  // A state the request brings is the game's to check.
+  json bad = start;
+  bad["waste"] = json::array({"ZZ"});
+  const Reply refused = post(s.port, "/api/sessions", {{"lang", "en"}, {"world", bad}});
+  CHECK(refused.status == 422);
+  CHECK(refused.data().at("error").get<std::string>().find("world") != std::string::npos);
 }
 
 TEST_CASE("serve: a session in a world the request brings", "[serve]") {

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -110,7 +111,8 @@ struct Served {
   std::unique_ptr<serve::HttpServer> server;
   unsigned short port = 0;
 
-  explicit Served(std::vector<serve::GrammarSpec> grammars = {}, const fs::path& work = {}) {
+  explicit Served(std::vector<serve::GrammarSpec> grammars = {}, const fs::path& work = {},
+                  std::optional<serve::TaskSpec> task = std::nullopt) {
     serve::WorkbenchConfig config;
     if (grammars.empty()) {
       for (const char* lang : {"en", "es"}) {
@@ -133,6 +135,7 @@ struct Served {
                      if (state.is_null()) return construe::robot::factory(world, seed);
                      return construe::robot::factory_of_json(state, "world", seed);
                    }};
+    if (task) config.task = std::move(*task);
     config.corpus_jobs = 2;
     auto b = serve::Workbench::open(config);
     if (!b) FAIL(b.error().message);

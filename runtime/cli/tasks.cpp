@@ -18,7 +18,10 @@ const std::vector<Task>& tasks() {
       // A deal is its own seed: the generator's seed picks nothing in a card game.
       {"solitaire",
        [](const std::filesystem::path& exe) { return solitaire::default_state_path(exe); },
-       [](const std::filesystem::path& state, std::uint64_t) { return solitaire::factory(state); }},
+       [](const std::filesystem::path& state, std::uint64_t) { return solitaire::factory(state); },
+       [](const nlohmann::json& state, std::string_view source, std::uint64_t) {
+         return solitaire::factory_of_json(state, source);
+       }},
   };
   return known;
 }

@@ -3,8 +3,8 @@
 # Beast client; the reload tests run the ecgc binary on a copy of the English grammar.
 construe_add_test(test_serve
   SOURCES test_serve_api.cpp test_serve_requests.cpp test_serve_reload.cpp
-  LIBS construe_serve construe_robot_app)
-add_dependencies(test_serve ecg ecgc grammar_en-robot grammar_es-robot)
+  LIBS construe_serve construe_robot_app construe_solitaire_app)
+add_dependencies(test_serve ecg ecgc grammar_en-robot grammar_es-robot grammar_en-solitaire)
 construe_add_test(test_serve_load
   SOURCES test_serve_load.cpp
   LIBS construe_serve construe_robot_app)

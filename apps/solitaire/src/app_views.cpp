@@ -41,6 +41,19 @@ Result<Game, Error> deal_from_json(const json& j) {
   return new_game(j["seed"].get<std::uint64_t>(), draw);
 }
 
+// A deal or a state, as the JSON of a state file; `source` names it in the error.
+Result<Game, Error> game_from_json(const json& j, std::string_view source) {
+  const std::string where(source);
+  if (j.is_object() && j.contains("format") && j["format"] == kDealFormat) {
+    auto game = deal_from_json(j);
+    if (!game) return failure(Error{where + ": " + game.error().message});
+    return game;
+  }
+  auto state = state_from_json(j);
+  if (!state) return failure(Error{where + ": " + state.error().message});
+  return Game{std::move(state).value(), {}};
+}
+
 Result<Game, Error> read_game(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return failure(Error{path.string() + ": cannot be read"});
@@ -52,14 +65,17 @@ Result<Game, Error> read_game(const std::filesystem::path& path) {
         Error{path.string() + ": larger than " + std::to_string(kMaxStateBytes) + " bytes"});
   }
   const json j = json::parse(text, nullptr, false);
-  if (j.is_object() && j.contains("format") && j["format"] == kDealFormat) {
-    auto game = deal_from_json(j);
-    if (!game) return failure(Error{path.string() + ": " + game.error().message});
-    return game;
-  }
+  if (j.is_object() && j.contains("format") && j["format"] == kDealFormat)
+    return game_from_json(j, path.string());
   auto state = parse_state(text);
   if (!state) return failure(Error{path.string() + ": " + state.error().message});
   return Game{std::move(state).value(), {}};
+}
+
+app::Factory factory_of(Game start) {
+  return [start = std::move(start)]() -> Result<std::unique_ptr<app::Application>, Error> {
+    return std::unique_ptr<app::Application>(std::make_unique<SolitaireApplication>(start));
+  };
 }
 
 }  // namespace
@@ -99,10 +115,13 @@ std::string SolitaireApplication::speaker(const app::Outcome&, const json&) cons
 Result<app::Factory, Error> factory(const std::filesystem::path& state_file) {
   auto game = read_game(state_file);
   if (!game) return game.error();
-  return app::Factory(
-      [start = std::move(game).value()]() -> Result<std::unique_ptr<app::Application>, Error> {
-        return std::unique_ptr<app::Application>(std::make_unique<SolitaireApplication>(start));
-      });
+  return factory_of(std::move(game).value());
+}
+
+Result<app::Factory, Error> factory_of_json(const json& state, std::string_view source) {
+  auto game = game_from_json(state, source);
+  if (!game) return game.error();
+  return factory_of(std::move(game).value());
 }
 
 std::filesystem::path default_state_path(const std::filesystem::path& exe_dir) {

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string_view>
 
 #include "construe/app/application.hpp"
 #include "construe/solitaire/klondike.hpp"
@@ -49,6 +50,9 @@ class SolitaireApplication final : public app::Application {
 // {"format": "construe-klondike-deal", "version": 1, "seed": N, "draw": 1}, read and checked
 // once; every application the factory makes starts from it. The error names the file.
 Result<app::Factory, Error> factory(const std::filesystem::path& state_file);
+// The same from a state or deal given as JSON (`ecg serve`: a session's "world"); `source`
+// names it in the error.
+Result<app::Factory, Error> factory_of_json(const nlohmann::json& state, std::string_view source);
 // The default state file: share/solitaire/default.json beside the binaries, else the source
 // tree's apps/solitaire/data/default.json.
 std::filesystem::path default_state_path(const std::filesystem::path& exe_dir);
