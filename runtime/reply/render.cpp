@@ -228,13 +228,20 @@ class Renderer {
     return out;
   }
 
+  // A named object agrees by its own gender when the file gives one ("gender AS =
+  // masculine": el as, though a card is feminine), else by its type's.
+  Features named_agreement(const Mention& m) const {
+    if (auto g = r_.genders.find(m.name); g != r_.genders.end()) return {g->second};
+    return agreement(m.type, false);
+  }
+
   Text mention(const Mention& m, std::string_view slot) const {
     switch (m.form) {
       case Mention::Form::name:
         return named(m.name);
       case Mention::Form::pronoun:
-        return {word("pronoun", slot, agreement(m.type, false),
-                     word("pronoun", "subject", agreement(m.type, false), ""))};
+        return {word("pronoun", slot, named_agreement(m),
+                     word("pronoun", "subject", named_agreement(m), ""))};
       case Mention::Form::description:
         return {noun_phrase(*m.descriptor, true)};
     }
@@ -246,9 +253,9 @@ class Renderer {
   // it describes.
   Features referent_features(const Phrase& p) const {
     const Mention* m = p.object ? &*p.object : p.subject ? &*p.subject : nullptr;
-    if (m && m->descriptor)
+    if (m && m->descriptor && m->form == Mention::Form::description)
       return agreement(head_key(*m->descriptor), m->descriptor->number == Number::plural);
-    if (m) return agreement(m->type, false);
+    if (m) return named_agreement(*m);
     if (p.description)
       return agreement(head_key(*p.description), p.description->number == Number::plural);
     return {};
