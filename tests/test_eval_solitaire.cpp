@@ -29,6 +29,11 @@ TEST_CASE("ecg eval --task solitaire: the solitaire corpora pass end to end", "[
     REQUIRE(stages.count("solver") == 1);
     CHECK(stages.at("solver").checks == want.checks.at("solver"));
     CHECK(stages.at("solver").failed == 0);
+    // The game's state after the turns that say what it must be.
+    REQUIRE(want.checks.count("world") == 1);
+    REQUIRE(stages.count("world") == 1);
+    CHECK(stages.at("world").checks == want.checks.at("world"));
+    CHECK(stages.at("world").failed == 0);
   }
 }
 
@@ -61,4 +66,23 @@ TEST_CASE("ecg compare --task: only that task's runs count in a shared store", "
   const Ran unknown = ecg({"compare", "last~1", "last", "--task", "chess", "--db", db}, dir);
   CHECK(unknown.status == 2);
   CHECK(unknown.err.find("unknown task 'chess'") != std::string::npos);
+}
+
+TEST_CASE("ecg eval: a state line checks the task's state after the turn", "[eval][solitaire]") {
+  TempDir dir("state-lines");
+  const std::string corpus = dir / "draw.corpus";
+  std::ofstream(corpus) << "=== draw-holds\n> draw\nstate: /waste = [\"6C\"]\n"
+                           "state: /foundations/S = []\n\n"
+                           "=== draw-wrong\n> draw\nstate: /waste = [\"KS\"]\n"
+                           "state: /tableau/9 absent\nstate: /stock absent\n";
+  const Ran r =
+      ecg({"eval", corpus, "--task", "solitaire", "--lang", "en", "--db", ":memory:"}, dir);
+  INFO(r.both());
+  CHECK(r.status == 1);
+  const auto totals = summary(r.out);
+  REQUIRE(totals.has_value());
+  CHECK(totals->passed == 1);
+  CHECK(totals->failed == 1);
+  CHECK(r.out.find("expected state: /waste = [\"KS\"]; it is [\"6C\"]") != std::string::npos);
+  CHECK(r.out.find("expected state: /stock absent; it is [") != std::string::npos);
 }

@@ -164,7 +164,7 @@ inline void count_file(const fs::path& file, CorpusCounts& c) {
       {"analysis:", "analysis"}, {"cxn:", "analysis"},       {"unknown:", "analysis"},
       {"fact:", "semspec"},      {"ntuple-file:", "ntuple"}, {"ntuple:", "ntuple"},
       {"status:", "solver"},     {"reply:", "solver"},       {"reply~", "solver"},
-      {"world:", "world"}};
+      {"world:", "world"},       {"state:", "world"}};
   for (const std::string& raw : lines_of(slurp(file))) {
     const std::string l = trim(raw);
     if (l.empty() || l[0] == '#') continue;

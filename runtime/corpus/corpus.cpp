@@ -26,6 +26,7 @@ constexpr KeyKind kKeys[] = {
     {"reply~", Expectation::Kind::ReplyRegex},
     {"reply:", Expectation::Kind::Reply},
     {"world:", Expectation::Kind::World},
+    {"state:", Expectation::Kind::State},
 };
 
 }  // namespace

@@ -55,11 +55,14 @@ std::optional<std::string> check_unknown(const AnalysisResult& r, std::string_vi
 }
 
 // "POINTER = JSON" or "POINTER absent".
-std::optional<std::string> check_ntuple(const json& ntuple, std::string_view text) {
+// "POINTER = JSON" or "POINTER absent" against a JSON value (`key` names the line's kind
+// in the messages).
+std::optional<std::string> check_pointer(const json& ntuple, std::string_view text,
+                                         const std::string& key) {
   std::string t(trim(text));
   std::size_t sp = t.find(' ');
   if (t.empty() || t.front() != '/' || sp == std::string::npos)
-    return "ntuple: needs 'POINTER = JSON' or 'POINTER absent'";
+    return key + " needs 'POINTER = JSON' or 'POINTER absent'";
   std::string rest(trim(std::string_view(t).substr(sp)));
   json::json_pointer pointer;
   try {
@@ -73,17 +76,21 @@ std::optional<std::string> check_ntuple(const json& ntuple, std::string_view tex
     return "it is " + ntuple.at(pointer).dump();
   }
   if (rest.size() < 2 || rest.front() != '=')
-    return "ntuple: needs 'POINTER = JSON' or 'POINTER absent'";
+    return key + " needs 'POINTER = JSON' or 'POINTER absent'";
   // Bounded like every JSON input (nesting, size, duplicate keys): world/located_json.hpp.
   auto parsed = world::parse_located_json(rest.substr(1));
   if (!parsed) {
-    return "ntuple: the value is not JSON (" + parsed.error().message +
+    return key + " the value is not JSON (" + parsed.error().message +
            "): " + std::string(trim(rest.substr(1)));
   }
   const json& want = parsed.value().value;
   if (!present) return "it is absent";
   if (json_close(ntuple.at(pointer), want)) return std::nullopt;
   return "it is " + ntuple.at(pointer).dump();
+}
+
+std::optional<std::string> check_ntuple(const json& ntuple, std::string_view text) {
+  return check_pointer(ntuple, text, "ntuple:");
 }
 
 std::optional<std::string> check_ntuple_file(const json& ntuple, std::string_view text,
@@ -193,6 +200,7 @@ Stage stage_of(Kind k) {
     case Kind::ReplyRegex:
       return Stage::solver;
     case Kind::World:
+    case Kind::State:
       return Stage::world;
   }
   return Stage::analysis;
@@ -220,6 +228,8 @@ std::string_view key_of(Kind k) {
       return "reply~";
     case Kind::World:
       return "world:";
+    case Kind::State:
+      return "state:";
   }
   return "";
 }
@@ -325,6 +335,9 @@ std::optional<std::string> check(const Table& table, const Observation& o,
       return check_reply_regex(o.reply, e.text);
     case Kind::World:
       return check_world(o, e.text);
+    case Kind::State:
+      if (!o.solved) return "the solver did not run for this turn";
+      return check_pointer(o.state, e.text, "state:");
   }
   return "unknown expectation";
 }

@@ -56,13 +56,15 @@ struct LanguageOnly {
 };
 
 // A turn through the session; the world around it from the robot application the session
-// holds (none for another task: the world checks are the robot's).
-Observation observe(dialog::Session& session, const world::RobotApi* world,
-                    const std::string& utterance) {
+// holds (none for another task: the world checks are the robot's), and the application's
+// state after it (the state checks are every task's).
+Observation observe(dialog::Session& session, const app::Application& application,
+                    const world::RobotApi* world, const std::string& utterance) {
   Observation o;
   if (world) o.before = world->objects();
   dialog::Turn turn = session.say(utterance);
   if (world) o.after = world->objects();
+  o.state = application.state_json();
   o.solved = true;
   o.status = std::string(app::to_string(turn.outcome.status));
   o.reply = turn.outcome.reply;
@@ -113,10 +115,11 @@ Result<std::vector<Observation>, Error> run_turns(const Config& config, const co
   const world::RobotApi* world = nullptr;
   auto application = make_application(config, &world);
   if (!application) return application.error();
+  const app::Application& task = *application.value();  // owned by the session
   auto session = dialog::Session::create(*config.table, std::move(application).value());
   if (!session) return session.error();
   for (const corpus::Turn& t : item.turns)
-    out.push_back(observe(session.value(), world, t.utterance));
+    out.push_back(observe(session.value(), task, world, t.utterance));
   return out;
 }
 

@@ -24,7 +24,10 @@ struct Expectation {
     Status,
     Reply,
     ReplyRegex,
-    World
+    World,
+    // The task's state after the turn, at a JSON pointer of its state JSON (the card game:
+    // "state: /waste/0 = \"6C\"").
+    State
   };
   Kind kind = Kind::Fact;
   std::string text;  // after the "key:" prefix, trimmed

@@ -32,6 +32,7 @@ struct Observation {
   std::string status, reply;
   nlohmann::json record;                         // dialog::Turn::record() when solved
   std::vector<world::ObjectInfo> before, after;  // the world around the turn
+  nlohmann::json state;  // the application's state JSON after the turn (when solved)
   double analysis_us = 0, specialization_us = 0, solving_us = 0;
 };
 
