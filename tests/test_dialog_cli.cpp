@@ -274,12 +274,13 @@ TEST_CASE("ecg chat: unusable arguments are refused clearly", "[dialog][cli]") {
   CHECK(r.out.find("--svg") != std::string::npos);
 }
 
-TEST_CASE("ecg chat, run, ntuple and eval refuse an unknown task with the known ones",
+TEST_CASE("ecg chat, run, ntuple, eval and version refuse an unknown task with the known ones",
           "[dialog][cli]") {
   const fs::path exe = test_support::binary("ecg");
   for (const std::string& command :
        {std::string("chat"), std::string("run \"push it\""), std::string("ntuple \"push it\""),
-        std::string("analyze \"push it\""), std::string("eval corpora/en-robot --db :memory:")}) {
+        std::string("analyze \"push it\""), std::string("eval corpora/en-robot --db :memory:"),
+        std::string("version")}) {
     INFO(command);
     const Ran r = test_support::run_line(exe, command + " --task chess", "");
     CHECK(r.status == 2);
@@ -290,4 +291,17 @@ TEST_CASE("ecg chat, run, ntuple and eval refuse an unknown task with the known 
   const Ran plain = chat("--json", "Robot1, push the blue box East!\n");
   REQUIRE(named.status == 0);
   CHECK(named.out == plain.out);
+}
+
+TEST_CASE("ecg version names the table a task's dialog would open", "[dialog][cli]") {
+  const fs::path exe = test_support::binary("ecg");
+  const Ran game = test_support::run_line(exe, "version --task solitaire --lang es", "");
+  INFO(game.both());
+  CHECK(game.status == 0);
+  CHECK(game.out.rfind("ecg ", 0) == 0);
+  CHECK(game.out.find("task solitaire, table ") != std::string::npos);
+  CHECK(game.out.find("es-solitaire.ecgt: format ") != std::string::npos);
+  const Ran missing = test_support::run_line(exe, "version -t /nonexistent.ecgt", "");
+  CHECK(missing.status == 0);
+  CHECK(missing.out.find("/nonexistent.ecgt: cannot be used (") != std::string::npos);
 }
