@@ -71,6 +71,13 @@ json move_card(json what, json goal = nullptr, const std::string& relation = "on
   if (!goal.is_null()) process["goal"] = {{"relation", relation}, {"object", std::move(goal)}};
   return {{"predicate_type", "command"}, {"return_type", "error_descriptor"}, {"process", process}};
 }
+// "turn over a card" (or the card given).
+json turn_over(json what) {
+  return {{"predicate_type", "command"},
+          {"return_type", "error_descriptor"},
+          {"process",
+           {{"kind", "caused_motion"}, {"action", "turn_over"}, {"acted_upon", std::move(what)}}}};
+}
 json motion(const std::string& action) {
   return {{"predicate_type", "command"},
           {"return_type", "error_descriptor"},
@@ -205,12 +212,7 @@ TEST_CASE("solitaire: draw, recycle, undo and turn over", "[app][solitaire]") {
 
   // Moving 6H off column 2 leaves a face-down card there: "turn over a card" turns it.
   run(app, move_card(named("6H"), named("7C")));
-  json turn{{"predicate_type", "command"},
-            {"return_type", "error_descriptor"},
-            {"process",
-             {{"kind", "caused_motion"},
-              {"action", "turn_over"},
-              {"acted_upon", card({}, "indefinite")}}}};
+  const json turn = turn_over(card({}, "indefinite"));
   const app::Outcome turned = run(app, turn);
   REQUIRE(turned.status == app::Status::done);
   CHECK(app.game().state.tableau[1].back().face_up);
@@ -229,12 +231,7 @@ TEST_CASE("solitaire: turn over a card asks which column when several could be t
   json foundation{{"type", "foundation"}, {"givenness", "definite"}, {"number", "singular"}};
   run(app, move_card(named("6H"), named("7C")));
   run(app, move_card(named("AS"), foundation));
-  json turn{{"predicate_type", "command"},
-            {"return_type", "error_descriptor"},
-            {"process",
-             {{"kind", "caused_motion"},
-              {"action", "turn_over"},
-              {"acted_upon", card({}, "indefinite")}}}};
+  const json turn = turn_over(card({}, "indefinite"));
   const app::Outcome asked = run(app, turn);
   REQUIRE(asked.status == app::Status::clarify);
   CHECK(say(asked) == "Which column do you mean: the second column or the fifth column?");
