@@ -23,30 +23,19 @@ function(construe_grammar name prefs)
   add_custom_target(grammar_${name} ALL DEPENDS ${out})
 endfunction()
 
-# A robot grammar reads its own folder, the general package of its language
-# (grammars/<lang>-general), the language-independent grammars/general and grammars/robot,
-# and the token files of both (grammars/README.md).
-foreach(lang en es)
-  set(g ${lang}-robot)
-  construe_grammar(${g} ${CMAKE_CURRENT_SOURCE_DIR}/${g}/${g}.prefs
-                   ${CMAKE_CURRENT_SOURCE_DIR}/${g}/*
-                   ${CMAKE_CURRENT_SOURCE_DIR}/${lang}-general/*
-                   ${CMAKE_CURRENT_SOURCE_DIR}/general/*
-                   ${CMAKE_CURRENT_SOURCE_DIR}/robot/*
-                   ${CMAKE_SOURCE_DIR}/tokens/${g}*
-                   ${CMAKE_SOURCE_DIR}/tokens/${lang}-general*)
-endforeach()
-
-# A solitaire grammar reads its own folder, the general package of its language, the
-# language-independent grammars/general and grammars/solitaire (the card game's ontology,
-# meaning schemas and templates), and the token files of both.
-foreach(lang en es)
-  set(g ${lang}-solitaire)
-  construe_grammar(${g} ${CMAKE_CURRENT_SOURCE_DIR}/${g}/${g}.prefs
-                   ${CMAKE_CURRENT_SOURCE_DIR}/${g}/*
-                   ${CMAKE_CURRENT_SOURCE_DIR}/${lang}-general/*
-                   ${CMAKE_CURRENT_SOURCE_DIR}/general/*
-                   ${CMAKE_CURRENT_SOURCE_DIR}/solitaire/*
-                   ${CMAKE_SOURCE_DIR}/tokens/${g}*
-                   ${CMAKE_SOURCE_DIR}/tokens/${lang}-general*)
+# A task's grammar reads its own folder, the general package of its language
+# (grammars/<lang>-general), the language-independent grammars/general, the task's shared
+# folder (grammars/robot, grammars/solitaire: ontology, meaning schemas and templates), and
+# the token files of both (grammars/README.md).
+foreach(task robot solitaire)
+  foreach(lang en es)
+    set(g ${lang}-${task})
+    construe_grammar(${g} ${CMAKE_CURRENT_SOURCE_DIR}/${g}/${g}.prefs
+                     ${CMAKE_CURRENT_SOURCE_DIR}/${g}/*
+                     ${CMAKE_CURRENT_SOURCE_DIR}/${lang}-general/*
+                     ${CMAKE_CURRENT_SOURCE_DIR}/general/*
+                     ${CMAKE_CURRENT_SOURCE_DIR}/${task}/*
+                     ${CMAKE_SOURCE_DIR}/tokens/${g}*
+                     ${CMAKE_SOURCE_DIR}/tokens/${lang}-general*)
+  endforeach()
 endforeach()
